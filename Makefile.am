@@ -1,0 +1,35 @@
+# Makefile.am: softdrop library, command-line program, tests and benchmarks
+ACLOCAL_AMFLAGS = -I m4
+AM_CFLAGS = -Wall -Wextra $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS)
+SD_LIBS = src/libsoftdrop.a $(GSL_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) -lm
+
+lib_LIBRARIES = src/libsoftdrop.a
+include_HEADERS = src/softdrop.h
+src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
+	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
+	src/profile.c src/singular.c src/internal.h src/lapack.h
+
+bin_PROGRAMS = src/softdrop
+src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c \
+	src/cli/cli.h
+src_softdrop_CPPFLAGS = -I$(srcdir)/src
+src_softdrop_LDADD = $(SD_LIBS)
+
+check_PROGRAMS = tests/test_closed_form tests/test_gaussian tests/test_kernel
+tests_test_closed_form_SOURCES = tests/test_closed_form.c tests/reference.c tests/reference.h tests/check.h
+tests_test_closed_form_CPPFLAGS = -I$(srcdir)/src
+tests_test_closed_form_LDADD = $(SD_LIBS)
+tests_test_gaussian_SOURCES = tests/test_gaussian.c tests/reference.c tests/reference.h tests/check.h
+tests_test_gaussian_CPPFLAGS = -I$(srcdir)/src
+tests_test_gaussian_LDADD = $(SD_LIBS)
+tests_test_kernel_SOURCES = tests/test_kernel.c tests/check.h
+tests_test_kernel_CPPFLAGS = -I$(srcdir)/src
+tests_test_kernel_LDADD = $(SD_LIBS)
+
+TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_cli.sh
+TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP;
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh bench/bench.sh data/.keep m4/.keep
+
+bench: src/softdrop
+	$(SHELL) $(srcdir)/bench/bench.sh $(abs_top_builddir)/src/softdrop
+.PHONY: bench

@@ -1,0 +1,42 @@
+# configure.ac: softdrop, drops on soft solids (boundary-integral solver)
+AC_PREREQ([2.69])
+AC_INIT([softdrop], [0.1.0], [], [softdrop])
+AC_CONFIG_SRCDIR([src/softdrop.h])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_AUX_DIR([build-aux])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
+AM_SILENT_RULES([yes])
+AC_PROG_CC
+AM_PROG_AR
+AC_PROG_RANLIB
+PKG_PROG_PKG_CONFIG
+
+PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
+  [AC_MSG_ERROR([GSL not found: install the Debian package libgsl-dev])])
+PKG_CHECK_MODULES([LAPACK], [lapack], [],
+  [AC_MSG_ERROR([LAPACK not found: install the Debian packages liblapack-dev libblas-dev (or libopenblas-dev)])])
+PKG_CHECK_MODULES([BLAS], [blas], [],
+  [AC_MSG_ERROR([BLAS not found: install the Debian package libblas-dev (or libopenblas-dev)])])
+PKG_CHECK_MODULES([FFTW], [fftw3 >= 3.3], [],
+  [AC_MSG_ERROR([FFTW3 not found: install the Debian package libfftw3-dev])])
+
+dnl Debian 12 ships SuiteSparse 5.12 without .pc files; headers under suitesparse/.
+AC_ARG_VAR([SUITESPARSE_CFLAGS], [C compiler flags for SuiteSparse])
+AC_ARG_VAR([SUITESPARSE_LIBS], [linker flags for SuiteSparse (UMFPACK)])
+AS_IF([test -z "$SUITESPARSE_CFLAGS"], [SUITESPARSE_CFLAGS="-I/usr/include/suitesparse"])
+save_CPPFLAGS=$CPPFLAGS; CPPFLAGS="$CPPFLAGS $SUITESPARSE_CFLAGS"
+AC_CHECK_HEADER([umfpack.h], [],
+  [AC_MSG_ERROR([SuiteSparse (umfpack.h) not found: install the Debian package libsuitesparse-dev])])
+CPPFLAGS=$save_CPPFLAGS
+AS_IF([test -z "$SUITESPARSE_LIBS"], [SUITESPARSE_LIBS="-lumfpack -lamd -lsuitesparseconfig"])
+save_LIBS=$LIBS; LIBS="$SUITESPARSE_LIBS $LAPACK_LIBS $BLAS_LIBS $LIBS"
+AC_LINK_IFELSE([AC_LANG_CALL([], [umfpack_di_symbolic])], [],
+  [AC_MSG_ERROR([SuiteSparse UMFPACK cannot be linked: install the Debian package libsuitesparse-dev])])
+LIBS=$save_LIBS
+
+AC_SEARCH_LIBS([cos], [m])
+AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
+AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT

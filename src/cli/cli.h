@@ -1,0 +1,37 @@
+/* cli.h: the command-line layer of softdrop: option tables, scene files,
+ * output formats.  No numerics here; everything physical is in libsoftdrop. */
+#ifndef SD_CLI_H
+#define SD_CLI_H
+#include <stdio.h>
+#include "softdrop.h"
+
+enum { EXIT_OK = 0, EXIT_TOL = 1, EXIT_INPUT = 2 };
+
+typedef enum { FORMAT_TEXT, FORMAT_JSON } out_format;
+
+typedef struct {
+  sd_scene scene;
+  const char *profile; /* NULL: none */
+  out_format format;
+  const char *fft_far_field;
+  long grid;
+  double period;
+  char err[1024]; /* one-line message for exit 2 */
+} cli_options;
+
+/* parse argv[first..argc) for the solve options; returns 0, or EXIT_INPUT
+ * with opts->err set; *help set when --help was given */
+int cli_parse_solve(int argc, char **argv, int first, cli_options *opts,
+                    int *help);
+/* apply one key = value pair (a long option without dashes) */
+int cli_apply(cli_options *opts, const char *key, const char *value,
+              const char *where);
+int cli_read_scene_file(cli_options *opts, const char *path);
+
+void cli_print_result(FILE *out, const cli_options *o, const sd_result *r);
+/* write the profile table atomically (temporary file, then rename) */
+int cli_write_profile(const char *path, const cli_options *o,
+                      const sd_result *r, const sd_profile *prof, char *err,
+                      size_t errlen);
+void cli_usage(FILE *out, const char *command);
+#endif

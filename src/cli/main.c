@@ -1,0 +1,160 @@
+/* main.c: the softdrop command: dispatch to the subcommands, map library
+ * status codes to exit codes (0 success, 1 tolerance not reached or solve
+ * failure, 2 bad input). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+
+void cli_usage(FILE *out, const char *command)
+{
+  if (!command) {
+    fprintf(out,
+      "usage: softdrop COMMAND [options]\n"
+      "\n"
+      "A liquid drop on a thick incompressible elastic solid: solid deflection\n"
+      "and contact angles (Lubbers et al., J. Fluid Mech. 2014).\n"
+      "\n"
+      "commands:\n"
+      "  solve      one scene, solved and summarised (the default command)\n"
+      "  sweep      many scenes, one table      (not in this version yet)\n"
+      "  validate   real-space against Fourier  (not in this version yet)\n"
+      "  bench      speed against error         (make bench for now)\n"
+      "\n"
+      "softdrop COMMAND --help describes the options of a command.\n");
+    return;
+  }
+  fprintf(out,
+    "usage: softdrop solve [options]\n"
+    "\n"
+    "Solve one scene by the real-space boundary-integral method: the traction\n"
+    "on a mesh graded from the scene's own length scales and --tol, one LU\n"
+    "factorization, then theta from the horizontal Neumann condition.\n"
+    "\n"
+    "scene options (units: R the drop half-width; gamma the liquid tension):\n"
+    "  --geometry 2d|axi     2D drop or axisymmetric drop (only 2d yet)   [2d]\n"
+    "  --softness S          gamma/(E R): 0 (rigid) or 1e-12 .. 1e8        [1]\n"
+    "  --gamma-ratio C       gamma/gamma_s in [1e-3, 1]                    [0.1]\n"
+    "  --width A             a/R: 0 (Dirac line forces) or 1e-12 .. 0.1    [1e-5]\n"
+    "  --tol T               target relative accuracy, 1e-12 .. 1e-2       [1e-8]\n"
+    "  --method bie|fft      real space, or the Fourier reference (bie only yet) [bie]\n"
+    "  --assembly dense|sparse|auto   BIE system storage (dense only yet) [auto]\n"
+    "  --young DEG           Young's angle (only 90 yet)                   [90]\n"
+    "  --nonlinear           exact solid-tension curvature (not yet)\n"
+    "  --fixed-volume        hold the drop volume fixed (not yet)\n"
+    "  --scene FILE          key = value lines (keys as the long options,\n"
+    "                        # comments); the command line wins\n"
+    "\n"
+    "output options:\n"
+    "  --format text|json    human-readable lines or one JSON object      [text]\n"
+    "  --profile FILE        also write x, h, h', H (liquid arc) to FILE,\n"
+    "                        log-spaced in |x-1| to show the ridge\n"
+    "\n"
+    "Angles in degrees.  theta_sl, theta_sv are the extreme solid slopes on\n"
+    "either side of the contact line (one-sided limits when A = 0).  The\n"
+    "error_estimate compares the reported solve with one on a coarser mesh;\n"
+    "when it exceeds --tol the numbers are printed, a warning goes to stderr\n"
+    "and the exit status is 1.  Bad input: exit 2, nothing on stdout.\n");
+}
+
+static int not_yet(const cli_options *o, char *err, size_t len)
+{
+  const sd_scene *s = &o->scene;
+  const char *what = NULL;
+  if (s->geometry == SD_GEOMETRY_AXI) what = "--geometry axi";
+  else if (s->method == SD_METHOD_FFT) what = "--method fft";
+  else if (s->assembly == SD_ASSEMBLY_SPARSE) what = "--assembly sparse";
+  else if (s->young_deg != 90.0) what = "--young other than 90";
+  else if (s->nonlinear) what = "--nonlinear";
+  else if (s->fixed_volume) what = "--fixed-volume";
+  if (!what)
+    return 0;
+  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --geometry 2d, --method bie, --assembly dense|auto, --young 90)", what);
+  return 1;
+}
+
+static int cmd_solve(int argc, char **argv, int first)
+{
+  cli_options o;
+  memset(&o, 0, sizeof o);
+  sd_scene_set_default(&o.scene);
+  o.format = FORMAT_TEXT;
+  o.fft_far_field = "subtract";
+  int help;
+  if (cli_parse_solve(argc, argv, first, &o, &help)) {
+    fprintf(stderr, "softdrop: %s\n", o.err);
+    return EXIT_INPUT;
+  }
+  if (help) {
+    cli_usage(stdout, "solve");
+    return EXIT_OK;
+  }
+  char msg[512];
+  if (sd_scene_check(&o.scene, msg, sizeof msg) || not_yet(&o, msg, sizeof msg)) {
+    fprintf(stderr, "softdrop: %s\n", msg);
+    return EXIT_INPUT;
+  }
+  sd_result r;
+  sd_solution *sol;
+  sd_mesh *mesh;
+  sd_rule *rule;
+  int status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh, &rule);
+  if (status != SD_SUCCESS && status != SD_ETOL) {
+    fprintf(stderr, "softdrop: solve failed: %s\n", sd_strerror(status));
+    return EXIT_TOL;
+  }
+  int rc = EXIT_OK;
+  if (o.profile) {
+    sd_profile *p = NULL;
+    if (sol)
+      p = sd_profile_alloc(sol, r.theta, r.h1);
+    else { /* rigid: a flat solid, written analytically */
+      p = NULL;
+    }
+    if (sol && !p) {
+      fprintf(stderr, "softdrop: --profile: out of memory\n");
+      rc = EXIT_TOL;
+    } else if (p) {
+      if (cli_write_profile(o.profile, &o, &r, p, msg, sizeof msg)) {
+        fprintf(stderr, "softdrop: %s\n", msg);
+        sd_profile_free(p);
+        sd_solution_free(sol);
+        sd_mesh_free(mesh);
+        sd_rule_free(rule);
+        return EXIT_INPUT;
+      }
+      sd_profile_free(p);
+    }
+  }
+  cli_print_result(stdout, &o, &r);
+  if (status == SD_ETOL) {
+    fprintf(stderr, "softdrop: warning: error estimate %.2e exceeds --tol %.2e\n",
+            r.error_estimate, o.scene.tol);
+    rc = EXIT_TOL;
+  }
+  sd_solution_free(sol);
+  sd_mesh_free(mesh);
+  sd_rule_free(rule);
+  return rc;
+}
+
+int main(int argc, char **argv)
+{
+  if (argc < 2)
+    return cmd_solve(argc, argv, 1);
+  const char *c = argv[1];
+  if (!strcmp(c, "--help") || !strcmp(c, "-h") || !strcmp(c, "help")) {
+    cli_usage(stdout, NULL);
+    return EXIT_OK;
+  }
+  if (!strcmp(c, "solve"))
+    return cmd_solve(argc, argv, 2);
+  if (!strncmp(c, "--", 2))
+    return cmd_solve(argc, argv, 1);
+  if (!strcmp(c, "sweep") || !strcmp(c, "validate") || !strcmp(c, "bench")) {
+    fprintf(stderr, "softdrop: the command '%s' is not available in this version (use solve)\n", c);
+    return EXIT_INPUT;
+  }
+  fprintf(stderr, "softdrop: unknown command '%s' (commands: solve, sweep, validate, bench; see softdrop --help)\n", c);
+  return EXIT_INPUT;
+}

@@ -1,0 +1,222 @@
+/* options.c: command-line options and scene files of `softdrop solve`
+ * (INTERFACE.md).  Every value is checked whole: a number must parse to
+ * its last character and be finite; the library then checks the ranges. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+
+static int parse_number(const char *s, double *v)
+{
+  if (!s || !*s)
+    return -1;
+  char *end;
+  errno = 0;
+  double x = strtod(s, &end);
+  while (*end == ' ' || *end == '\t')
+    end++;
+  if (*end != '\0' || errno == ERANGE || !isfinite(x))
+    return -1;
+  *v = x;
+  return 0;
+}
+
+#define BAD(...)                                          \
+  do {                                                    \
+    snprintf(o->err, sizeof o->err, __VA_ARGS__);         \
+    return EXIT_INPUT;                                    \
+  } while (0)
+
+int cli_apply(cli_options *o, const char *key, const char *value,
+              const char *where)
+{
+  double v;
+  const char *w = where ? where : "";
+  const char *sep = where ? ": " : "";
+  if (!strcmp(key, "nonlinear") || !strcmp(key, "fixed-volume")) {
+    int on;
+    if (!value || !strcmp(value, "true") || !strcmp(value, "1") || !strcmp(value, "yes"))
+      on = 1;
+    else if (!strcmp(value, "false") || !strcmp(value, "0") || !strcmp(value, "no"))
+      on = 0;
+    else
+      BAD("%s%s--%s takes no value (in a scene file: true or false), got '%s'", w, sep, key, value);
+    if (key[0] == 'n')
+      o->scene.nonlinear = on;
+    else
+      o->scene.fixed_volume = on;
+    return 0;
+  }
+  if (!value)
+    BAD("%s%s--%s needs a value", w, sep, key);
+  struct { const char *name; double *dst; const char *range; } nums[] = {
+    {"softness", &o->scene.softness, "0 or [1e-12, 1e8]"},
+    {"gamma-ratio", &o->scene.gamma_ratio, "[1e-3, 1]"},
+    {"width", &o->scene.width, "0 or [1e-12, 0.1]"},
+    {"tol", &o->scene.tol, "[1e-12, 1e-2]"},
+    {"young", &o->scene.young_deg, "(0, 180) degrees"},
+    {"period", &o->period, "> 0"},
+  };
+  for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
+    if (!strcmp(key, nums[i].name)) {
+      if (parse_number(value, &v))
+        BAD("%s%s--%s must be a finite number in %s, got '%s'", w, sep, key, nums[i].range, value);
+      *nums[i].dst = v;
+      return 0;
+    }
+  if (!strcmp(key, "grid")) {
+    if (parse_number(value, &v) || v < 16 || v > 4e9 || v != floor(v))
+      BAD("%s%s--grid must be a whole number in [16, 4e9], got '%s'", w, sep, value);
+    o->grid = (long)v;
+    return 0;
+  }
+  if (!strcmp(key, "geometry")) {
+    if (!strcmp(value, "2d")) o->scene.geometry = SD_GEOMETRY_2D;
+    else if (!strcmp(value, "axi")) o->scene.geometry = SD_GEOMETRY_AXI;
+    else BAD("%s%s--geometry must be 2d or axi, got '%s'", w, sep, value);
+    return 0;
+  }
+  if (!strcmp(key, "method")) {
+    if (!strcmp(value, "bie")) o->scene.method = SD_METHOD_BIE;
+    else if (!strcmp(value, "fft")) o->scene.method = SD_METHOD_FFT;
+    else BAD("%s%s--method must be bie or fft, got '%s'", w, sep, value);
+    return 0;
+  }
+  if (!strcmp(key, "assembly")) {
+    if (!strcmp(value, "dense")) o->scene.assembly = SD_ASSEMBLY_DENSE;
+    else if (!strcmp(value, "sparse")) o->scene.assembly = SD_ASSEMBLY_SPARSE;
+    else if (!strcmp(value, "auto")) o->scene.assembly = SD_ASSEMBLY_AUTO;
+    else BAD("%s%s--assembly must be dense, sparse or auto, got '%s'", w, sep, value);
+    return 0;
+  }
+  if (!strcmp(key, "fft-far-field")) {
+    if (strcmp(value, "subtract") && strcmp(value, "none"))
+      BAD("%s%s--fft-far-field must be subtract or none, got '%s'", w, sep, value);
+    o->fft_far_field = !strcmp(value, "none") ? "none" : "subtract";
+    return 0;
+  }
+  if (!strcmp(key, "format")) {
+    if (!strcmp(value, "text")) o->format = FORMAT_TEXT;
+    else if (!strcmp(value, "json")) o->format = FORMAT_JSON;
+    else BAD("%s%s--format must be text or json, got '%s'", w, sep, value);
+    return 0;
+  }
+  if (!strcmp(key, "profile")) {
+    if (where)
+      BAD("%s%sprofile is not a scene key (give --profile on the command line)", w, sep);
+    if (!*value)
+      BAD("--profile needs a file name");
+    o->profile = value;
+    return 0;
+  }
+  BAD("%s%sunknown option --%s (see softdrop solve --help)", w, sep, key);
+}
+
+static char *trim(char *s)
+{
+  while (*s == ' ' || *s == '\t')
+    s++;
+  char *e = s + strlen(s);
+  while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\n' || e[-1] == '\r'))
+    *--e = '\0';
+  return s;
+}
+
+int cli_read_scene_file(cli_options *o, const char *path)
+{
+  FILE *f = fopen(path, "r");
+  if (!f)
+    BAD("--scene: cannot open '%s': %s", path, strerror(errno));
+  char line[1024], where[512];
+  char seen[32][32];
+  int nseen = 0, lineno = 0, rc = 0;
+  while (fgets(line, sizeof line, f)) {
+    lineno++;
+    snprintf(where, sizeof where, "%s:%d", path, lineno);
+    if (!strchr(line, '\n') && !feof(f)) {
+      snprintf(o->err, sizeof o->err, "%s: line longer than %zu characters", where, sizeof line - 2);
+      rc = EXIT_INPUT;
+      break;
+    }
+    char *hash = strchr(line, '#');
+    if (hash)
+      *hash = '\0';
+    char *s = trim(line);
+    if (!*s)
+      continue;
+    char *eq = strchr(s, '=');
+    if (!eq) {
+      snprintf(o->err, sizeof o->err, "%s: expected 'key = value', got '%s'", where, s);
+      rc = EXIT_INPUT;
+      break;
+    }
+    *eq = '\0';
+    char *key = trim(s), *val = trim(eq + 1);
+    if (!strcmp(key, "scene")) {
+      snprintf(o->err, sizeof o->err, "%s: scene files do not nest", where);
+      rc = EXIT_INPUT;
+      break;
+    }
+    for (int i = 0; i < nseen; i++)
+      if (!strcmp(seen[i], key)) {
+        snprintf(o->err, sizeof o->err, "%s: duplicate key '%s'", where, key);
+        rc = EXIT_INPUT;
+      }
+    if (rc)
+      break;
+    if (nseen < 32 && strlen(key) < 32)
+      strcpy(seen[nseen++], key);
+    if ((rc = cli_apply(o, key, *val ? val : NULL, where)))
+      break;
+  }
+  fclose(f);
+  return rc;
+}
+
+int cli_parse_solve(int argc, char **argv, int first, cli_options *o, int *help)
+{
+  *help = 0;
+  /* a scene file first, so that the command line wins */
+  for (int i = first; i < argc; i++) {
+    if (!strcmp(argv[i], "--scene") || !strncmp(argv[i], "--scene=", 8)) {
+      const char *path = argv[i][7] == '=' ? argv[i] + 8 : (i + 1 < argc ? argv[i + 1] : NULL);
+      if (!path)
+        BAD("--scene needs a file name");
+      int rc = cli_read_scene_file(o, path);
+      if (rc)
+        return rc;
+    }
+  }
+  for (int i = first; i < argc; i++) {
+    char *a = argv[i];
+    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+      *help = 1;
+      return 0;
+    }
+    if (strncmp(a, "--", 2) || !a[2])
+      BAD("unexpected argument '%s' (options start with --; see softdrop solve --help)", a);
+    char key[64];
+    const char *val = NULL;
+    const char *eq = strchr(a + 2, '=');
+    size_t len = eq ? (size_t)(eq - (a + 2)) : strlen(a + 2);
+    if (len >= sizeof key)
+      BAD("unknown option '%.40s...'", a);
+    memcpy(key, a + 2, len);
+    key[len] = '\0';
+    int flag = !strcmp(key, "nonlinear") || !strcmp(key, "fixed-volume");
+    if (eq)
+      val = eq + 1;
+    else if (!flag) {
+      if (i + 1 >= argc)
+        BAD("--%s needs a value", key);
+      val = argv[++i];
+    }
+    if (!strcmp(key, "scene"))
+      continue;
+    int rc = cli_apply(o, key, val, NULL);
+    if (rc)
+      return rc;
+  }
+  return 0;
+}

@@ -1,0 +1,211 @@
+/* driver.c: one scene from inputs to reported numbers.
+ *
+ * Because h is proportional to sin(theta) in the linear model, one
+ * factorization per mesh gives p1 = p / sin(theta); theta then follows
+ * from the scalar Neumann condition (angles.c) at no further solve.  The
+ * error estimate compares the reported solve with one on a coarser mesh
+ * (lower order, larger smallest panel); the reported numbers come from the
+ * finer one, so the estimate is conservative.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <time.h>
+#include "softdrop.h"
+#include "internal.h"
+
+static double now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static void rigid_result(sd_result *r)
+{
+  r->theta = 0.5 * M_PI;
+  r->theta_sl = r->theta_sv = r->epsilon = 0.0;
+  r->theta_s = M_PI;
+  r->h0 = r->h1 = 0.0;
+  r->F_el = r->F_S = 0.0;
+  r->F_gamma = M_PI;
+  r->area = 0.5 * M_PI;
+  r->unknowns = 0;
+  r->error_estimate = 0.0;
+  r->rcond = 1.0;
+  r->u_wet = r->u_dry = 0.0;
+}
+
+int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
+                     sd_result *res, sd_solution **sol_out)
+{
+  double t0 = now();
+  if (sol_out)
+    *sol_out = NULL;
+  if (scene->softness == 0.0) {
+    rigid_result(res);
+    res->seconds = now() - t0;
+    return SD_SUCCESS;
+  }
+  sd_solution *sol = sd_solution_alloc(mesh);
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+  int status = SD_ENOMEM;
+  if (!sol || !ws)
+    goto done;
+  status = sd_solve_linear(scene, sol);
+  if (status)
+    goto done;
+  double mw, md;
+  status = sd_contact_slopes(sol, &mw, &res->u_wet, &md, &res->u_dry);
+  if (status)
+    goto done;
+  status = sd_theta_solve(scene->gamma_ratio, mw, md, &res->theta);
+  if (status)
+    goto done;
+  double s = sin(res->theta);
+  res->theta_sl = atan(s * mw);
+  res->theta_sv = -atan(s * md);
+  res->theta_s = M_PI - res->theta_sl - res->theta_sv;
+  res->epsilon = 0.5 * (res->theta_sl - res->theta_sv);
+  res->h0 = s * sd_solution_height(sol, -1.0, ws);
+  res->h1 = s * sd_solution_height(sol, 0.0, ws);
+  status = sd_energies(sol, res->theta, res);
+  if (status)
+    goto done;
+  res->unknowns = mesh->n;
+  res->rcond = sol->rcond;
+  if (!isfinite(res->h0) || !isfinite(res->h1))
+    status = SD_ENAN;
+done:
+  sd_kernel_workspace_free(ws);
+  if (sol_out && status == SD_SUCCESS)
+    *sol_out = sol;
+  else
+    sd_solution_free(sol);
+  res->seconds = now() - t0;
+  return status;
+}
+
+/* the compared quantities (INTERFACE.md, error_estimate): h0 and h1
+ * relatively, the angles absolutely in radians */
+#define NQ 6
+static void quantities(const sd_result *r, double *q)
+{
+  q[0] = r->h0; q[1] = r->h1; q[2] = r->theta;
+  q[3] = r->theta_sl; q[4] = r->theta_sv; q[5] = r->epsilon;
+}
+
+static double qdiff(const double *a, const double *b, int i)
+{
+  double d = fabs(a[i] - b[i]);
+  if (i < 2) {
+    double s = fmax(fabs(a[i]), fabs(b[i]));
+    return s > 0.0 ? d / s : d;
+  }
+  return d;
+}
+
+/* largest difference among h0, h1 and the angles */
+double sd_result_distance(const sd_result *a, const sd_result *b)
+{
+  double qa[NQ], qb[NQ], e = 0.0;
+  quantities(a, qa);
+  quantities(b, qb);
+  for (int i = 0; i < NQ; i++) {
+    double d = qdiff(qa, qb, i);
+    if (d > e || isnan(d))
+      e = d;
+  }
+  return e;
+}
+
+/* Error of the finest of three solves of orders n-4, n-2, n on the same
+ * breakpoints.  The panel error falls geometrically with the order, so the
+ * next difference predicts the error of the finest, d2^2 / d1; it is
+ * floored at d2 / 20 (a rate no faster than measured here) and becomes d2
+ * itself when the differences do not shrink. */
+static double extrapolated_error(const sd_result *r0, const sd_result *r1,
+                                 const sd_result *r2)
+{
+  double q0[NQ], q1[NQ], q2[NQ], e = 0.0;
+  quantities(r0, q0);
+  quantities(r1, q1);
+  quantities(r2, q2);
+  for (int i = 0; i < NQ; i++) {
+    double d1 = qdiff(q0, q1, i), d2 = qdiff(q1, q2, i), est;
+    if (isnan(d1) || isnan(d2))
+      return NAN;
+    if (d2 < d1)
+      est = fmax(d2 * d2 / d1, d2 / 20.0);
+    else
+      est = d2;
+    if (est > e)
+      e = est;
+  }
+  /* rounding: a few ulps of the O(1) running force, amplified by ln L */
+  return fmax(e, 1e-15);
+}
+
+int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
+                        sd_solution **sol_out, sd_mesh **mesh_out,
+                        sd_rule **rule_out)
+{
+  double t0 = now();
+  *sol_out = NULL;
+  *mesh_out = NULL;
+  *rule_out = NULL;
+  if (scene->softness == 0.0) {
+    rigid_result(res);
+    res->seconds = now() - t0;
+    return SD_SUCCESS;
+  }
+  sd_mesh_params par[3];
+  sd_rule *rule[3] = {NULL, NULL, NULL};
+  sd_mesh *mesh[3] = {NULL, NULL, NULL};
+  sd_result r[3];
+  sd_solution *sol = NULL;
+  int status = SD_ENOMEM;
+  for (int i = 0; i < 3; i++) {
+    sd_mesh_params_for_tol(scene->tol, &par[i]);
+    par[i].order -= 2 * (2 - i);
+    rule[i] = sd_rule_alloc(par[i].order);
+    mesh[i] = rule[i] ? sd_mesh_alloc(scene, &par[i], rule[i]) : NULL;
+    if (!mesh[i])
+      goto done;
+  }
+  for (int i = 0; i < 3; i++) {
+    status = sd_solve_on_mesh(scene, mesh[i], &r[i], i == 2 ? &sol : NULL);
+    if (status)
+      goto done;
+  }
+  *res = r[2];
+  res->error_estimate = extrapolated_error(&r[0], &r[1], &r[2]);
+  if (!(res->error_estimate <= scene->tol))
+    status = SD_ETOL;
+done:
+  for (int i = 0; i < 2; i++) {
+    sd_mesh_free(mesh[i]);
+    sd_rule_free(rule[i]);
+  }
+  if (sol) {
+    *sol_out = sol;
+    *mesh_out = mesh[2];
+    *rule_out = rule[2];
+  } else {
+    sd_mesh_free(mesh[2]);
+    sd_rule_free(rule[2]);
+  }
+  res->seconds = now() - t0;
+  return status;
+}
+
+int sd_solve_scene(const sd_scene *scene, sd_result *res)
+{
+  sd_solution *sol;
+  sd_mesh *mesh;
+  sd_rule *rule;
+  int status = sd_solve_scene_keep(scene, res, &sol, &mesh, &rule);
+  sd_solution_free(sol);
+  sd_mesh_free(mesh);
+  sd_rule_free(rule);
+  return status;
+}

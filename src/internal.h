@@ -1,0 +1,28 @@
+/* internal.h: helpers shared between library modules, not installed. */
+#ifndef SD_INTERNAL_H
+#define SD_INTERNAL_H
+#include <stddef.h>
+
+/* P_0(t) .. P_nmax(t) by the three-term recurrence */
+void sd_legendre_values(size_t nmax, double t, double *P);
+
+/* Index of the panel holding offset u (clamped to the mesh). */
+
+
+#include "softdrop.h"
+void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
+                               double *r, sd_kernel_workspace *ws);
+double sd_kernel_interpolate(const sd_mesh *mesh, size_t j, const double *pj,
+                             double X, sd_kernel_workspace *ws);
+size_t sd_mesh_find_panel(const sd_mesh *mesh, double u);
+
+int sd_energies(const sd_solution *sol, double theta, sd_result *res);
+double sd_result_distance(const sd_result *a, const sd_result *b);
+double sd_singular_value(const sd_singular *sg, double u);
+double sd_singular_hilbert(const sd_singular *sg, double u);
+double sd_singular_running(const sd_singular *sg, double u);
+double sd_singular_total(const sd_singular *sg);
+double sd_singular_potential(const sd_singular *sg, double u);
+void sd_singular_set(sd_singular *sg, double softness, double gamma_ratio,
+                     double width);
+#endif

@@ -1,0 +1,153 @@
+/* mesh.c: panels graded from the scene's own length scales.
+ *
+ * The scales are the force width A, the elastocapillary length
+ * k = 3 S G / 2 and the drop size 1 (MODEL.md).  Panels are uniform over a
+ * core of a few A round the contact line (A > 0), or start from a smallest
+ * panel far below k (A = 0, where the traction has a log singularity),
+ * then grow geometrically with the distance from the contact line: to x = 0
+ * on the wet side, and to the truncation extent * max(1, k) on the dry
+ * side, more coarsely once the far field is smooth and small.  Breakpoints
+ * are stored as offsets from the contact line (absolute x loses the small
+ * panels to rounding).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include "softdrop.h"
+#include "internal.h"
+
+#define MAX_BREAKS 4096
+
+void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
+{
+  double t = tol < 1e-14 ? 1e-14 : tol;
+  /* measured against the closed forms (README, accuracy table): the
+   * heights, small differences of O(1) running forces amplified by ln L,
+   * set the order; the angles converge much sooner */
+  p->order = t < 3e-11 ? 22 : (t < 3e-9 ? 18 : (t < 3e-7 ? 16 : (t < 3e-5 ? 12 : 10)));
+  p->ratio = 2.0;
+  p->far_ratio = 3.0;
+  p->inner = 1e-3;
+  p->extent = 1e4;
+}
+
+/* distances from the contact line, increasing, first = 0, last = dmax */
+static size_t graded_distances(double core, size_t ncore, double first,
+                               double ratio, double dmid, double far_ratio,
+                               double dmax, double *d)
+{
+  size_t nb = 0;
+  d[nb++] = 0.0;
+  double cur = 0.0;
+  if (ncore > 0) {
+    for (size_t i = 1; i <= ncore && cur < dmax; i++) {
+      cur = core * (double)i / (double)ncore;
+      if (cur > dmax) cur = dmax;
+      d[nb++] = cur;
+    }
+  } else {
+    cur = first < dmax ? first : dmax;
+    d[nb++] = cur;
+  }
+  while (cur < dmax && nb < MAX_BREAKS - 1) {
+    double r = cur < dmid ? ratio : far_ratio;
+    double next = cur * r;
+    if (next * (1.0 + 0.5 * (r - 1.0)) >= dmax)
+      next = dmax; /* do not leave a sliver */
+    d[nb++] = next;
+    cur = next;
+  }
+  return nb;
+}
+
+sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par,
+                       const sd_rule *rule)
+{
+  if (!rule || (size_t)par->order != rule->order)
+    return NULL;
+  double S = scene->softness, G = 1.0 / scene->gamma_ratio, A = scene->width;
+  double k = 1.5 * S * G;
+  double big = k > 1.0 ? k : 1.0;
+  double dmax = par->extent * big;
+  double *dl = malloc(MAX_BREAKS * sizeof(double));
+  double *dr = malloc(MAX_BREAKS * sizeof(double));
+  sd_mesh *m = calloc(1, sizeof *m);
+  if (!dl || !dr || !m) {
+    free(dl); free(dr); free(m);
+    return NULL;
+  }
+  size_t nl, nr;
+  if (A > 0.0) {
+    double core = 8.0 * A;
+    size_t ncore = 3;
+    nl = graded_distances(core, ncore, 0, par->ratio, 2.0, par->ratio, 1.0, dl);
+    nr = graded_distances(core, ncore, 0, par->ratio, 10.0 * big, par->far_ratio,
+                          dmax, dr);
+  } else {
+    double inner = k < 1.0 ? k : 1.0;
+    double first = par->inner * inner;
+    nl = graded_distances(0, 0, first, par->ratio, 2.0, par->ratio, 1.0, dl);
+    nr = graded_distances(0, 0, first, par->ratio, 10.0 * big, par->far_ratio,
+                          dmax, dr);
+  }
+  size_t np = (nl - 1) + (nr - 1), n = rule->order;
+  m->npanels = np;
+  m->order = n;
+  m->n = np * n;
+  m->rule = rule;
+  m->ua = malloc(np * sizeof(double));
+  m->ub = malloc(np * sizeof(double));
+  m->u = malloc(m->n * sizeof(double));
+  m->w = malloc(m->n * sizeof(double));
+  if (!m->ua || !m->ub || !m->u || !m->w) {
+    free(dl); free(dr);
+    sd_mesh_free(m);
+    return NULL;
+  }
+  size_t j = 0;
+  for (size_t i = nl - 1; i > 0; i--, j++) { /* wet side, from x = 0 inward */
+    m->ua[j] = -dl[i];
+    m->ub[j] = -dl[i - 1];
+  }
+  for (size_t i = 0; i + 1 < nr; i++, j++) {
+    m->ua[j] = dr[i];
+    m->ub[j] = dr[i + 1];
+  }
+  for (j = 0; j < np; j++) {
+    double half = 0.5 * (m->ub[j] - m->ua[j]), mid = 0.5 * (m->ub[j] + m->ua[j]);
+    for (size_t q = 0; q < n; q++) {
+      m->u[j * n + q] = mid + half * rule->t[q];
+      m->w[j * n + q] = half * rule->w[q];
+    }
+  }
+  free(dl);
+  free(dr);
+  return m;
+}
+
+void sd_mesh_free(sd_mesh *m)
+{
+  if (!m)
+    return;
+  free(m->ua);
+  free(m->ub);
+  free(m->u);
+  free(m->w);
+  free(m);
+}
+
+size_t sd_mesh_find_panel(const sd_mesh *m, double u)
+{
+  size_t lo = 0, hi = m->npanels - 1;
+  if (u <= m->ua[0])
+    return 0;
+  if (u >= m->ub[hi])
+    return hi;
+  while (lo < hi) {
+    size_t mid = (lo + hi) / 2;
+    if (u < m->ub[mid])
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
+}

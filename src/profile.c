@@ -1,0 +1,76 @@
+/* profile.c: the solid profile h, its slope h' and the liquid arc H on a
+ * set of points that shows the ridge: log-spaced in |x - 1| on both sides
+ * of the contact line (from below the finest scale of the scene to the drop
+ * size), uniform across the drop, log-spaced far out (MODEL.md, Outputs). */
+#include <math.h>
+#include <stdlib.h>
+#include "softdrop.h"
+
+sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
+                             double h1_value)
+{
+  const sd_mesh *m = sol->mesh;
+  double A = sol->width, k = 1.5 * sol->softness / sol->gamma_ratio;
+  double fine = A > 0.0 ? A / 10.0 : (k < 1.0 ? k : 1.0) * 1e-4;
+  if (fine < 1e-14) fine = 1e-14;
+  double far = m->ub[m->npanels - 1];
+  if (far > 1e4) far = 1e4;
+  const size_t nlog = 120, nuni = 50, nfar = 60;
+  size_t n = 2 * nlog + nuni + nfar + 1;
+  sd_profile *p = calloc(1, sizeof *p);
+  if (!p)
+    return NULL;
+  p->x = malloc(n * sizeof(double));
+  p->h = malloc(n * sizeof(double));
+  p->dh = malloc(n * sizeof(double));
+  p->H = malloc(n * sizeof(double));
+  p->wet = malloc(n * sizeof(int));
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
+  double *u = malloc(n * sizeof(double));
+  if (!p->x || !p->h || !p->dh || !p->H || !p->wet || !ws || !u) {
+    free(u);
+    sd_kernel_workspace_free(ws);
+    sd_profile_free(p);
+    return NULL;
+  }
+  size_t c = 0;
+  for (size_t i = 0; i < nuni; i++) /* x in [0, 0.5) */
+    u[c++] = -1.0 + 0.5 * i / nuni;
+  for (size_t i = 0; i < nlog; i++) /* wet side, |u| from 0.5 down to fine */
+    u[c++] = -0.5 * pow(fine / 0.5, (double)i / (nlog - 1));
+  u[c++] = 0.0;
+  for (size_t i = 0; i < nlog; i++) /* dry side, fine up to 1 */
+    u[c++] = fine * pow(1.0 / fine, (double)i / (nlog - 1));
+  for (size_t i = 1; i <= nfar; i++)
+    u[c++] = pow(far, (double)i / nfar);
+  p->n = c;
+  double s = sin(theta), R = 1.0 / s, ct = cos(theta) / s;
+  for (size_t i = 0; i < c; i++) {
+    double x = 1.0 + u[i];
+    p->x[i] = x;
+    p->h[i] = s * sd_solution_height(sol, u[i], ws);
+    /* at the contact line itself (A = 0) the slope jumps: report the
+     * mean of the two sides */
+    if (u[i] == 0.0 && A == 0.0)
+      p->dh[i] = 0.5 * s * (sd_solution_slope(sol, -1e-300) + sd_solution_slope(sol, 1e-300));
+    else
+      p->dh[i] = s * sd_solution_slope(sol, u[i]);
+    p->wet[i] = x <= 1.0;
+    p->H[i] = p->wet[i] ? h1_value + sqrt(fmax(0.0, R * R - x * x)) - ct : 0.0;
+  }
+  free(u);
+  sd_kernel_workspace_free(ws);
+  return p;
+}
+
+void sd_profile_free(sd_profile *p)
+{
+  if (!p)
+    return;
+  free(p->x);
+  free(p->h);
+  free(p->dh);
+  free(p->H);
+  free(p->wet);
+  free(p);
+}

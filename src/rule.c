@@ -1,0 +1,64 @@
+/* rule.c: the Gauss-Legendre panel rule and its Legendre projection.
+ *
+ * On each panel the traction is represented by its values at the order
+ * Gauss-Legendre nodes; proj turns those values into the coefficients of
+ * the interpolating Legendre series, c_k = (2k+1)/2 sum_m w_m P_k(t_m) p_m,
+ * which is exact for polynomials of degree < order.  The kernel module
+ * integrates the series against singular kernels.
+ */
+#include <stdlib.h>
+#include <gsl/gsl_integration.h>
+#include "softdrop.h"
+#include "internal.h"
+
+void sd_legendre_values(size_t nmax, double t, double *P)
+{
+  P[0] = 1.0;
+  if (nmax == 0)
+    return;
+  P[1] = t;
+  for (size_t k = 1; k < nmax; k++)
+    P[k + 1] = ((2.0 * k + 1.0) * t * P[k] - (double)k * P[k - 1]) / (k + 1.0);
+}
+
+sd_rule *sd_rule_alloc(size_t order)
+{
+  if (order < 2 || order > 64)
+    return NULL;
+  sd_rule *r = calloc(1, sizeof *r);
+  if (!r)
+    return NULL;
+  r->order = order;
+  r->t = malloc(order * sizeof(double));
+  r->w = malloc(order * sizeof(double));
+  r->proj = malloc(order * order * sizeof(double));
+  double *P = malloc(order * sizeof(double));
+  gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(order);
+  if (!r->t || !r->w || !r->proj || !P || !tab) {
+    free(P);
+    if (tab)
+      gsl_integration_glfixed_table_free(tab);
+    sd_rule_free(r);
+    return NULL;
+  }
+  for (size_t m = 0; m < order; m++)
+    gsl_integration_glfixed_point(-1.0, 1.0, m, &r->t[m], &r->w[m], tab);
+  for (size_t m = 0; m < order; m++) {
+    sd_legendre_values(order - 1, r->t[m], P);
+    for (size_t k = 0; k < order; k++)
+      r->proj[k * order + m] = 0.5 * (2.0 * k + 1.0) * r->w[m] * P[k];
+  }
+  free(P);
+  gsl_integration_glfixed_table_free(tab);
+  return r;
+}
+
+void sd_rule_free(sd_rule *r)
+{
+  if (!r)
+    return;
+  free(r->t);
+  free(r->w);
+  free(r->proj);
+  free(r);
+}

@@ -1,0 +1,57 @@
+/* scene.c: the inputs of one configuration, their defaults (INTERFACE.md)
+ * and their allowed ranges (MODEL.md, Scene and units). */
+#include <math.h>
+#include <stdio.h>
+#include "softdrop.h"
+
+const char *sd_strerror(int status)
+{
+  switch (status) {
+  case SD_SUCCESS: return "success";
+  case SD_EINVAL: return "invalid input";
+  case SD_ENOMEM: return "out of memory";
+  case SD_ETOL: return "tolerance not reached";
+  case SD_ESING: return "singular system";
+  case SD_ENOTIMPL: return "not implemented";
+  case SD_ENAN: return "NaN or infinity in the solve";
+  case SD_EMAXITER: return "iteration did not converge";
+  default: return "unknown error";
+  }
+}
+
+void sd_scene_set_default(sd_scene *s)
+{
+  s->geometry = SD_GEOMETRY_2D;
+  s->softness = 1.0;
+  s->gamma_ratio = 0.1;
+  s->width = 1e-5;
+  s->tol = 1e-8;
+  s->method = SD_METHOD_BIE;
+  s->assembly = SD_ASSEMBLY_AUTO;
+  s->young_deg = 90.0;
+  s->nonlinear = 0;
+  s->fixed_volume = 0;
+}
+
+#define FAIL(...)                                 \
+  do {                                            \
+    if (msg) snprintf(msg, msglen, __VA_ARGS__);  \
+    return SD_EINVAL;                             \
+  } while (0)
+
+int sd_scene_check(const sd_scene *s, char *msg, size_t msglen)
+{
+  if (!isfinite(s->softness) || !(s->softness == 0.0 ||
+      (s->softness >= 1e-12 && s->softness <= 1e8)))
+    FAIL("--softness must be 0 or in [1e-12, 1e8], got %g", s->softness);
+  if (!isfinite(s->gamma_ratio) || s->gamma_ratio < 1e-3 || s->gamma_ratio > 1.0)
+    FAIL("--gamma-ratio must be in [1e-3, 1], got %g", s->gamma_ratio);
+  if (!isfinite(s->width) || !(s->width == 0.0 ||
+      (s->width >= 1e-12 && s->width <= 0.1)))
+    FAIL("--width must be 0 or in [1e-12, 0.1], got %g", s->width);
+  if (!isfinite(s->tol) || s->tol < 1e-12 || s->tol > 1e-2)
+    FAIL("--tol must be in [1e-12, 1e-2], got %g", s->tol);
+  if (!isfinite(s->young_deg) || s->young_deg <= 0.0 || s->young_deg >= 180.0)
+    FAIL("--young must be in (0, 180) degrees, got %g", s->young_deg);
+  return SD_SUCCESS;
+}

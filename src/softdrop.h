@@ -1,0 +1,179 @@
+/* softdrop.h: public interface of libsoftdrop.
+ *
+ * A liquid drop on a thick incompressible elastic solid (MODEL.md): the
+ * scene (dimensionless inputs), the graded panel mesh, the boundary-integral
+ * solve for the normal traction p, and what follows from it (slopes,
+ * heights, contact angles, energies).  Every name carries the prefix sd_.
+ * Objects come in _alloc/_free pairs; functions return SD_SUCCESS or an
+ * error code and never print or exit.
+ */
+#ifndef SOFTDROP_H
+#define SOFTDROP_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  SD_SUCCESS = 0,
+  SD_EINVAL = 1,   /* input out of range */
+  SD_ENOMEM = 2,   /* allocation failed */
+  SD_ETOL = 3,     /* tolerance not reached (numbers still valid, flagged) */
+  SD_ESING = 4,    /* singular or hopelessly ill-conditioned system */
+  SD_ENOTIMPL = 5, /* scene option not implemented yet */
+  SD_ENAN = 6,     /* NaN or infinity met inside a solve */
+  SD_EMAXITER = 7  /* iteration did not converge */
+};
+
+const char *sd_strerror(int status);
+
+typedef enum { SD_GEOMETRY_2D = 0, SD_GEOMETRY_AXI = 1 } sd_geometry;
+typedef enum { SD_METHOD_BIE = 0, SD_METHOD_FFT = 1 } sd_method;
+typedef enum {
+  SD_ASSEMBLY_AUTO = 0,
+  SD_ASSEMBLY_DENSE = 1,
+  SD_ASSEMBLY_SPARSE = 2
+} sd_assembly;
+
+/* ---- scene: the inputs of one configuration (MODEL.md, Scene and units) */
+typedef struct {
+  sd_geometry geometry;
+  double softness;    /* S = gamma/(E R) >= 0 */
+  double gamma_ratio; /* c = gamma/gamma_s > 0 */
+  double width;       /* A = a/R >= 0 */
+  double tol;         /* target relative accuracy */
+  sd_method method;
+  sd_assembly assembly;
+  double young_deg;   /* Young's angle, degrees */
+  int nonlinear;
+  int fixed_volume;
+} sd_scene;
+
+void sd_scene_set_default(sd_scene *scene);
+/* Checks ranges; on failure writes a one-line message naming the option
+ * and its allowed range into msg and returns SD_EINVAL. */
+int sd_scene_check(const sd_scene *scene, char *msg, size_t msglen);
+
+/* ---- panel rule: Gauss-Legendre nodes of one order with the Legendre
+ * projection that turns node values into coefficients. */
+typedef struct {
+  size_t order;
+  double *t, *w; /* nodes and weights on [-1, 1] */
+  double *proj;  /* proj[k*order + m]: coefficient k from node value m */
+} sd_rule;
+
+sd_rule *sd_rule_alloc(size_t order);
+void sd_rule_free(sd_rule *rule);
+
+/* ---- mesh: panels on x >= 0 (2D symmetry), node positions stored as
+ * offsets u = x - 1 from the contact line. */
+typedef struct {
+  int order;        /* Gauss-Legendre points per panel */
+  double ratio;     /* geometric grading ratio near the contact line */
+  double far_ratio; /* grading ratio far from the drop */
+  double inner;     /* smallest panel (A = 0), in units of the inner scale */
+  double extent;    /* truncation, in units of max(1, 3 S G / 2) */
+} sd_mesh_params;
+
+typedef struct {
+  size_t npanels, order, n; /* n = npanels * order unknowns */
+  double *ua, *ub;          /* panel ends, offsets from the contact line */
+  double *u, *w;            /* nodes (offsets) and quadrature weights */
+  const sd_rule *rule;      /* not owned */
+} sd_mesh;
+
+/* Mesh parameters that aim at relative accuracy tol. */
+void sd_mesh_params_for_tol(double tol, sd_mesh_params *params);
+sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *params,
+                       const sd_rule *rule);
+void sd_mesh_free(sd_mesh *mesh);
+
+/* ---- kernel: product-integration weights of one panel for one target X
+ * (an offset from the contact line, anywhere on the line). */
+typedef struct sd_kernel_workspace sd_kernel_workspace;
+sd_kernel_workspace *sd_kernel_workspace_alloc(size_t order);
+void sd_kernel_workspace_free(sd_kernel_workspace *ws);
+/* weights c[m], l[m] with  Integral_panel p(y)/(X-y) dy = sum c[m] p[m]  and
+ * Integral_panel p(y) ln|X-y| dy = sum l[m] p[m]; either may be NULL. */
+void sd_kernel_panel_weights(const sd_mesh *mesh, size_t panel, double X,
+                             double *c, double *l, sd_kernel_workspace *ws);
+
+/* split-off log singularity of a Dirac contact line (singular.c) */
+typedef struct { double alpha, b; } sd_singular;
+
+/* ---- solution: the traction per unit sin(theta), p1 = p / sin(theta),
+ * and what is read from it. */
+typedef struct {
+  const sd_mesh *mesh; /* not owned */
+  double softness, gamma_ratio, width;
+  sd_singular sing;    /* p1 = sing.alpha sigma + (smooth part at the nodes) */
+  double *p;           /* smooth part of p1 at the nodes */
+  double *P;           /* running integral of the smooth part at panel starts */
+  double rcond;        /* reciprocal condition estimate after equilibration */
+} sd_solution;
+
+sd_solution *sd_solution_alloc(const sd_mesh *mesh);
+void sd_solution_free(sd_solution *sol);
+
+/* Assemble P + (3 S G / 2) Hilb[p] = F with zero net force, factor (LAPACK
+ * LU with equilibration) and solve. */
+int sd_solve_linear(const sd_scene *scene, sd_solution *sol);
+
+double sd_line_force_cumulative(double u, double width); /* F(x), x = 1 + u */
+double sd_line_force(double u, double width);            /* f(x) */
+/* h1'(x) and h1(x) = h(x)/sin(theta) at x = 1 + u */
+double sd_solution_slope(const sd_solution *sol, double u);
+double sd_solution_height(const sd_solution *sol, double u,
+                          sd_kernel_workspace *ws);
+/* Extreme slopes per unit sin(theta): m_wet = max h1' on [0,1],
+ * m_dry = min h1' on [1, inf), and where they sit (offsets). */
+int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
+                      double *m_dry, double *u_dry);
+
+/* ---- angles: the horizontal Neumann condition for theta */
+int sd_theta_solve(double gamma_ratio, double m_wet, double m_dry,
+                   double *theta);
+
+/* ---- result of one scene */
+typedef struct {
+  double theta, theta_sl, theta_sv, theta_s, epsilon; /* radians */
+  double h0, h1;
+  double F_el, F_S, F_gamma, area;
+  size_t unknowns;
+  double seconds;
+  double error_estimate;
+  double rcond;
+  double u_wet, u_dry; /* where the slope extrema sit (offsets from x = 1) */
+} sd_result;
+
+/* The full driver: mesh from tol, solve, second mesh for the error
+ * estimate.  Returns SD_ETOL when the estimate exceeds tol (result valid). */
+int sd_solve_scene(const sd_scene *scene, sd_result *result);
+/* The same, keeping the reported solution, its mesh and rule for profiles
+ * (the caller frees all three; NULL for a rigid solid). */
+int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
+                        sd_solution **sol, sd_mesh **mesh, sd_rule **rule);
+
+/* Solve on one given mesh (no error estimate); also returns the solution
+ * when sol_out is not NULL (caller frees it and the mesh stays alive). */
+int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
+                     sd_result *result, sd_solution **sol_out);
+
+/* Profile: nx points x >= 0 chosen to show the ridge (log-spaced in |x-1|);
+ * writes x, h, h', H (NaN-free: H is 0 outside |x| <= 1 and flagged). */
+typedef struct {
+  size_t n;
+  double *x, *h, *dh, *H;
+  int *wet; /* 1 where |x| <= 1 */
+} sd_profile;
+
+sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
+                             double h1_value);
+void sd_profile_free(sd_profile *prof);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,188 @@
+/* solution.c: what is read from the traction p1 = p / sin(theta).
+ *
+ * Line forces f and their running integral F (MODEL.md, 2D equations);
+ * the slope h1' = c (P1 - F) exactly (NUMERICS.md), so slopes need no
+ * kernel at all; heights by the log kernel at the requested points only,
+ * h1(x) = S (3 / 2 pi) Int_0^inf p1(y) (ln 1/|x-y| + ln 1/|x+y|) dy; and
+ * the extreme solid slopes on either side of the contact line, which
+ * define theta_SL and theta_SV.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include "softdrop.h"
+#include "internal.h"
+
+/* f(x) = g(x-1) + g(x+1) - 1{|x|<1} at x = 1 + u (A > 0 only) */
+double sd_line_force(double u, double A)
+{
+  double s = sqrt(2.0 * M_PI) * A;
+  double v = exp(-0.5 * (u / A) * (u / A)) / s;
+  double v2 = exp(-0.5 * ((2.0 + u) / A) * ((2.0 + u) / A)) / s;
+  return v + v2 - (u < 0.0 ? 1.0 : 0.0);
+}
+
+/* F(x) = Int_0^x f, written with erfc so that no digit is lost near the
+ * contact line or far from it */
+double sd_line_force_cumulative(double u, double A)
+{
+  if (A == 0.0)
+    return u < 0.0 ? -(1.0 + u) : 0.0;
+  double r = 1.0 / (M_SQRT2 * A);
+  if (u < 0.0)
+    return 0.5 * erfc(-u * r) - 0.5 * erfc((2.0 + u) * r) - (1.0 + u);
+  return -0.5 * (erfc(u * r) + erfc((2.0 + u) * r));
+}
+
+static double running_integral(const sd_solution *sol, size_t j, double u,
+                               sd_kernel_workspace *ws, double *r)
+{
+  const sd_mesh *m = sol->mesh;
+  sd_kernel_running_weights(m, j, u, r, ws);
+  double s = sol->P[j];
+  for (size_t q = 0; q < m->order; q++)
+    s += r[q] * sol->p[j * m->order + q];
+  if (sol->sing.alpha != 0.0)
+    s += sol->sing.alpha * sd_singular_running(&sol->sing, u);
+  return s;
+}
+
+double sd_solution_slope(const sd_solution *sol, double u)
+{
+  const sd_mesh *m = sol->mesh;
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
+  double *r = malloc(m->order * sizeof(double));
+  double v = NAN;
+  if (ws && r) {
+    size_t j = sd_mesh_find_panel(m, u);
+    v = sol->gamma_ratio *
+        (running_integral(sol, j, u, ws, r) - sd_line_force_cumulative(u, sol->width));
+  }
+  free(r);
+  sd_kernel_workspace_free(ws);
+  return v;
+}
+
+double sd_solution_height(const sd_solution *sol, double u,
+                          sd_kernel_workspace *ws)
+{
+  const sd_mesh *m = sol->mesh;
+  size_t n = m->order;
+  double l[64], limg[64];
+  double s = 0.0, Ximg = -2.0 - u;
+  for (size_t j = 0; j < m->npanels; j++) {
+    sd_kernel_panel_weights(m, j, u, NULL, l, ws);
+    sd_kernel_panel_weights(m, j, Ximg, NULL, limg, ws);
+    for (size_t q = 0; q < n; q++)
+      s -= (l[q] + limg[q]) * sol->p[j * n + q];
+  }
+  if (sol->sing.alpha != 0.0)
+    s += sol->sing.alpha * sd_singular_potential(&sol->sing, u);
+  return sol->softness * 1.5 / M_PI * s;
+}
+
+/* h1''/c = p1 - f, whose zeros are the slope extrema */
+struct curv_params {
+  const sd_solution *sol;
+  size_t panel;
+  sd_kernel_workspace *ws;
+};
+
+static double curvature(double u, void *vp)
+{
+  struct curv_params *cp = vp;
+  const sd_mesh *m = cp->sol->mesh;
+  return sd_kernel_interpolate(m, cp->panel, cp->sol->p + cp->panel * m->order,
+                               u, cp->ws) -
+         sd_line_force(u, cp->sol->width);
+}
+
+/* search one side for the extreme slope: sign = +1 for the maximum */
+static int extreme_slope(const sd_solution *sol, int wet, double *best,
+                         double *ubest, sd_kernel_workspace *ws, double *r)
+{
+  const sd_mesh *m = sol->mesh;
+  double c = sol->gamma_ratio, A = sol->width;
+  double sign = wet ? 1.0 : -1.0;
+  *best = -INFINITY;
+  *ubest = 0.0;
+  gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!rs)
+    return SD_ENOMEM;
+  struct curv_params cp = {sol, 0, ws};
+  gsl_function F = {curvature, &cp};
+  const int ns = 4 * (int)m->order;
+  for (size_t j = 0; j < m->npanels; j++) {
+    if (wet ? m->ub[j] > 0.0 : m->ua[j] < 0.0)
+      continue;
+    cp.panel = j;
+    double a = m->ua[j], b = m->ub[j];
+    double uprev = a, gprev = curvature(a, &cp);
+    for (int s = 0; s <= ns; s++) {
+      double us = s == ns ? b : a + (b - a) * s / ns;
+      double val = sign * c * (running_integral(sol, j, us, ws, r) -
+                               sd_line_force_cumulative(us, A));
+      if (val > *best) {
+        *best = val;
+        *ubest = us;
+      }
+      if (s == 0)
+        continue;
+      double gs = curvature(us, &cp);
+      /* a maximum of sign*h1' where sign*h1'' goes from + to - */
+      if (sign * gprev > 0.0 && sign * gs < 0.0) {
+        gsl_root_fsolver_set(rs, &F, uprev, us);
+        double root = 0.5 * (uprev + us);
+        for (int it = 0; it < 100; it++) {
+          gsl_root_fsolver_iterate(rs);
+          root = gsl_root_fsolver_root(rs);
+          double lo = gsl_root_fsolver_x_lower(rs), hi = gsl_root_fsolver_x_upper(rs);
+          if (gsl_root_test_interval(lo, hi, 0.0, 1e-15) == GSL_SUCCESS)
+            break;
+        }
+        double v = sign * c * (running_integral(sol, j, root, ws, r) -
+                               sd_line_force_cumulative(root, A));
+        if (v > *best) {
+          *best = v;
+          *ubest = root;
+        }
+      }
+      uprev = us;
+      gprev = gs;
+    }
+  }
+  gsl_root_fsolver_free(rs);
+  *best *= sign;
+  return isfinite(*best) ? SD_SUCCESS : SD_ENAN;
+}
+
+int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
+                      double *m_dry, double *u_dry)
+{
+  const sd_mesh *m = sol->mesh;
+  double c = sol->gamma_ratio;
+  if (sol->width == 0.0) {
+    /* one-sided limits at the contact line: F(1-) = -1, F(1+) = 0 */
+    size_t j = 0; /* the last wet panel ends at the contact line */
+    while (j + 1 < m->npanels && m->ub[j] < 0.0)
+      j++;
+    double P1 = sol->P[j + 1] + sol->sing.alpha * sd_singular_running(&sol->sing, 0.0);
+    *m_wet = c * (P1 + 1.0);
+    *m_dry = c * P1;
+    *u_wet = *u_dry = 0.0;
+    return isfinite(P1) ? SD_SUCCESS : SD_ENAN;
+  }
+  gsl_set_error_handler_off();
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
+  double *r = malloc(m->order * sizeof(double));
+  int status = SD_ENOMEM;
+  if (ws && r) {
+    status = extreme_slope(sol, 1, m_wet, u_wet, ws, r);
+    if (!status)
+      status = extreme_slope(sol, 0, m_dry, u_dry, ws, r);
+  }
+  free(r);
+  sd_kernel_workspace_free(ws);
+  return status;
+}

@@ -1,0 +1,15 @@
+/* reference.h: independent references for the tests (no solver code). */
+#ifndef SD_REFERENCE_H
+#define SD_REFERENCE_H
+/* A = 0, 2D: closed form of h1 = h/sin(theta) and h1' (sine and cosine
+ * integrals), MODEL.md with the line forces as Dirac deltas */
+double ref_dirac_height(double S, double c, double x);
+double ref_dirac_slope(double S, double c, double x, int side);
+/* A > 0, 2D: the same Green's function convolved with the Gaussian, by
+ * adaptive quadrature (GSL QAG); slope and its extrema */
+double ref_gauss_slope(double S, double c, double A, double x);
+double ref_gauss_height(double S, double c, double A, double x);
+void ref_gauss_extrema(double S, double c, double A, double *mwet, double *mdry);
+/* horizontal Neumann condition, solved by plain bisection */
+double ref_theta(double c, double mwet, double mdry);
+#endif

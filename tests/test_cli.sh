@@ -1,0 +1,98 @@
+#!/bin/sh
+# test_cli.sh: the command-line contract (INTERFACE.md): exit codes, JSON
+# keys, and bad input (exit 2, one line on stderr naming the option,
+# nothing on stdout, no file created or overwritten).
+SOFTDROP=${SOFTDROP:-./src/softdrop}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); echo "ok  : $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+
+# bad input: exit 2, one stderr line mentioning $2, empty stdout, no file
+expect_bad() {
+  want=$1; shift
+  rm -f "$tmp/prof.txt"
+  "$SOFTDROP" "$@" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  lines=$(wc -l <"$tmp/err")
+  if [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && [ "$lines" -eq 1 ] &&
+     grep -q -- "$want" "$tmp/err" && [ ! -e "$tmp/prof.txt" ]; then
+    ok "rejects $* ($(cat "$tmp/err"))"
+  else
+    bad "$* : rc=$rc stdout=$(wc -c <"$tmp/out")B stderr=$(cat "$tmp/err")"
+  fi
+}
+
+P="--profile $tmp/prof.txt"
+expect_bad --softness --softness -1 $P
+expect_bad --softness --softness nan $P
+expect_bad --softness --softness inf $P
+expect_bad --softness --softness 1e9 $P
+expect_bad --softness --softness 1x $P
+expect_bad --softness --softness
+expect_bad --gamma-ratio --gamma-ratio 0 $P
+expect_bad --gamma-ratio --gamma-ratio 2 $P
+expect_bad --width --width -1e-5 $P
+expect_bad --width --width 0.5 $P
+expect_bad --tol --tol 0 $P
+expect_bad --tol --tol 1 $P
+expect_bad --geometry --geometry 3d $P
+expect_bad --method --method magic $P
+expect_bad --format --format xml $P
+expect_bad "unknown option" --frobnicate 1 $P
+expect_bad "unknown command" frobnicate
+expect_bad "unexpected argument" solve stray $P
+expect_bad --scene --scene "$tmp/missing.scene" $P
+printf 'softness = 1\nsoftness = 2\n' >"$tmp/dup.scene"
+expect_bad "duplicate key" --scene "$tmp/dup.scene" $P
+printf 'softness = 1\nwidth 1e-5\n' >"$tmp/noeq.scene"
+expect_bad "noeq.scene:2" --scene "$tmp/noeq.scene" $P
+printf 'colour = blue\n' >"$tmp/key.scene"
+expect_bad "key.scene:1: unknown option --colour" --scene "$tmp/key.scene" $P
+
+# an existing profile file is not clobbered by a rejected run
+echo keep >"$tmp/keep.txt"
+"$SOFTDROP" --softness -1 --profile "$tmp/keep.txt" >/dev/null 2>&1
+[ "$(cat "$tmp/keep.txt")" = keep ] && ok "rejected run leaves an existing file alone" ||
+  bad "rejected run clobbered an existing file"
+
+# unwritable profile path: exit 2 naming the path, no stdout
+"$SOFTDROP" --width 0 --profile /nonexistent-dir/p.txt >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q /nonexistent-dir "$tmp/err" &&
+  ok "unwritable profile path: exit 2 naming it" || bad "unwritable profile: rc=$rc"
+
+# the default scene runs; JSON carries every key of INTERFACE.md
+"$SOFTDROP" solve --format json --profile "$tmp/p.txt" >"$tmp/j" 2>"$tmp/err"
+rc=$?
+[ $rc -eq 0 ] && ok "default scene solves (exit 0)" || bad "default scene: rc=$rc $(cat "$tmp/err")"
+for k in theta theta_sl theta_sv theta_s epsilon h0 h1 F_el F_S F_gamma area \
+         unknowns seconds error_estimate geometry softness gamma_ratio width method assembly; do
+  grep -q "\"$k\": " "$tmp/j" && ok "json key $k" || bad "json key $k missing"
+done
+grep -qi nan "$tmp/j" && bad "NaN in JSON output" || ok "no NaN in JSON output"
+# profile: four columns, the scene in # lines, ridge resolved near x = 1
+nrows=$(grep -vc '^#' "$tmp/p.txt")
+[ "$nrows" -gt 200 ] && ok "profile has $nrows rows" || bad "profile rows: $nrows"
+near=$(awk '!/^#/ { d = $1 - 1; if (d < 0) d = -d; if (d > 0 && d < 1e-4) n++ } END { print n + 0 }' "$tmp/p.txt")
+[ "$near" -gt 20 ] && ok "profile: $near points within 1e-4 of the contact line" || bad "profile near x=1: $near"
+grep -q '^# softdrop profile: geometry 2d, softness 1,' "$tmp/p.txt" && ok "profile header names the scene" ||
+  bad "profile header"
+
+# command line wins over the scene file
+printf '# a scene\nsoftness = 1e-3   # stiff\nwidth = 0\n' >"$tmp/s.scene"
+"$SOFTDROP" --scene "$tmp/s.scene" --softness 2e-3 --format json >"$tmp/j2" 2>/dev/null
+grep -q '"softness": 0.002,' "$tmp/j2" && grep -q '"width": 0,' "$tmp/j2" &&
+  ok "scene file read, command line wins" || bad "scene file precedence: $(cat "$tmp/j2")"
+
+# an unreachable tolerance is reported, not hidden: exit 1 with numbers
+"$SOFTDROP" --tol 1e-12 --width 1e-12 --softness 1e8 --gamma-ratio 1e-3 --format json >"$tmp/j3" 2>"$tmp/e3"
+rc=$?
+if [ $rc -eq 0 ]; then ok "hard scene met 1e-12 (exit 0)"; 
+elif [ $rc -eq 1 ] && grep -q error_estimate "$tmp/j3" && grep -q warning "$tmp/e3"; then
+  ok "hard scene: exit 1 with numbers and a warning"
+else bad "hard scene: rc=$rc"; fi
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

@@ -1,0 +1,64 @@
+/* test_closed_form.c: the 2D solver with Dirac line forces (A = 0) against
+ * the closed form of reference.c (sine and cosine integrals), which shares
+ * no code with the solver.  Over c in [0.01, 1] and S in [1e-10, 1e4]:
+ * at --tol 1e-10, h(0) and h(1) within 1e-10 relative (or 1e-12 absolute)
+ * and every angle within 1e-8 degrees; the reported error estimate must
+ * bound the true error.  Plus the limits of MODEL.md: the rigid solid
+ * (theta = 90) and the Neumann slope jump -c sin(theta). */
+#include <stdlib.h>
+#include "softdrop.h"
+#include "reference.h"
+#include "check.h"
+
+#define DEG (180.0 / M_PI)
+
+static void one_scene(double S, double c, double tol, double hrel, double habs,
+                      double adeg)
+{
+  sd_scene sc;
+  sd_scene_set_default(&sc);
+  sc.softness = S;
+  sc.gamma_ratio = c;
+  sc.width = 0.0;
+  sc.tol = tol;
+  sd_result r;
+  int st = sd_solve_scene(&sc, &r);
+  check_true(st == SD_SUCCESS, "S=%g c=%g tol=%g: solve status %d, estimate %.2e, N %zu",
+             S, c, tol, st, r.error_estimate, r.unknowns);
+  double mw = ref_dirac_slope(S, c, 1.0, -1), md = ref_dirac_slope(S, c, 1.0, 1);
+  double th = ref_theta(c, mw, md), s = sin(th);
+  double h0 = s * ref_dirac_height(S, c, 0.0), h1 = s * ref_dirac_height(S, c, 1.0);
+  double tsl = atan(s * mw), tsv = -atan(s * md);
+  check_close(r.theta * DEG, th * DEG, 0, adeg, "S=%g c=%g theta [deg]", S, c);
+  check_close(r.theta_sl * DEG, tsl * DEG, 0, adeg, "S=%g c=%g theta_SL [deg]", S, c);
+  check_close(r.theta_sv * DEG, tsv * DEG, 0, adeg, "S=%g c=%g theta_SV [deg]", S, c);
+  check_close(r.h0, h0, hrel, habs, "S=%g c=%g h(0)", S, c);
+  check_close(r.h1, h1, hrel, habs, "S=%g c=%g h(1)", S, c);
+  /* the estimate must not be optimistic by more than a factor 10 */
+  double err = fmax(fabs(r.h1 - h1) / fabs(h1), fabs(r.theta_sl - tsl));
+  check_true(err <= 10 * r.error_estimate + 1e-13,
+             "S=%g c=%g: true error %.2e within the estimate %.2e", S, c, err, r.error_estimate);
+  /* vertical Neumann condition of the linear model: the slope jump */
+  check_close(tan(r.theta_sl) + tan(r.theta_sv), c * sin(r.theta), 1e-12, 0,
+              "S=%g c=%g: tan SL + tan SV = c sin theta", S, c);
+}
+
+int main(void)
+{
+  double cs[] = {0.01, 0.1, 1.0};
+  double Ss[] = {1e-10, 1e-6, 1e-3, 1.0, 1e2, 1e4};
+  for (size_t i = 0; i < 3; i++)
+    for (size_t j = 0; j < 6; j++)
+      one_scene(Ss[j], cs[i], 1e-10, 1e-10, 1e-12, 1e-8);
+  /* default tolerance: within 1e-8 */
+  one_scene(1.0, 0.1, 1e-8, 1e-8, 1e-10, 1e-6);
+  one_scene(1e-3, 0.3, 1e-8, 1e-8, 1e-10, 1e-6);
+  /* rigid solid: Young's angle, flat */
+  sd_scene sc;
+  sd_scene_set_default(&sc);
+  sc.softness = 0.0;
+  sd_result r;
+  check_true(sd_solve_scene(&sc, &r) == SD_SUCCESS && r.theta == M_PI / 2 && r.h1 == 0.0,
+             "S = 0: theta = 90 deg, flat solid");
+  return check_summary();
+}

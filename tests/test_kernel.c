@@ -1,0 +1,71 @@
+/* test_kernel.c: the panel quadrature of the Cauchy and log kernels against
+ * exact integrals of polynomials (closed forms by partial fractions and by
+ * parts), for targets inside, at the end of, near and far from a panel. */
+#include <stdlib.h>
+#include "softdrop.h"
+#include "internal.h"
+#include "check.h"
+
+/* exact Int_a^b y^m/(X - y) dy and Int_a^b y^m ln|X - y| dy by the
+ * recurrences I_m = X I_{m-1} - (b^m - a^m)/m and, for the log kernel,
+ * J_m = [y^{m+1}/(m+1) ln|X-y|]_a^b + I_{m+1}/(m+1) */
+static void exact(double a, double b, double X, int mmax, double *I, double *J)
+{
+  I[0] = log(fabs(X - a)) - log(fabs(X - b));
+  for (int m = 1; m <= mmax + 1; m++)
+    I[m] = X * I[m - 1] - (pow(b, m) - pow(a, m)) / m;
+  for (int m = 0; m <= mmax; m++) {
+    double lb = X == b ? 0.0 : pow(b, m + 1) * log(fabs(X - b));
+    double la = X == a ? 0.0 : pow(a, m + 1) * log(fabs(X - a));
+    J[m] = (lb - la) / (m + 1) + I[m + 1] / (m + 1);
+  }
+}
+
+int main(void)
+{
+  size_t order = 16;
+  sd_rule *rule = sd_rule_alloc(order);
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(order);
+  /* one panel [a, b] = [0.5, 1.5] as a mesh */
+  sd_mesh m = {1, order, order, NULL, NULL, NULL, NULL, rule};
+  double ua = 0.5, ub = 1.5, u[16], w[16];
+  for (size_t q = 0; q < order; q++) {
+    u[q] = 1.0 + 0.5 * rule->t[q];
+    w[q] = 0.5 * rule->w[q];
+  }
+  m.ua = &ua; m.ub = &ub; m.u = u; m.w = w;
+  double targets[] = {0.9, 1.2345, 0.5 + 1e-9, 1.5, 0.5, 1.5 + 1e-3, 0.5 - 0.2, 1.5 + 0.7, 4.0, -30.0};
+  double c[16], l[16], I[20], J[20];
+  for (size_t t = 0; t < sizeof targets / sizeof targets[0]; t++) {
+    double X = targets[t];
+    int inside_end = X == 0.5 || X == 1.5;
+    sd_kernel_panel_weights(&m, 0, X, inside_end ? NULL : c, l, ws);
+    exact(0.5, 1.5, X, 15, I, J);
+    for (int deg = 0; deg <= 15; deg += 5) {
+      double sc = 0, sl = 0;
+      for (size_t q = 0; q < order; q++) {
+        double pv = pow(u[q], deg);
+        sc += c[q] * pv;
+        sl += l[q] * pv;
+      }
+      if (!inside_end)
+        check_close(sc, I[deg], 1e-12, 1e-13, "Cauchy y^%d at X = %.10g", deg, X);
+      check_close(sl, J[deg], 1e-12, 1e-13, "log y^%d at X = %.10g", deg, X);
+    }
+  }
+  /* running integral Int_a^X y^m dy */
+  for (double X = 0.5; X <= 1.5; X += 0.25) {
+    double r[16];
+    sd_kernel_running_weights(&m, 0, X, r, ws);
+    for (int deg = 0; deg <= 15; deg += 3) {
+      double s = 0;
+      for (size_t q = 0; q < order; q++)
+        s += r[q] * pow(u[q], deg);
+      check_close(s, (pow(X, deg + 1) - pow(0.5, deg + 1)) / (deg + 1), 1e-13, 1e-14,
+                  "running y^%d to %.2f", deg, X);
+    }
+  }
+  sd_kernel_workspace_free(ws);
+  sd_rule_free(rule);
+  return check_summary();
+}
