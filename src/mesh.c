@@ -2,7 +2,8 @@
  *
  * The scales are the force width A, the elastocapillary length
  * k = 3 S G / 2 and the drop size 1 (MODEL.md).  Panels are uniform over a
- * core of a few A round the contact line (A > 0), or start from a smallest
+ * core of a few A round the contact line (A > 0), graded inside toward the
+ * step of the Laplace pressure when A is large, or start from a smallest
  * panel far below k (A = 0, where the traction has a log singularity),
  * then grow geometrically with the distance from the contact line: to x = 0
  * on the wet side, and to the truncation extent * max(1, k) on the dry
@@ -23,15 +24,24 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   /* measured against the closed forms (README, accuracy table): the
    * heights, small differences of O(1) running forces amplified by ln L,
    * set the order; the angles converge much sooner */
-  p->order = t < 3e-11 ? 22 : (t < 3e-9 ? 18 : (t < 3e-7 ? 16 : (t < 3e-5 ? 12 : 10)));
+  p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 3e-7 ? 16 : (t < 3e-5 ? 12 : 10)));
   p->ratio = 2.0;
-  p->far_ratio = 3.0;
+  p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
   p->inner = 1e-3;
-  p->extent = 1e4;
+  /* truncation of the line: the error falls like (max(1,k)/L)^2, about
+   * 4e-4 (max(1,k)/L)^2 in h (measured at S = 1, c = 1): 3/sqrt(tol) keeps
+   * it a thousand times below tol; the order-difference estimate does not
+   * see it, so it is bounded here a priori */
+  p->extent = 3.0 / sqrt(t);
+  /* the pressure step at the contact line leaves a u ln|u| term in p whose
+   * error on a panel of size d is about 1e-4 d^2 (measured at A = 1e-2,
+   * c = 1): grade the force core toward it down to this size */
+  p->step_panel = 10.0 * sqrt(t);
 }
 
 /* distances from the contact line, increasing, first = 0, last = dmax */
-static size_t graded_distances(double core, size_t ncore, double first,
+static size_t graded_distances(double core, size_t ncore, double step_panel,
+                               double first,
                                double ratio, double dmid, double far_ratio,
                                double dmax, double *d)
 {
@@ -39,6 +49,15 @@ static size_t graded_distances(double core, size_t ncore, double first,
   d[nb++] = 0.0;
   double cur = 0.0;
   if (ncore > 0) {
+    /* the step of the Laplace pressure at the contact line leaves a
+     * u ln|u| term in p: grade the first core panel toward it */
+    int levels = 0;
+    while (levels < 60 && ldexp(core / ncore, -levels) > step_panel)
+      levels++;
+    for (int l = levels; l > 0; l--) {
+      cur = core / ncore * ldexp(1.0, -l);
+      d[nb++] = cur;
+    }
     for (size_t i = 1; i <= ncore && cur < dmax; i++) {
       cur = core * (double)i / (double)ncore;
       if (cur > dmax) cur = dmax;
@@ -79,14 +98,16 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par,
   if (A > 0.0) {
     double core = 8.0 * A;
     size_t ncore = 3;
-    nl = graded_distances(core, ncore, 0, par->ratio, 2.0, par->ratio, 1.0, dl);
-    nr = graded_distances(core, ncore, 0, par->ratio, 10.0 * big, par->far_ratio,
+    nl = graded_distances(core, ncore, par->step_panel, 0, par->ratio, 2.0, par->ratio, 1.0, dl);
+    nr = graded_distances(core, ncore, par->step_panel, 0, par->ratio, 10.0 * big, par->far_ratio,
                           dmax, dr);
   } else {
     double inner = k < 1.0 ? k : 1.0;
     double first = par->inner * inner;
-    nl = graded_distances(0, 0, first, par->ratio, 2.0, par->ratio, 1.0, dl);
-    nr = graded_distances(0, 0, first, par->ratio, 10.0 * big, par->far_ratio,
+    if (first > par->step_panel)
+      first = par->step_panel; /* the pressure step, as for A > 0 */
+    nl = graded_distances(0, 0, 0, first, par->ratio, 2.0, par->ratio, 1.0, dl);
+    nr = graded_distances(0, 0, 0, first, par->ratio, 10.0 * big, par->far_ratio,
                           dmax, dr);
   }
   size_t np = (nl - 1) + (nr - 1), n = rule->order;

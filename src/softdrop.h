@@ -75,6 +75,7 @@ typedef struct {
   double far_ratio; /* grading ratio far from the drop */
   double inner;     /* smallest panel (A = 0), in units of the inner scale */
   double extent;    /* truncation, in units of max(1, 3 S G / 2) */
+  double step_panel; /* smallest core panel at the pressure step (A > 0) */
 } sd_mesh_params;
 
 typedef struct {

@@ -9,7 +9,7 @@
 static int check_failed, check_passed;
 
 /* |value - ref| <= rel |ref| + abs */
-static void check_close(double value, double ref, double rel, double abs,
+static inline void check_close(double value, double ref, double rel, double abs,
                         const char *fmt, ...)
 {
   double err = fabs(value - ref);
@@ -24,7 +24,7 @@ static void check_close(double value, double ref, double rel, double abs,
   if (ok) check_passed++; else check_failed++;
 }
 
-static void check_true(int cond, const char *fmt, ...)
+static inline void check_true(int cond, const char *fmt, ...)
 {
   va_list ap;
   va_start(ap, fmt);
@@ -35,7 +35,7 @@ static void check_true(int cond, const char *fmt, ...)
   if (cond) check_passed++; else check_failed++;
 }
 
-static int check_summary(void)
+static inline int check_summary(void)
 {
   printf("%d passed, %d failed\n", check_passed, check_failed);
   return check_failed ? 1 : 0;

@@ -132,18 +132,18 @@ static double gauss_conv(double v0, double k, double A, int deriv)
   return total;
 }
 
-double ref_gauss_slope(double S, double c, double A, double x)
+double ref_gauss_slope(double S, double c, double A, double u)
 {
   double k = 1.5 * S / c;
-  return S * (gauss_conv(x - 1.0, k, A, 1) + gauss_conv(x + 1.0, k, A, 1) -
-              K(x + 1.0, k) + K(x - 1.0, k));
+  return S * (gauss_conv(u, k, A, 1) + gauss_conv(2.0 + u, k, A, 1) -
+              K(2.0 + u, k) + K(u, k));
 }
 
-double ref_gauss_height(double S, double c, double A, double x)
+double ref_gauss_height(double S, double c, double A, double u)
 {
   double k = 1.5 * S / c;
-  return S * (gauss_conv(x - 1.0, k, A, 0) + gauss_conv(x + 1.0, k, A, 0) -
-              intK(x + 1.0, k) + intK(x - 1.0, k));
+  return S * (gauss_conv(u, k, A, 0) + gauss_conv(2.0 + u, k, A, 0) -
+              intK(2.0 + u, k) + intK(u, k));
 }
 
 struct epar { double S, c, A, sign; };
@@ -185,8 +185,8 @@ static double extremum(double S, double c, double A, double sign, double lo, dou
 
 void ref_gauss_extrema(double S, double c, double A, double *mwet, double *mdry)
 {
-  *mwet = extremum(S, c, A, 1.0, 1.0 - 20.0 * A, 1.0);
-  *mdry = extremum(S, c, A, -1.0, 1.0, 1.0 + 20.0 * A);
+  *mwet = extremum(S, c, A, 1.0, -20.0 * A, 0.0);
+  *mdry = extremum(S, c, A, -1.0, 0.0, 20.0 * A);
 }
 
 double ref_theta(double c, double mw, double md)
@@ -200,4 +200,23 @@ double ref_theta(double c, double mw, double md)
     if (r > 0) lo = t; else hi = t;
   }
   return 0.5 * (lo + hi);
+}
+
+/* rounding bound of ref_dirac_height: its terms are O(S ln k) and cancel
+ * down to h, so a few ulps of their sum */
+double ref_dirac_height_unc(double S, double c, double x)
+{
+  double k = 1.5 * S / c;
+  double t = fabs(K(x - 1.0, k)) + fabs(K(x + 1.0, k)) + fabs(intK(x + 1.0, k)) +
+             fabs(intK(x - 1.0, k));
+  return 8.0 * 2.2e-16 * S * t;
+}
+
+/* the same for ref_gauss_height, plus the quadrature tolerance 1e-13 */
+double ref_gauss_height_unc(double S, double c, double A, double u)
+{
+  double k = 1.5 * S / c;
+  double t1 = fabs(gauss_conv(u, k, A, 0)) + fabs(gauss_conv(2.0 + u, k, A, 0));
+  double t2 = fabs(intK(2.0 + u, k)) + fabs(intK(u, k));
+  return S * (2e-13 * t1 + 8.0 * 2.2e-16 * (t1 + t2));
 }

@@ -7,9 +7,15 @@ double ref_dirac_height(double S, double c, double x);
 double ref_dirac_slope(double S, double c, double x, int side);
 /* A > 0, 2D: the same Green's function convolved with the Gaussian, by
  * adaptive quadrature (GSL QAG); slope and its extrema */
-double ref_gauss_slope(double S, double c, double A, double x);
-double ref_gauss_height(double S, double c, double A, double x);
+/* arguments are offsets u = x - 1 from the contact line (absolute x
+ * would lose the digits of a ridge of width 1e-9) */
+double ref_gauss_slope(double S, double c, double A, double u);
+double ref_gauss_height(double S, double c, double A, double u);
 void ref_gauss_extrema(double S, double c, double A, double *mwet, double *mdry);
 /* horizontal Neumann condition, solved by plain bisection */
 double ref_theta(double c, double mwet, double mdry);
+
+/* rounding bounds of the two height references (absolute) */
+double ref_dirac_height_unc(double S, double c, double x);
+double ref_gauss_height_unc(double S, double c, double A, double u);
 #endif

@@ -5,6 +5,8 @@
 #include "softdrop.h"
 #include "internal.h"
 #include "check.h"
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_errno.h>
 
 /* exact Int_a^b y^m/(X - y) dy and Int_a^b y^m ln|X - y| dy by the
  * recurrences I_m = X I_{m-1} - (b^m - a^m)/m and, for the log kernel,
@@ -19,6 +21,31 @@ static void exact(double a, double b, double X, int mmax, double *I, double *J)
     double la = X == a ? 0.0 : pow(a, m + 1) * log(fabs(X - a));
     J[m] = (lb - la) / (m + 1) + I[m + 1] / (m + 1);
   }
+}
+
+struct mono { double X; int m; int log; };
+static double mono_f(double y, void *vp)
+{
+  struct mono *q = vp;
+  double d = q->X - y;
+  return pow(y, q->m) * (q->log ? log(fabs(d)) : 1.0 / d);
+}
+
+/* outside the panel the recurrence is unstable (it grows like X^m while the
+ * integrals do not): adaptive quadrature of the smooth integrand instead */
+static void outside(double a, double b, double X, int mmax, double *I, double *J)
+{
+  gsl_set_error_handler_off();
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+  for (int m = 0; m <= mmax; m++)
+    for (int lg = 0; lg < 2; lg++) {
+      struct mono q = {X, m, lg};
+      gsl_function F = {mono_f, &q};
+      double r, e;
+      gsl_integration_qag(&F, a, b, 1e-15, 1e-14, 1000, GSL_INTEG_GAUSS61, w, &r, &e);
+      (lg ? J : I)[m] = r;
+    }
+  gsl_integration_workspace_free(w);
 }
 
 int main(void)
@@ -40,7 +67,10 @@ int main(void)
     double X = targets[t];
     int inside_end = X == 0.5 || X == 1.5;
     sd_kernel_panel_weights(&m, 0, X, inside_end ? NULL : c, l, ws);
-    exact(0.5, 1.5, X, 15, I, J);
+    if (X >= 0.5 && X <= 1.5)
+      exact(0.5, 1.5, X, 15, I, J);
+    else
+      outside(0.5, 1.5, X, 15, I, J);
     for (int deg = 0; deg <= 15; deg += 5) {
       double sc = 0, sl = 0;
       for (size_t q = 0; q < order; q++) {
