@@ -28,8 +28,19 @@ tests_test_kernel_LDADD = $(SD_LIBS)
 
 TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_cli.sh
 TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh bench/bench.sh data/.keep m4/.keep
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh data/.keep m4/.keep .ci/run bench/accuracy.c
 
-bench: src/softdrop
-	$(SHELL) $(srcdir)/bench/bench.sh $(abs_top_builddir)/src/softdrop
-.PHONY: bench
+# speed against error (README): make bench writes bench/accuracy.tsv
+EXTRA_PROGRAMS = bench/accuracy
+bench_accuracy_SOURCES = bench/accuracy.c tests/reference.c tests/reference.h
+bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
+bench_accuracy_LDADD = $(SD_LIBS)
+CLEANFILES = $(EXTRA_PROGRAMS)
+
+bench: bench/accuracy$(EXEEXT)
+	@mkdir -p bench
+	./bench/accuracy$(EXEEXT) | tee bench/accuracy.tsv
+
+bench-quick: bench/accuracy$(EXEEXT)
+	./bench/accuracy$(EXEEXT) --quick
+.PHONY: bench bench-quick

@@ -174,7 +174,7 @@ static double extremum(double S, double c, double A, double sign, double lo, dou
         gsl_min_fminimizer_iterate(m);
         a = gsl_min_fminimizer_x_lower(m);
         b = gsl_min_fminimizer_x_upper(m);
-        if (gsl_min_test_interval(a, b, 1e-3 * A, 0.0) == GSL_SUCCESS) break;
+        if (gsl_min_test_interval(a, b, 1e-9 * A, 0.0) == GSL_SUCCESS) break;
       }
       best = gsl_min_fminimizer_f_minimum(m);
     }
