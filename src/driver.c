@@ -146,29 +146,26 @@ static double extrapolated_error(const sd_result *r0, const sd_result *r1,
 }
 
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
-                        sd_solution **sol_out, sd_mesh **mesh_out,
-                        sd_rule **rule_out)
+                        sd_solution **sol_out, sd_mesh **mesh_out)
 {
   double t0 = now();
   *sol_out = NULL;
   *mesh_out = NULL;
-  *rule_out = NULL;
   if (scene->softness == 0.0) {
     rigid_result(res);
     res->seconds = now() - t0;
     return SD_SUCCESS;
   }
-  sd_mesh_params par[3];
-  sd_rule *rule[3] = {NULL, NULL, NULL};
   sd_mesh *mesh[3] = {NULL, NULL, NULL};
   sd_result r[3];
   sd_solution *sol = NULL;
   int status = SD_ENOMEM;
   for (int i = 0; i < 3; i++) {
-    sd_mesh_params_for_tol(scene->tol, &par[i]);
-    par[i].order -= 2 * (2 - i);
-    rule[i] = sd_rule_alloc(par[i].order);
-    mesh[i] = rule[i] ? sd_mesh_alloc(scene, &par[i], rule[i]) : NULL;
+    sd_mesh_params par;
+    sd_mesh_params_for_tol(scene->tol, &par);
+    par.order -= 2 * (2 - i);
+    par.min_order -= 2 * (2 - i);
+    mesh[i] = sd_mesh_alloc(scene, &par);
     if (!mesh[i])
       goto done;
   }
@@ -182,17 +179,13 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
   if (!(res->error_estimate <= scene->tol))
     status = SD_ETOL;
 done:
-  for (int i = 0; i < 2; i++) {
-    sd_mesh_free(mesh[i]);
-    sd_rule_free(rule[i]);
-  }
+  sd_mesh_free(mesh[0]);
+  sd_mesh_free(mesh[1]);
   if (sol) {
     *sol_out = sol;
     *mesh_out = mesh[2];
-    *rule_out = rule[2];
   } else {
     sd_mesh_free(mesh[2]);
-    sd_rule_free(rule[2]);
   }
   res->seconds = now() - t0;
   return status;
@@ -202,10 +195,8 @@ int sd_solve_scene(const sd_scene *scene, sd_result *res)
 {
   sd_solution *sol;
   sd_mesh *mesh;
-  sd_rule *rule;
-  int status = sd_solve_scene_keep(scene, res, &sol, &mesh, &rule);
+  int status = sd_solve_scene_keep(scene, res, &sol, &mesh);
   sd_solution_free(sol);
   sd_mesh_free(mesh);
-  sd_rule_free(rule);
   return status;
 }

@@ -15,10 +15,9 @@
 int sd_energies(const sd_solution *sol, double theta, sd_result *res)
 {
   const sd_mesh *m = sol->mesh;
-  size_t n = m->order;
   double s = sin(theta), c = sol->gamma_ratio, G = 1.0 / c;
-  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(n);
-  double *r = malloc(n * sizeof(double));
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
+  double *r = malloc(m->order * sizeof(double));
   if (!ws || !r) {
     free(r);
     sd_kernel_workspace_free(ws);
@@ -26,12 +25,13 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res)
   }
   double el = 0.0, fs = 0.0, ar = 0.0;
   for (size_t j = 0; j < m->npanels; j++) {
+    size_t n = m->prule[j]->order, o = m->start[j];
     for (size_t q = 0; q < n; q++) {
-      double u = m->u[j * n + q], w = m->w[j * n + q];
+      double u = m->u[o + q], w = m->w[o + q];
       sd_kernel_running_weights(m, j, u, r, ws);
       double P = sol->P[j];
       for (size_t i = 0; i < n; i++)
-        P += r[i] * sol->p[j * n + i];
+        P += r[i] * sol->p[o + i];
       if (sol->sing.alpha != 0.0)
         P += sol->sing.alpha * sd_singular_running(&sol->sing, u);
       double dh = s * c * (P - sd_line_force_cumulative(u, sol->width));

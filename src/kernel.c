@@ -138,12 +138,12 @@ static void near_moments(const sd_rule *rule, double t0, double *mc, double *ml,
 void sd_kernel_panel_weights(const sd_mesh *mesh, size_t j, double X,
                              double *c, double *l, sd_kernel_workspace *ws)
 {
-  const sd_rule *rule = mesh->rule;
+  const sd_rule *rule = mesh->prule[j];
   size_t n = rule->order;
   double ua = mesh->ua[j], ub = mesh->ub[j];
   double half = 0.5 * (ub - ua), mid = 0.5 * (ua + ub);
   double dist = X > ub ? X - ub : (X < ua ? ua - X : 0.0);
-  const double *u = mesh->u + j * n, *w = mesh->w + j * n;
+  const double *u = mesh->u + mesh->start[j], *w = mesh->w + mesh->start[j];
   if (dist >= FAR_RATIO * (ub - ua)) {
     for (size_t m = 0; m < n; m++) {
       double d = X - u[m];
@@ -179,7 +179,7 @@ void sd_kernel_panel_weights(const sd_mesh *mesh, size_t j, double X,
 void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
                                double *r, sd_kernel_workspace *ws)
 {
-  const sd_rule *rule = mesh->rule;
+  const sd_rule *rule = mesh->prule[j];
   size_t n = rule->order;
   double ua = mesh->ua[j], ub = mesh->ub[j];
   double half = 0.5 * (ub - ua), mid = 0.5 * (ua + ub);
@@ -202,7 +202,7 @@ void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
 double sd_kernel_interpolate(const sd_mesh *mesh, size_t j, const double *pj,
                              double X, sd_kernel_workspace *ws)
 {
-  const sd_rule *rule = mesh->rule;
+  const sd_rule *rule = mesh->prule[j];
   size_t n = rule->order;
   double half = 0.5 * (mesh->ub[j] - mesh->ua[j]);
   double mid = 0.5 * (mesh->ub[j] + mesh->ua[j]);

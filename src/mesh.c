@@ -28,6 +28,11 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   p->ratio = 2.0;
   p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
   p->inner = 1e-3;
+  /* per-panel orders are supported, but lowering the order of the small
+   * panels near the contact line cost height digits far beyond what their
+   * weight predicts (S = 1, A = 1e-9: 1e-12 -> 1e-10 with 8 points there),
+   * so every panel keeps the full order for now */
+  p->min_order = p->order;
   /* truncation of the line: the error falls like (max(1,k)/L)^2, about
    * 4e-4 (max(1,k)/L)^2 in h (measured at S = 1, c = 1): 3/sqrt(tol) keeps
    * it a thousand times below tol; the order-difference estimate does not
@@ -78,70 +83,131 @@ static size_t graded_distances(double core, size_t ncore, double step_panel,
   return nb;
 }
 
-sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par,
-                       const sd_rule *rule)
+sd_mesh *sd_mesh_alloc_panels(size_t np, const double *ua, const double *ub,
+                              const int *order)
 {
-  if (!rule || (size_t)par->order != rule->order)
+  sd_mesh *m = calloc(1, sizeof *m);
+  if (!m)
     return NULL;
+  m->npanels = np;
+  m->ua = malloc(np * sizeof(double));
+  m->ub = malloc(np * sizeof(double));
+  m->start = malloc((np + 1) * sizeof(size_t));
+  m->prule = malloc(np * sizeof(sd_rule *));
+  if (!m->ua || !m->ub || !m->start || !m->prule) {
+    sd_mesh_free(m);
+    return NULL;
+  }
+  size_t n = 0, maxo = 0;
+  for (size_t j = 0; j < np; j++) {
+    int o = order[j];
+    if (o < 2 || o > SD_MAX_ORDER || !(ub[j] > ua[j])) {
+      sd_mesh_free(m);
+      return NULL;
+    }
+    if (!m->rules[o] && !(m->rules[o] = sd_rule_alloc(o))) {
+      sd_mesh_free(m);
+      return NULL;
+    }
+    m->ua[j] = ua[j];
+    m->ub[j] = ub[j];
+    m->prule[j] = m->rules[o];
+    m->start[j] = n;
+    n += o;
+    if ((size_t)o > maxo)
+      maxo = o;
+  }
+  m->start[np] = n;
+  m->n = n;
+  m->order = maxo;
+  m->u = malloc(n * sizeof(double));
+  m->w = malloc(n * sizeof(double));
+  if (!m->u || !m->w) {
+    sd_mesh_free(m);
+    return NULL;
+  }
+  for (size_t j = 0; j < np; j++) {
+    const sd_rule *r = m->prule[j];
+    double half = 0.5 * (ub[j] - ua[j]), mid = 0.5 * (ub[j] + ua[j]);
+    for (size_t q = 0; q < r->order; q++) {
+      m->u[m->start[j] + q] = mid + half * r->t[q];
+      m->w[m->start[j] + q] = half * r->w[q];
+    }
+  }
+  return m;
+}
+
+/* Points a panel needs.  Its error enters the answer in proportion to its
+ * weight: the length of a panel between the force core and the scale
+ * where p is O(1) over min(k, 1) (the traction there is at most the
+ * log-singular ~ 1/k), and the square of the far-field scale over its
+ * distance beyond 10 max(1, k) (the traction decays like x^-4).  On the
+ * ratio-2 grading the Gauss error falls by 3 + sqrt 8 per point, so a
+ * weight w saves log(1/w) / log(5.83) points. */
+static int panel_order(const sd_mesh_params *par, double d0, double d1,
+                       double near, double far)
+{
+  double w = 1.0;
+  if (d1 < near)
+    w = d1 / near;
+  else if (d0 > far)
+    w = (far / d0) * (far / d0);
+  int save = (int)floor(log(1.0 / w) / log(3.0 + sqrt(8.0)));
+  int o = par->order - save;
+  return o < par->min_order ? par->min_order : o;
+}
+
+sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
+{
   double S = scene->softness, G = 1.0 / scene->gamma_ratio, A = scene->width;
   double k = 1.5 * S * G;
   double big = k > 1.0 ? k : 1.0;
   double dmax = par->extent * big;
   double *dl = malloc(MAX_BREAKS * sizeof(double));
   double *dr = malloc(MAX_BREAKS * sizeof(double));
-  sd_mesh *m = calloc(1, sizeof *m);
-  if (!dl || !dr || !m) {
-    free(dl); free(dr); free(m);
-    return NULL;
-  }
+  double *ua = malloc(2 * MAX_BREAKS * sizeof(double));
+  double *ub = malloc(2 * MAX_BREAKS * sizeof(double));
+  int *ord = malloc(2 * MAX_BREAKS * sizeof(int));
+  sd_mesh *m = NULL;
+  if (!dl || !dr || !ua || !ub || !ord)
+    goto done;
   size_t nl, nr;
+  double core = 0.0;
   if (A > 0.0) {
-    double core = 8.0 * A;
+    core = 8.0 * A;
     size_t ncore = 3;
-    nl = graded_distances(core, ncore, par->step_panel, 0, par->ratio, 2.0, par->ratio, 1.0, dl);
-    nr = graded_distances(core, ncore, par->step_panel, 0, par->ratio, 10.0 * big, par->far_ratio,
-                          dmax, dr);
+    nl = graded_distances(core, ncore, par->step_panel, 0, par->ratio, 2.0,
+                          par->ratio, 1.0, dl);
+    nr = graded_distances(core, ncore, par->step_panel, 0, par->ratio,
+                          10.0 * big, par->far_ratio, dmax, dr);
   } else {
     double inner = k < 1.0 ? k : 1.0;
     double first = par->inner * inner;
     if (first > par->step_panel)
       first = par->step_panel; /* the pressure step, as for A > 0 */
     nl = graded_distances(0, 0, 0, first, par->ratio, 2.0, par->ratio, 1.0, dl);
-    nr = graded_distances(0, 0, 0, first, par->ratio, 10.0 * big, par->far_ratio,
-                          dmax, dr);
+    nr = graded_distances(0, 0, 0, first, par->ratio, 10.0 * big,
+                          par->far_ratio, dmax, dr);
   }
-  size_t np = (nl - 1) + (nr - 1), n = rule->order;
-  m->npanels = np;
-  m->order = n;
-  m->n = np * n;
-  m->rule = rule;
-  m->ua = malloc(np * sizeof(double));
-  m->ub = malloc(np * sizeof(double));
-  m->u = malloc(m->n * sizeof(double));
-  m->w = malloc(m->n * sizeof(double));
-  if (!m->ua || !m->ub || !m->u || !m->w) {
-    free(dl); free(dr);
-    sd_mesh_free(m);
-    return NULL;
+  double near = k < 1.0 ? k : 1.0, far = 10.0 * big;
+  size_t np = 0;
+  for (size_t i = nl - 1; i > 0; i--, np++) { /* wet side, from x = 0 inward */
+    ua[np] = -dl[i];
+    ub[np] = -dl[i - 1];
+    ord[np] = dl[i] <= core ? par->order : panel_order(par, dl[i - 1], dl[i], near, far);
   }
-  size_t j = 0;
-  for (size_t i = nl - 1; i > 0; i--, j++) { /* wet side, from x = 0 inward */
-    m->ua[j] = -dl[i];
-    m->ub[j] = -dl[i - 1];
+  for (size_t i = 0; i + 1 < nr; i++, np++) {
+    ua[np] = dr[i];
+    ub[np] = dr[i + 1];
+    ord[np] = dr[i + 1] <= core ? par->order : panel_order(par, dr[i], dr[i + 1], near, far);
   }
-  for (size_t i = 0; i + 1 < nr; i++, j++) {
-    m->ua[j] = dr[i];
-    m->ub[j] = dr[i + 1];
-  }
-  for (j = 0; j < np; j++) {
-    double half = 0.5 * (m->ub[j] - m->ua[j]), mid = 0.5 * (m->ub[j] + m->ua[j]);
-    for (size_t q = 0; q < n; q++) {
-      m->u[j * n + q] = mid + half * rule->t[q];
-      m->w[j * n + q] = half * rule->w[q];
-    }
-  }
+  m = sd_mesh_alloc_panels(np, ua, ub, ord);
+done:
   free(dl);
   free(dr);
+  free(ua);
+  free(ub);
+  free(ord);
   return m;
 }
 
@@ -153,6 +219,10 @@ void sd_mesh_free(sd_mesh *m)
   free(m->ub);
   free(m->u);
   free(m->w);
+  free(m->start);
+  free(m->prule);
+  for (int o = 0; o <= SD_MAX_ORDER; o++)
+    sd_rule_free(m->rules[o]);
   free(m);
 }
 

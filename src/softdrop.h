@@ -70,7 +70,8 @@ void sd_rule_free(sd_rule *rule);
 /* ---- mesh: panels on x >= 0 (2D symmetry), node positions stored as
  * offsets u = x - 1 from the contact line. */
 typedef struct {
-  int order;        /* Gauss-Legendre points per panel */
+  int order;        /* Gauss-Legendre points on a panel that matters fully */
+  int min_order;    /* fewest points on a panel of small weight */
   double ratio;     /* geometric grading ratio near the contact line */
   double far_ratio; /* grading ratio far from the drop */
   double inner;     /* smallest panel (A = 0), in units of the inner scale */
@@ -78,17 +79,23 @@ typedef struct {
   double step_panel; /* smallest core panel at the pressure step (A > 0) */
 } sd_mesh_params;
 
+#define SD_MAX_ORDER 40
+
 typedef struct {
-  size_t npanels, order, n; /* n = npanels * order unknowns */
+  size_t npanels, order, n; /* order: the largest panel order; n unknowns */
   double *ua, *ub;          /* panel ends, offsets from the contact line */
   double *u, *w;            /* nodes (offsets) and quadrature weights */
-  const sd_rule *rule;      /* not owned */
+  size_t *start;            /* panel j holds nodes start[j] .. start[j+1]-1 */
+  const sd_rule **prule;    /* the rule of each panel */
+  sd_rule *rules[SD_MAX_ORDER + 1]; /* owned, by order */
 } sd_mesh;
 
 /* Mesh parameters that aim at relative accuracy tol. */
 void sd_mesh_params_for_tol(double tol, sd_mesh_params *params);
-sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *params,
-                       const sd_rule *rule);
+sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *params);
+/* a mesh from given panels and orders (panels in increasing u) */
+sd_mesh *sd_mesh_alloc_panels(size_t npanels, const double *ua,
+                              const double *ub, const int *order);
 void sd_mesh_free(sd_mesh *mesh);
 
 /* ---- kernel: product-integration weights of one panel for one target X
@@ -153,9 +160,9 @@ typedef struct {
  * estimate.  Returns SD_ETOL when the estimate exceeds tol (result valid). */
 int sd_solve_scene(const sd_scene *scene, sd_result *result);
 /* The same, keeping the reported solution, its mesh and rule for profiles
- * (the caller frees all three; NULL for a rigid solid). */
+ * (the caller frees both; NULL for a rigid solid). */
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
-                        sd_solution **sol, sd_mesh **mesh, sd_rule **rule);
+                        sd_solution **sol, sd_mesh **mesh);
 
 /* Solve on one given mesh (no error estimate); also returns the solution
  * when sol_out is not NULL (caller frees it and the mesh stays alive). */

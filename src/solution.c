@@ -41,8 +41,9 @@ static double running_integral(const sd_solution *sol, size_t j, double u,
   const sd_mesh *m = sol->mesh;
   sd_kernel_running_weights(m, j, u, r, ws);
   double s = sol->P[j];
-  for (size_t q = 0; q < m->order; q++)
-    s += r[q] * sol->p[j * m->order + q];
+  size_t n = m->prule[j]->order;
+  for (size_t q = 0; q < n; q++)
+    s += r[q] * sol->p[m->start[j] + q];
   if (sol->sing.alpha != 0.0)
     s += sol->sing.alpha * sd_singular_running(&sol->sing, u);
   return s;
@@ -68,14 +69,14 @@ double sd_solution_height(const sd_solution *sol, double u,
                           sd_kernel_workspace *ws)
 {
   const sd_mesh *m = sol->mesh;
-  size_t n = m->order;
-  double l[64], limg[64];
+  double l[SD_MAX_ORDER], limg[SD_MAX_ORDER];
   double s = 0.0, Ximg = -2.0 - u;
   for (size_t j = 0; j < m->npanels; j++) {
     sd_kernel_panel_weights(m, j, u, NULL, l, ws);
     sd_kernel_panel_weights(m, j, Ximg, NULL, limg, ws);
+    size_t n = m->prule[j]->order;
     for (size_t q = 0; q < n; q++)
-      s -= (l[q] + limg[q]) * sol->p[j * n + q];
+      s -= (l[q] + limg[q]) * sol->p[m->start[j] + q];
   }
   if (sol->sing.alpha != 0.0)
     s += sol->sing.alpha * sd_singular_potential(&sol->sing, u);
@@ -93,7 +94,7 @@ static double curvature(double u, void *vp)
 {
   struct curv_params *cp = vp;
   const sd_mesh *m = cp->sol->mesh;
-  return sd_kernel_interpolate(m, cp->panel, cp->sol->p + cp->panel * m->order,
+  return sd_kernel_interpolate(m, cp->panel, cp->sol->p + m->start[cp->panel],
                                u, cp->ws) -
          sd_line_force(u, cp->sol->width);
 }

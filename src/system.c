@@ -52,18 +52,22 @@ static int assemble(const sd_mesh *mesh, double k, double width,
                     const sd_singular *sg, double *Amat, double *b, int M,
                     sd_kernel_workspace *ws)
 {
-  size_t N = mesh->n, n = mesh->order, np = mesh->npanels;
-  double *c = malloc(n * sizeof(double)), *r = malloc(n * sizeof(double));
+  size_t N = mesh->n, np = mesh->npanels;
+  double *c = malloc(mesh->order * sizeof(double));
+  double *r = malloc(mesh->order * sizeof(double));
   if (!c || !r) {
     free(c); free(r);
     return SD_ENOMEM;
   }
   double kp = k / M_PI;
+  size_t pi = 0;
   for (size_t i = 0; i < N; i++) {
     double X = mesh->u[i], Ximg = -2.0 - X;
-    size_t pi = i / n;
+    while (i >= mesh->start[pi + 1])
+      pi++;
     for (size_t j = 0; j < np; j++) {
-      double *col = Amat + (size_t)M * (j * n) + i;
+      size_t n = mesh->prule[j]->order;
+      double *col = Amat + (size_t)M * mesh->start[j] + i;
       sd_kernel_panel_weights(mesh, j, X, c, NULL, ws);
       for (size_t m = 0; m < n; m++)
         col[(size_t)M * m] = kp * c[m];
@@ -72,7 +76,7 @@ static int assemble(const sd_mesh *mesh, double k, double width,
         col[(size_t)M * m] -= kp * c[m];
       if (j < pi) {
         for (size_t m = 0; m < n; m++)
-          col[(size_t)M * m] += mesh->w[j * n + m];
+          col[(size_t)M * m] += mesh->w[mesh->start[j] + m];
       } else if (j == pi) {
         sd_kernel_running_weights(mesh, j, X, r, ws);
         for (size_t m = 0; m < n; m++)
@@ -142,8 +146,8 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol)
   sol->P[0] = 0.0;
   for (size_t j = 0; j < mesh->npanels; j++) {
     double s = 0.0;
-    for (size_t m = 0; m < mesh->order; m++)
-      s += mesh->w[j * mesh->order + m] * sol->p[j * mesh->order + m];
+    for (size_t m = mesh->start[j]; m < mesh->start[j + 1]; m++)
+      s += mesh->w[m] * sol->p[m];
     sol->P[j + 1] = sol->P[j] + s;
   }
 done:

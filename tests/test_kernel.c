@@ -51,16 +51,13 @@ static void outside(double a, double b, double X, int mmax, double *I, double *J
 int main(void)
 {
   size_t order = 16;
-  sd_rule *rule = sd_rule_alloc(order);
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(order);
   /* one panel [a, b] = [0.5, 1.5] as a mesh */
-  sd_mesh m = {1, order, order, NULL, NULL, NULL, NULL, rule};
-  double ua = 0.5, ub = 1.5, u[16], w[16];
-  for (size_t q = 0; q < order; q++) {
-    u[q] = 1.0 + 0.5 * rule->t[q];
-    w[q] = 0.5 * rule->w[q];
-  }
-  m.ua = &ua; m.ub = &ub; m.u = u; m.w = w;
+  double ua = 0.5, ub = 1.5;
+  int ord = (int)order;
+  sd_mesh *mp = sd_mesh_alloc_panels(1, &ua, &ub, &ord);
+  sd_mesh m = *mp;
+  const double *u = m.u;
   double targets[] = {0.9, 1.2345, 0.5 + 1e-9, 1.5, 0.5, 1.5 + 1e-3, 0.5 - 0.2, 1.5 + 0.7, 4.0, -30.0};
   double c[16], l[16], I[20], J[20];
   for (size_t t = 0; t < sizeof targets / sizeof targets[0]; t++) {
@@ -96,6 +93,6 @@ int main(void)
     }
   }
   sd_kernel_workspace_free(ws);
-  sd_rule_free(rule);
+  sd_mesh_free(mp);
   return check_summary();
 }

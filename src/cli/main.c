@@ -97,8 +97,7 @@ static int cmd_solve(int argc, char **argv, int first)
   sd_result r;
   sd_solution *sol;
   sd_mesh *mesh;
-  sd_rule *rule;
-  int status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh, &rule);
+  int status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh);
   if (status != SD_SUCCESS && status != SD_ETOL) {
     fprintf(stderr, "softdrop: solve failed: %s\n", sd_strerror(status));
     return EXIT_TOL;
@@ -120,7 +119,6 @@ static int cmd_solve(int argc, char **argv, int first)
         sd_profile_free(p);
         sd_solution_free(sol);
         sd_mesh_free(mesh);
-        sd_rule_free(rule);
         return EXIT_INPUT;
       }
       sd_profile_free(p);
@@ -134,7 +132,6 @@ static int cmd_solve(int argc, char **argv, int first)
   }
   sd_solution_free(sol);
   sd_mesh_free(mesh);
-  sd_rule_free(rule);
   return rc;
 }
 
