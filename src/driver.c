@@ -13,7 +13,7 @@
 #include "softdrop.h"
 #include "internal.h"
 
-static double now(void)
+double sd_clock(void)
 {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -36,14 +36,15 @@ static void rigid_result(sd_result *r)
 }
 
 int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
-                     sd_result *res, sd_solution **sol_out)
+                     sd_result *res, sd_solution **sol_out,
+                     sd_system_workspace *sws)
 {
-  double t0 = now();
+  double t0 = sd_clock();
   if (sol_out)
     *sol_out = NULL;
   if (scene->softness == 0.0) {
     rigid_result(res);
-    res->seconds = now() - t0;
+    res->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }
   sd_solution *sol = sd_solution_alloc(mesh);
@@ -51,7 +52,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   int status = SD_ENOMEM;
   if (!sol || !ws)
     goto done;
-  status = sd_solve_linear(scene, sol);
+  status = sd_solve_linear(scene, sol, sws);
   if (status)
     goto done;
   double mw, md;
@@ -73,6 +74,8 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
     goto done;
   res->unknowns = mesh->n;
   res->rcond = sol->rcond;
+  res->seconds_assembly = sol->seconds_assembly;
+  res->seconds_factor = sol->seconds_factor;
   if (!isfinite(res->h0) || !isfinite(res->h1))
     status = SD_ENAN;
 done:
@@ -81,7 +84,7 @@ done:
     *sol_out = sol;
   else
     sd_solution_free(sol);
-  res->seconds = now() - t0;
+  res->seconds = sd_clock() - t0;
   return status;
 }
 
@@ -148,17 +151,18 @@ static double extrapolated_error(const sd_result *r0, const sd_result *r1,
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
                         sd_solution **sol_out, sd_mesh **mesh_out)
 {
-  double t0 = now();
+  double t0 = sd_clock();
   *sol_out = NULL;
   *mesh_out = NULL;
   if (scene->softness == 0.0) {
     rigid_result(res);
-    res->seconds = now() - t0;
+    res->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }
   sd_mesh *mesh[3] = {NULL, NULL, NULL};
   sd_result r[3];
   sd_solution *sol = NULL;
+  sd_system_workspace *sws = NULL;
   int status = SD_ENOMEM;
   for (int i = 0; i < 3; i++) {
     sd_mesh_params par;
@@ -169,8 +173,11 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     if (!mesh[i])
       goto done;
   }
+  sws = sd_system_workspace_alloc(mesh[2]->n);
+  if (!sws)
+    goto done;
   for (int i = 0; i < 3; i++) {
-    status = sd_solve_on_mesh(scene, mesh[i], &r[i], i == 2 ? &sol : NULL);
+    status = sd_solve_on_mesh(scene, mesh[i], &r[i], i == 2 ? &sol : NULL, sws);
     if (status)
       goto done;
   }
@@ -179,6 +186,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
   if (!(res->error_estimate <= scene->tol))
     status = SD_ETOL;
 done:
+  sd_system_workspace_free(sws);
   sd_mesh_free(mesh[0]);
   sd_mesh_free(mesh[1]);
   if (sol) {
@@ -187,7 +195,7 @@ done:
   } else {
     sd_mesh_free(mesh[2]);
   }
-  res->seconds = now() - t0;
+  res->seconds = sd_clock() - t0;
   return status;
 }
 

@@ -25,4 +25,5 @@ double sd_singular_total(const sd_singular *sg);
 double sd_singular_potential(const sd_singular *sg, double u);
 void sd_singular_set(sd_singular *sg, double softness, double gamma_ratio,
                      double width);
+double sd_clock(void); /* monotonic seconds */
 #endif

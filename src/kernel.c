@@ -20,14 +20,13 @@
  * lengths: then the order-n Gauss rule on the panel is accurate to about
  * (3 + sqrt 8)^(-2n) for the kernel's own singularity */
 #define FAR_RATIO 1.0
-#define MAX_SUB 256
+
 
 struct sd_kernel_workspace {
   size_t order;
   double *P;      /* Legendre values, order + 1 */
   double *Q;      /* Q_k, order + 2 */
   double *mc, *ml; /* moments */
-  double *sa, *sb; /* subinterval stack */
 };
 
 sd_kernel_workspace *sd_kernel_workspace_alloc(size_t order)
@@ -40,9 +39,7 @@ sd_kernel_workspace *sd_kernel_workspace_alloc(size_t order)
   ws->Q = malloc((order + 2) * sizeof(double));
   ws->mc = malloc(order * sizeof(double));
   ws->ml = malloc(order * sizeof(double));
-  ws->sa = malloc(MAX_SUB * sizeof(double));
-  ws->sb = malloc(MAX_SUB * sizeof(double));
-  if (!ws->P || !ws->Q || !ws->mc || !ws->ml || !ws->sa || !ws->sb) {
+  if (!ws->P || !ws->Q || !ws->mc || !ws->ml) {
     sd_kernel_workspace_free(ws);
     return NULL;
   }
@@ -57,8 +54,6 @@ void sd_kernel_workspace_free(sd_kernel_workspace *ws)
   free(ws->Q);
   free(ws->mc);
   free(ws->ml);
-  free(ws->sa);
-  free(ws->sb);
   free(ws);
 }
 
@@ -97,41 +92,42 @@ static void inside_moments(size_t n, double t0, double *mc, double *ml,
   }
 }
 
-/* same moments for |t0| > 1 by a composite rule graded toward the near end */
-static void near_moments(const sd_rule *rule, double t0, double *mc, double *ml,
+/* a target outside the panel but near it, at t0 with |t0| > 1 in the
+ * panel's reference coordinates: the dyadic partition toward the near end
+ * from the rule's tables; Cauchy weights (the half-length cancels) and log
+ * weights per unit half-length, without the ln(half) term */
+static void near_weights(const sd_rule *rule, double t0, double *c, double *l,
                          sd_kernel_workspace *ws)
 {
   size_t n = rule->order;
-  for (size_t k = 0; k < n; k++) {
-    if (mc) mc[k] = 0.0;
-    if (ml) ml[k] = 0.0;
-  }
-  size_t top = 0;
-  ws->sa[top] = -1.0;
-  ws->sb[top] = 1.0;
-  top++;
-  while (top > 0) {
-    top--;
-    double a = ws->sa[top], b = ws->sb[top];
-    double dist = t0 > b ? t0 - b : a - t0;
-    if (dist < FAR_RATIO * (b - a) && top + 2 < MAX_SUB) {
-      double m = 0.5 * (a + b);
-      ws->sa[top] = a; ws->sb[top] = m; top++;
-      ws->sa[top] = m; ws->sb[top] = b; top++;
-      continue;
-    }
-    double hm = 0.5 * (b - a), cm = 0.5 * (a + b);
+  int mirror = t0 < 0.0;
+  double tp = fabs(t0), delta = tp - 1.0;
+  int L = 0;
+  while (L < SD_NEAR_LEVELS - 1 && delta < ldexp(1.0, -L))
+    L++;
+  double *C = ws->mc, *G = ws->ml;
+  for (size_t m = 0; m < n; m++)
+    C[m] = G[m] = 0.0;
+  for (int pass = 0; pass <= L + 1; pass++) {
+    size_t I = pass <= L ? (size_t)pass : (size_t)(SD_NEAR_LEVELS + L);
+    const double *node = rule->near_node + I * n;
+    const double *lag = rule->near_lag + I * n * n;
     for (size_t q = 0; q < n; q++) {
-      double tau = cm + hm * rule->t[q];
-      double wq = hm * rule->w[q];
-      double d = t0 - tau;
-      sd_legendre_values(n - 1, tau, ws->P);
-      double kc = wq / d, kl = wq * log(fabs(d));
-      for (size_t k = 0; k < n; k++) {
-        if (mc) mc[k] += kc * ws->P[k];
-        if (ml) ml[k] += kl * ws->P[k];
-      }
+      double d = tp - node[q];
+      double kc = 1.0 / d, kl = l ? log(d) : 0.0;
+      const double *row = lag + q * n;
+      if (c)
+        for (size_t m = 0; m < n; m++)
+          C[m] += row[m] * kc;
+      if (l)
+        for (size_t m = 0; m < n; m++)
+          G[m] += row[m] * kl;
     }
+  }
+  for (size_t m = 0; m < n; m++) {
+    size_t src = mirror ? n - 1 - m : m;
+    if (c) c[m] = mirror ? -C[src] : C[src];
+    if (l) l[m] = G[src];
   }
 }
 
@@ -153,13 +149,18 @@ void sd_kernel_panel_weights(const sd_mesh *mesh, size_t j, double X,
     return;
   }
   double t0 = (X - mid) / half;
-  if (dist == 0.0) {
-    if (t0 > 1.0) t0 = 1.0;
-    if (t0 < -1.0) t0 = -1.0;
-    inside_moments(n, t0, c ? ws->mc : NULL, l ? ws->ml : NULL, ws->Q);
-  } else {
-    near_moments(rule, t0, c ? ws->mc : NULL, l ? ws->ml : NULL, ws);
+  if (dist > 0.0) {
+    near_weights(rule, t0, c, l, ws);
+    if (l) {
+      double lh = log(half);
+      for (size_t m = 0; m < n; m++)
+        l[m] = half * (l[m] + lh * rule->w[m]);
+    }
+    return;
   }
+  if (t0 > 1.0) t0 = 1.0;
+  if (t0 < -1.0) t0 = -1.0;
+  inside_moments(n, t0, c ? ws->mc : NULL, l ? ws->ml : NULL, ws->Q);
   /* log kernel in physical units: ln|X-y| = ln(half) + ln|t0 - t|, dy = half dt */
   if (l)
     ws->ml[0] += 2.0 * log(half);

@@ -6,6 +6,7 @@
  * which is exact for polynomials of degree < order.  The kernel module
  * integrates the series against singular kernels.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <gsl/gsl_integration.h>
 #include "softdrop.h"
@@ -48,6 +49,40 @@ sd_rule *sd_rule_alloc(size_t order)
     for (size_t k = 0; k < order; k++)
       r->proj[k * order + m] = 0.5 * (2.0 * k + 1.0) * r->w[m] * P[k];
   }
+  /* near-field tables: Lagrange basis at the Gauss nodes of each dyadic
+   * interval, computed through the Legendre series (exact for degree < n) */
+  size_t ni = 2 * SD_NEAR_LEVELS;
+  r->near_node = malloc(ni * order * sizeof(double));
+  r->near_lag = malloc(ni * order * order * sizeof(double));
+  if (!r->near_node || !r->near_lag) {
+    free(P);
+    gsl_integration_glfixed_table_free(tab);
+    sd_rule_free(r);
+    return NULL;
+  }
+  for (size_t I = 0; I < ni; I++) {
+    int l = (int)(I % SD_NEAR_LEVELS);
+    double a, b;
+    if (I < SD_NEAR_LEVELS) {
+      a = 1.0 - ldexp(1.0, 1 - l);
+      b = 1.0 - ldexp(1.0, -l);
+    } else {
+      a = 1.0 - ldexp(1.0, -l);
+      b = 1.0;
+    }
+    double hm = 0.5 * (b - a), cm = 0.5 * (a + b);
+    for (size_t q = 0; q < order; q++) {
+      double tau = cm + hm * r->t[q];
+      r->near_node[I * order + q] = tau;
+      sd_legendre_values(order - 1, tau, P);
+      for (size_t m = 0; m < order; m++) {
+        double s = 0.0;
+        for (size_t k = 0; k < order; k++)
+          s += r->proj[k * order + m] * P[k];
+        r->near_lag[(I * order + q) * order + m] = hm * r->w[q] * s;
+      }
+    }
+  }
   free(P);
   gsl_integration_glfixed_table_free(tab);
   return r;
@@ -60,5 +95,7 @@ void sd_rule_free(sd_rule *r)
   free(r->t);
   free(r->w);
   free(r->proj);
+  free(r->near_node);
+  free(r->near_lag);
   free(r);
 }

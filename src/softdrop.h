@@ -58,10 +58,18 @@ int sd_scene_check(const sd_scene *scene, char *msg, size_t msglen);
 
 /* ---- panel rule: Gauss-Legendre nodes of one order with the Legendre
  * projection that turns node values into coefficients. */
+#define SD_NEAR_LEVELS 56
+
 typedef struct {
   size_t order;
   double *t, *w; /* nodes and weights on [-1, 1] */
   double *proj;  /* proj[k*order + m]: coefficient k from node value m */
+  /* near-field tables for a target beyond t = 1: the dyadic intervals
+   * B_l = [1 - 2^(1-l), 1 - 2^-l] and T_l = [1 - 2^-l, 1], l < SD_NEAR_LEVELS;
+   * for interval I and its Gauss node q: node[I][q] and
+   * lag[(I*order + q)*order + m] = (Gauss weight) L_m(node), L_m the
+   * Lagrange basis of the panel nodes (I = l for B_l, SD_NEAR_LEVELS + l for T_l) */
+  double *near_node, *near_lag;
 } sd_rule;
 
 sd_rule *sd_rule_alloc(size_t order);
@@ -120,14 +128,22 @@ typedef struct {
   double *p;           /* smooth part of p1 at the nodes */
   double *P;           /* running integral of the smooth part at panel starts */
   double rcond;        /* reciprocal condition estimate after equilibration */
+  double seconds_assembly, seconds_factor; /* where the time went */
 } sd_solution;
 
 sd_solution *sd_solution_alloc(const sd_mesh *mesh);
 void sd_solution_free(sd_solution *sol);
 
-/* Assemble P + (3 S G / 2) Hilb[p] = F with zero net force, factor (LAPACK
- * LU with equilibration) and solve. */
-int sd_solve_linear(const sd_scene *scene, sd_solution *sol);
+/* Dense system storage for up to nmax unknowns, reused by the solves of a
+ * scene (its pages are touched once, at allocation). */
+typedef struct sd_system_workspace sd_system_workspace;
+sd_system_workspace *sd_system_workspace_alloc(size_t nmax);
+void sd_system_workspace_free(sd_system_workspace *ws);
+
+/* Assemble P + (3 S G / 2) Hilb[p] = F, factor (LAPACK LU with
+ * equilibration) and solve, in ws (NULL: a temporary one). */
+int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
+                    sd_system_workspace *ws);
 
 double sd_line_force_cumulative(double u, double width); /* F(x), x = 1 + u */
 double sd_line_force(double u, double width);            /* f(x) */
@@ -154,6 +170,7 @@ typedef struct {
   double error_estimate;
   double rcond;
   double u_wet, u_dry; /* where the slope extrema sit (offsets from x = 1) */
+  double seconds_assembly, seconds_factor; /* of the reported solve */
 } sd_result;
 
 /* The full driver: mesh from tol, solve, second mesh for the error
@@ -167,7 +184,8 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
 /* Solve on one given mesh (no error estimate); also returns the solution
  * when sol_out is not NULL (caller frees it and the mesh stays alive). */
 int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
-                     sd_result *result, sd_solution **sol_out);
+                     sd_result *result, sd_solution **sol_out,
+                     sd_system_workspace *ws);
 
 /* Profile: nx points x >= 0 chosen to show the ridge (log-spaced in |x-1|);
  * writes x, h, h', H (NaN-free: H is 0 outside |x| <= 1 and flagged). */

@@ -47,7 +47,9 @@ void sd_solution_free(sd_solution *s)
   free(s);
 }
 
-/* A(i, j) column-major with leading dimension M */
+/* Row i of the collocation matrix is stored contiguously: Amat[i*M + col],
+ * i.e. the transpose in LAPACK's column-major order (solved with trans T).
+ * Panel pairs far from both the target and its image take a fused loop. */
 static int assemble(const sd_mesh *mesh, double k, double width,
                     const sd_singular *sg, double *Amat, double *b, int M,
                     sd_kernel_workspace *ws)
@@ -65,22 +67,33 @@ static int assemble(const sd_mesh *mesh, double k, double width,
     double X = mesh->u[i], Ximg = -2.0 - X;
     while (i >= mesh->start[pi + 1])
       pi++;
+    double *row = Amat + (size_t)M * i;
     for (size_t j = 0; j < np; j++) {
-      size_t n = mesh->prule[j]->order;
-      double *col = Amat + (size_t)M * mesh->start[j] + i;
-      sd_kernel_panel_weights(mesh, j, X, c, NULL, ws);
-      for (size_t m = 0; m < n; m++)
-        col[(size_t)M * m] = kp * c[m];
-      sd_kernel_panel_weights(mesh, j, Ximg, c, NULL, ws);
-      for (size_t m = 0; m < n; m++)
-        col[(size_t)M * m] -= kp * c[m];
+      size_t n = mesh->prule[j]->order, o = mesh->start[j];
+      double *a = row + o;
+      const double *u = mesh->u + o, *w = mesh->w + o;
+      double len = mesh->ub[j] - mesh->ua[j];
+      double dx = X > mesh->ub[j] ? X - mesh->ub[j] : mesh->ua[j] - X;
+      double di = mesh->ua[j] - Ximg; /* the image lies at x <= 0 */
+      if (dx >= len && di >= len) {
+        /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
+        for (size_t m = 0; m < n; m++)
+          a[m] = kp * w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m]));
+      } else {
+        sd_kernel_panel_weights(mesh, j, X, c, NULL, ws);
+        for (size_t m = 0; m < n; m++)
+          a[m] = kp * c[m];
+        sd_kernel_panel_weights(mesh, j, Ximg, c, NULL, ws);
+        for (size_t m = 0; m < n; m++)
+          a[m] -= kp * c[m];
+      }
       if (j < pi) {
         for (size_t m = 0; m < n; m++)
-          col[(size_t)M * m] += mesh->w[mesh->start[j] + m];
+          a[m] += w[m];
       } else if (j == pi) {
         sd_kernel_running_weights(mesh, j, X, r, ws);
         for (size_t m = 0; m < n; m++)
-          col[(size_t)M * m] += r[m];
+          a[m] += r[m];
       }
     }
     b[i] = sd_line_force_cumulative(X, width) -
@@ -91,7 +104,44 @@ static int assemble(const sd_mesh *mesh, double k, double width,
   return SD_SUCCESS;
 }
 
-int sd_solve_linear(const sd_scene *scene, sd_solution *sol)
+struct sd_system_workspace {
+  size_t nmax;
+  double *Amat, *b, *rs, *cs, *work;
+  int *ipiv, *iwork;
+};
+
+sd_system_workspace *sd_system_workspace_alloc(size_t nmax)
+{
+  sd_system_workspace *w = calloc(1, sizeof *w);
+  if (!w)
+    return NULL;
+  w->nmax = nmax;
+  w->Amat = malloc(nmax * nmax * sizeof(double));
+  w->b = malloc(nmax * sizeof(double));
+  w->rs = malloc(nmax * sizeof(double));
+  w->cs = malloc(nmax * sizeof(double));
+  w->work = malloc(4 * nmax * sizeof(double));
+  w->ipiv = malloc(nmax * sizeof(int));
+  w->iwork = malloc(nmax * sizeof(int));
+  if (!w->Amat || !w->b || !w->rs || !w->cs || !w->work || !w->ipiv || !w->iwork) {
+    sd_system_workspace_free(w);
+    return NULL;
+  }
+  memset(w->Amat, 0, nmax * nmax * sizeof(double)); /* fault the pages in now */
+  return w;
+}
+
+void sd_system_workspace_free(sd_system_workspace *w)
+{
+  if (!w)
+    return;
+  free(w->Amat); free(w->b); free(w->rs); free(w->cs); free(w->work);
+  free(w->ipiv); free(w->iwork);
+  free(w);
+}
+
+int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
+                    sd_system_workspace *sws)
 {
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
@@ -101,19 +151,22 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol)
   sol->softness = S;
   sol->gamma_ratio = scene->gamma_ratio;
   sol->width = scene->width;
-  double *Amat = malloc((size_t)M * M * sizeof(double));
-  double *b = malloc(M * sizeof(double));
-  double *rs = malloc(M * sizeof(double)), *cs = malloc(M * sizeof(double));
-  double *work = malloc(4 * (size_t)M * sizeof(double));
-  int *ipiv = malloc(M * sizeof(int)), *iwork = malloc(M * sizeof(int));
+  sd_system_workspace *own = NULL;
+  if (!sws || sws->nmax < N)
+    sws = own = sd_system_workspace_alloc(N);
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
   int status = SD_SUCCESS;
-  if (!Amat || !b || !rs || !cs || !work || !ipiv || !iwork || !ws) {
+  if (!sws || !ws) {
     status = SD_ENOMEM;
     goto done;
   }
+  double *Amat = sws->Amat, *b = sws->b, *rs = sws->rs, *cs = sws->cs, *work = sws->work;
+  int *ipiv = sws->ipiv, *iwork = sws->iwork;
   sd_singular_set(&sol->sing, S, scene->gamma_ratio, scene->width);
+  double t0 = sd_clock();
   status = assemble(mesh, k, scene->width, &sol->sing, Amat, b, M, ws);
+  sol->seconds_assembly = sd_clock() - t0;
+  t0 = sd_clock();
   if (status)
     goto done;
   double rowcnd, colcnd, amax;
@@ -122,11 +175,13 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol)
     status = SD_ESING;
     goto done;
   }
-  for (int j = 0; j < M; j++)
-    for (int i = 0; i < M; i++)
-      Amat[(size_t)M * j + i] *= rs[i] * cs[j];
+  /* Amat holds B = A^T: rs scales the rows of B (columns of A), cs its
+   * columns (rows of A); A x = b becomes B~^T y = cs b, x = rs y */
   for (int i = 0; i < M; i++)
-    b[i] *= rs[i];
+    for (int j = 0; j < M; j++)
+      Amat[(size_t)M * i + j] *= rs[j] * cs[i];
+  for (int i = 0; i < M; i++)
+    b[i] *= cs[i];
   double anorm = dlange_("1", &M, &M, Amat, &M, work, 1);
   dgetrf_(&M, &M, Amat, &M, ipiv, &info);
   if (info != 0) {
@@ -134,9 +189,10 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol)
     goto done;
   }
   dgecon_("1", &M, Amat, &M, &anorm, &sol->rcond, work, iwork, &info, 1);
-  dgetrs_("N", &M, &one, Amat, &M, ipiv, b, &M, &info, 1);
+  dgetrs_("T", &M, &one, Amat, &M, ipiv, b, &M, &info, 1);
+  sol->seconds_factor = sd_clock() - t0;
   for (size_t j = 0; j < N; j++) {
-    sol->p[j] = cs[j] * b[j];
+    sol->p[j] = rs[j] * b[j];
     if (!isfinite(sol->p[j])) {
       status = SD_ENAN;
       goto done;
@@ -151,7 +207,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol)
     sol->P[j + 1] = sol->P[j] + s;
   }
 done:
-  free(Amat); free(b); free(rs); free(cs); free(work); free(ipiv); free(iwork);
+  sd_system_workspace_free(own);
   sd_kernel_workspace_free(ws);
   return status;
 }

@@ -32,8 +32,9 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
             "\"F_gamma\": %.17g, \"area\": %.17g, ",
             r->h0, r->h1, r->F_el, r->F_S, r->F_gamma, r->area);
     fprintf(out, "\"unknowns\": %zu, \"seconds\": %.6g, \"error_estimate\": %.3g, "
-            "\"rcond\": %.3g}\n",
-            r->unknowns, r->seconds, r->error_estimate, r->rcond);
+            "\"rcond\": %.3g, \"seconds_assembly\": %.3g, \"seconds_factor\": %.3g}\n",
+            r->unknowns, r->seconds, r->error_estimate, r->rcond,
+            r->seconds_assembly, r->seconds_factor);
     return;
   }
   fprintf(out, "# softdrop solve: geometry %s, S = %g, c = %g, A = %g, tol = %g, method %s, assembly %s\n",
