@@ -1,16 +1,16 @@
 # Makefile.am: softdrop library, command-line program, tests and benchmarks
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -Wall -Wextra $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS)
-SD_LIBS = src/libsoftdrop.a $(GSL_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) -lm
+SD_LIBS = src/libsoftdrop.a $(GSL_LIBS) $(FFTW_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) -lm
 
 lib_LIBRARIES = src/libsoftdrop.a
 include_HEADERS = src/softdrop.h
 src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
-	src/profile.c src/singular.c src/internal.h src/lapack.h
+	src/profile.c src/singular.c src/spectral.c src/internal.h src/lapack.h
 
 bin_PROGRAMS = src/softdrop
-src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c \
+src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c \
 	src/cli/cli.h
 src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_LDADD = $(SD_LIBS)

@@ -199,6 +199,23 @@ sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
                              double h1_value);
 void sd_profile_free(sd_profile *prof);
 
+/* ---- spectral: the Fourier reference (spectral.c) */
+/* bytes the FFT of n points needs */
+double sd_fft_memory(size_t n);
+/* automatic grid for tol: n points, half-period L */
+void sd_fft_grid_for_tol(const sd_scene *scene, int far_field, size_t *n,
+                         double *L);
+/* solve on the grid (n, L), with the error estimate from (n/2, L) and
+ * (n/2, L/2); SD_ETOL when it exceeds tol */
+int sd_fft_solve_scene(const sd_scene *scene, int far_field, size_t n,
+                       double L, sd_result *result);
+/* bytes this machine can give (70% of the free physical memory) */
+double sd_memory_available(void);
+/* h1(0), h1(1) and, for A = 0, the one-sided slopes at x = 1 (per unit
+ * sin theta) by oscillatory quadrature of the inverse transform */
+int sd_fourier_point_values(const sd_scene *scene, double *h0, double *h1,
+                            double *m_wet, double *m_dry);
+
 #ifdef __cplusplus
 }
 #endif

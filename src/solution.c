@@ -30,9 +30,12 @@ double sd_line_force_cumulative(double u, double A)
   if (A == 0.0)
     return u < 0.0 ? -(1.0 + u) : 0.0;
   double r = 1.0 / (M_SQRT2 * A);
+  /* erfc(z) = 0 in double beyond z = 27: skip the call far from the force */
+  double e1 = fabs(u) * r > 27.0 ? 0.0 : erfc(fabs(u) * r);
+  double e2 = (2.0 + u) * r > 27.0 ? 0.0 : erfc((2.0 + u) * r);
   if (u < 0.0)
-    return 0.5 * erfc(-u * r) - 0.5 * erfc((2.0 + u) * r) - (1.0 + u);
-  return -0.5 * (erfc(u * r) + erfc((2.0 + u) * r));
+    return 0.5 * e1 - 0.5 * e2 - (1.0 + u);
+  return -0.5 * (e1 + e2);
 }
 
 static double running_integral(const sd_solution *sol, size_t j, double u,

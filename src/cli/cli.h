@@ -34,4 +34,10 @@ int cli_write_profile(const char *path, const cli_options *o,
                       const sd_result *r, const sd_profile *prof, char *err,
                       size_t errlen);
 void cli_usage(FILE *out, const char *command);
+/* options the library does not implement yet: message and 1 */
+int cli_not_yet(const cli_options *o, char *err, size_t len);
+/* the FFT grid for the scene, refused (EXIT_INPUT, message) when it does
+ * not fit in memory */
+int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t len);
+int cli_validate(int argc, char **argv, int first);
 #endif

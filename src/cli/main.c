@@ -8,6 +8,21 @@
 
 void cli_usage(FILE *out, const char *command)
 {
+  if (command && !strcmp(command, "validate")) {
+    fprintf(out,
+      "usage: softdrop validate [solve options] [--against FILE]\n"
+      "\n"
+      "Solve the scene by the real-space method, by the Fourier method on a\n"
+      "periodic grid, and by oscillatory quadrature of the inverse transform\n"
+      "(h(0), h(1), and for A = 0 the one-sided slopes), and print them side by\n"
+      "side with their differences.  Exit 0 when they agree within the combined\n"
+      "error estimates, 1 when not (the quantity is named on stderr).\n"
+      "\n"
+      "  --against FILE   compare the real-space profile with your own: columns\n"
+      "                   x h [h'], # comments, any spacing; prints the largest\n"
+      "                   differences and where, and the angles when slopes are given\n");
+    return;
+  }
   if (!command) {
     fprintf(out,
       "usage: softdrop COMMAND [options]\n"
@@ -18,7 +33,7 @@ void cli_usage(FILE *out, const char *command)
       "commands:\n"
       "  solve      one scene, solved and summarised (the default command)\n"
       "  sweep      many scenes, one table      (not in this version yet)\n"
-      "  validate   real-space against Fourier  (not in this version yet)\n"
+      "  validate   real-space against Fourier and quadrature, or --against FILE\n"
       "  bench      speed against error         (make bench for now)\n"
       "\n"
       "softdrop COMMAND --help describes the options of a command.\n");
@@ -37,7 +52,15 @@ void cli_usage(FILE *out, const char *command)
     "  --gamma-ratio C       gamma/gamma_s in [1e-3, 1]                    [0.1]\n"
     "  --width A             a/R: 0 (Dirac line forces) or 1e-12 .. 0.1    [1e-5]\n"
     "  --tol T               target relative accuracy, 1e-12 .. 1e-2       [1e-8]\n"
-    "  --method bie|fft      real space, or the Fourier reference (bie only yet) [bie]\n"
+    "  --method bie|fft      real space, or the Fourier reference on a periodic\n"
+    "                        grid (FFTW); with fft: --fft-far-field subtract|none\n"
+    "                        (subtract the periodic images of the algebraic far\n"
+    "                        field, or the paper's plain method), --grid N and\n"
+    "                        --period L (half-period) instead of the automatic\n"
+    "                        choice; a grid that does not fit in memory is refused.\n"
+    "                        With A = 0 the FFT takes h' at x = 1 (the mean of the\n"
+    "                        two sides) and the exact jump -c sin(theta): the grid\n"
+    "                        extrema converge to the Gibbs overshoot instead.  [bie]\n"
     "  --assembly dense|sparse|auto   BIE system storage (dense only yet) [auto]\n"
     "  --young DEG           Young's angle (only 90 yet)                   [90]\n"
     "  --nonlinear           exact solid-tension curvature (not yet)\n"
@@ -57,19 +80,18 @@ void cli_usage(FILE *out, const char *command)
     "and the exit status is 1.  Bad input: exit 2, nothing on stdout.\n");
 }
 
-static int not_yet(const cli_options *o, char *err, size_t len)
+int cli_not_yet(const cli_options *o, char *err, size_t len)
 {
   const sd_scene *s = &o->scene;
   const char *what = NULL;
   if (s->geometry == SD_GEOMETRY_AXI) what = "--geometry axi";
-  else if (s->method == SD_METHOD_FFT) what = "--method fft";
   else if (s->assembly == SD_ASSEMBLY_SPARSE) what = "--assembly sparse";
   else if (s->young_deg != 90.0) what = "--young other than 90";
   else if (s->nonlinear) what = "--nonlinear";
   else if (s->fixed_volume) what = "--fixed-volume";
   if (!what)
     return 0;
-  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --geometry 2d, --method bie, --assembly dense|auto, --young 90)", what);
+  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --geometry 2d, --assembly dense|auto, --young 90)", what);
   return 1;
 }
 
@@ -90,14 +112,29 @@ static int cmd_solve(int argc, char **argv, int first)
     return EXIT_OK;
   }
   char msg[512];
-  if (sd_scene_check(&o.scene, msg, sizeof msg) || not_yet(&o, msg, sizeof msg)) {
+  if (sd_scene_check(&o.scene, msg, sizeof msg) || cli_not_yet(&o, msg, sizeof msg)) {
     fprintf(stderr, "softdrop: %s\n", msg);
     return EXIT_INPUT;
   }
   sd_result r;
-  sd_solution *sol;
-  sd_mesh *mesh;
-  int status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh);
+  sd_solution *sol = NULL;
+  sd_mesh *mesh = NULL;
+  int status;
+  if (o.scene.method == SD_METHOD_FFT) {
+    size_t n;
+    double L;
+    if (o.profile) {
+      fprintf(stderr, "softdrop: --profile is written by --method bie only\n");
+      return EXIT_INPUT;
+    }
+    if (cli_fft_grid(&o, &n, &L, msg, sizeof msg)) {
+      fprintf(stderr, "softdrop: %s\n", msg);
+      return EXIT_INPUT;
+    }
+    status = sd_fft_solve_scene(&o.scene, strcmp(o.fft_far_field, "none") != 0, n, L, &r);
+  } else {
+    status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh);
+  }
   if (status != SD_SUCCESS && status != SD_ETOL) {
     fprintf(stderr, "softdrop: solve failed: %s\n", sd_strerror(status));
     return EXIT_TOL;
@@ -148,7 +185,9 @@ int main(int argc, char **argv)
     return cmd_solve(argc, argv, 2);
   if (!strncmp(c, "--", 2))
     return cmd_solve(argc, argv, 1);
-  if (!strcmp(c, "sweep") || !strcmp(c, "validate") || !strcmp(c, "bench")) {
+  if (!strcmp(c, "validate"))
+    return cli_validate(argc, argv, 2);
+  if (!strcmp(c, "sweep") || !strcmp(c, "bench")) {
     fprintf(stderr, "softdrop: the command '%s' is not available in this version (use solve)\n", c);
     return EXIT_INPUT;
   }

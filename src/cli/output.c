@@ -17,8 +17,9 @@ static const char *method_name(sd_method m) { return m == SD_METHOD_FFT ? "fft" 
 void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
 {
   const sd_scene *s = &o->scene;
-  /* auto resolves to dense until the sparse path exists */
-  const char *asm_used = s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "dense";
+  /* auto resolves to dense until the sparse path exists; fft assembles none */
+  const char *asm_used = s->method == SD_METHOD_FFT ? "none" :
+                         (s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "dense");
   if (o->format == FORMAT_JSON) {
     fprintf(out, "{\"geometry\": \"%s\", \"softness\": %.17g, \"gamma_ratio\": %.17g, "
             "\"width\": %.17g, \"tol\": %.17g, \"method\": \"%s\", \"assembly\": \"%s\", ",

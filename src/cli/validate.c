@@ -1,0 +1,246 @@
+/* validate.c: `softdrop validate`: the same scene by the real-space method,
+ * the Fourier method on a periodic grid and the oscillatory quadrature of
+ * the inverse transform, side by side; or the real-space profile against a
+ * user's own profile file (--against).  Exit 0 when the methods agree
+ * within their combined error estimates, 1 when not (naming the quantity). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+
+#define DEG (180.0 / M_PI)
+
+/* the FFT grid for a scene, or a refusal naming what would fit */
+int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t len)
+{
+  const sd_scene *s = &o->scene;
+  int ff = strcmp(o->fft_far_field, "none") != 0;
+  sd_fft_grid_for_tol(s, ff, n, L);
+  if (o->period > 0.0)
+    *L = o->period;
+  if (o->grid > 0)
+    *n = (size_t)o->grid;
+  double inv = *n / (2.0 * *L);
+  if (fabs(inv - floor(inv + 0.5)) > 1e-9 * inv || inv < 1.0) {
+    snprintf(err, len, "--grid N and --period L must give a whole number of points per unit length, N/(2L), with x = 1 on the grid; got N = %zu, L = %g",
+             *n, *L);
+    return EXIT_INPUT;
+  }
+  double need = 1.5 * sd_fft_memory(*n) + 16.0 * (*n / 2 + 1);
+  double have = sd_memory_available();
+  if (need > have) {
+    size_t nmax = 1;
+    while (1.5 * sd_fft_memory(2 * nmax) + 16.0 * (nmax + 1) <= have)
+      nmax *= 2;
+    double dxmax = 2.0 * *L / nmax;
+    double amin = dxmax * sqrt(2.0 * log(1e4 / s->tol)) / M_PI;
+    snprintf(err, len, "--method fft: the grid needs N = 2^%.0f points (%.3g GB) for --tol %g, more than the %.3g GB free here; the largest grid that fits is N = 2^%.0f at L = %g, which resolves --width down to about %.2g",
+             log2((double)*n), need / 1e9, s->tol, have / 1e9, log2((double)nmax), *L, amin);
+    return EXIT_INPUT;
+  }
+  return 0;
+}
+
+static double rel(double a, double b)
+{
+  double s = fmax(fabs(a), fabs(b));
+  return s > 0 ? fabs(a - b) / s : 0.0;
+}
+
+static int against_file(const cli_options *o, const char *path)
+{
+  FILE *f = fopen(path, "r");
+  if (!f) {
+    fprintf(stderr, "softdrop: --against: cannot open '%s': %s\n", path, strerror(errno));
+    return EXIT_INPUT;
+  }
+  size_t cap = 1024, n = 0;
+  double *x = malloc(cap * sizeof(double)), *h = malloc(cap * sizeof(double));
+  double *d = malloc(cap * sizeof(double));
+  int has_slope = -1, lineno = 0;
+  char line[4096];
+  while (fgets(line, sizeof line, f)) {
+    lineno++;
+    char *hash = strchr(line, '#');
+    if (hash) *hash = '\0';
+    char *p = line, *end;
+    double v[3];
+    int nv = 0;
+    while (nv < 4) {
+      while (*p == ' ' || *p == '\t' || *p == ',' || *p == '\r' || *p == '\n') p++;
+      if (!*p) break;
+      if (nv == 3) { nv = 4; break; }
+      errno = 0;
+      v[nv] = strtod(p, &end);
+      if (end == p || !isfinite(v[nv]) || errno == ERANGE) {
+        fprintf(stderr, "softdrop: --against %s:%d: expected numbers 'x h [h']', got '%.40s'\n", path, lineno, p);
+        fclose(f); free(x); free(h); free(d);
+        return EXIT_INPUT;
+      }
+      nv++;
+      p = end;
+    }
+    if (nv == 0) continue;
+    if (nv < 2 || nv > 3 || (has_slope >= 0 && (nv == 3) != has_slope)) {
+      fprintf(stderr, "softdrop: --against %s:%d: expected %s columns (x h%s), got %d\n", path, lineno,
+              has_slope == 1 ? "3" : (has_slope == 0 ? "2" : "2 or 3"), has_slope == 1 ? " h'" : "", nv);
+      fclose(f); free(x); free(h); free(d);
+      return EXIT_INPUT;
+    }
+    has_slope = nv == 3;
+    if (v[0] < 0) v[0] = -v[0]; /* the profile is even */
+    if (n == cap) {
+      cap *= 2;
+      x = realloc(x, cap * sizeof(double));
+      h = realloc(h, cap * sizeof(double));
+      d = realloc(d, cap * sizeof(double));
+    }
+    x[n] = v[0]; h[n] = v[1]; d[n] = nv == 3 ? v[2] : 0.0;
+    n++;
+  }
+  fclose(f);
+  if (n == 0) {
+    fprintf(stderr, "softdrop: --against %s: no data lines (expected columns x h [h'])\n", path);
+    free(x); free(h); free(d);
+    return EXIT_INPUT;
+  }
+  sd_result r;
+  sd_solution *sol;
+  sd_mesh *mesh;
+  int st = sd_solve_scene_keep(&o->scene, &r, &sol, &mesh);
+  if ((st != SD_SUCCESS && st != SD_ETOL) || !sol) {
+    fprintf(stderr, "softdrop: solve failed: %s\n", sd_strerror(st));
+    free(x); free(h); free(d);
+    sd_solution_free(sol); sd_mesh_free(mesh);
+    return EXIT_TOL;
+  }
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+  double s = sin(r.theta), hmax = 0, amax = 0, xa = 0, rmax = 0, xr = 0, dmax = 0, xd = 0;
+  double uw = -INFINITY, ud = INFINITY;
+  for (size_t i = 0; i < n; i++) {
+    double u = x[i] - 1.0;
+    double hb = s * sd_solution_height(sol, u, ws);
+    double e = fabs(h[i] - hb);
+    if (fabs(hb) > hmax) hmax = fabs(hb);
+    if (e > amax) { amax = e; xa = x[i]; }
+    if (fabs(hb) > 0 && e / fabs(hb) > rmax) { rmax = e / fabs(hb); xr = x[i]; }
+    if (has_slope) {
+      double db = s * sd_solution_slope(sol, u == 0.0 && o->scene.width == 0.0 ? -1e-300 : u);
+      if (fabs(d[i] - db) > dmax) { dmax = fabs(d[i] - db); xd = x[i]; }
+      if (x[i] <= 1.0 && d[i] > uw) uw = d[i];
+      if (x[i] >= 1.0 && d[i] < ud) ud = d[i];
+    }
+  }
+  printf("# softdrop validate --against %s: %zu points, real-space solve with error estimate %.2e\n", path, n, r.error_estimate);
+  printf("max |h - h_bie|            %.3e at x = %.10g (%.3e of max |h|)\n", amax, xa, hmax > 0 ? amax / hmax : 0);
+  printf("max |h - h_bie| / |h_bie|  %.3e at x = %.10g\n", rmax, xr);
+  if (has_slope) {
+    printf("max |h' - h'_bie|          %.3e at x = %.10g\n", dmax, xd);
+    printf("theta_sl  file %.10f deg  bie %.10f deg (file: its largest slope on x <= 1)\n", atan(uw) * DEG, r.theta_sl * DEG);
+    printf("theta_sv  file %.10f deg  bie %.10f deg (file: its smallest slope on x >= 1)\n", -atan(ud) * DEG, r.theta_sv * DEG);
+  }
+  sd_kernel_workspace_free(ws);
+  sd_solution_free(sol);
+  sd_mesh_free(mesh);
+  free(x); free(h); free(d);
+  return EXIT_OK;
+}
+
+int cli_validate(int argc, char **argv, int first)
+{
+  cli_options o;
+  memset(&o, 0, sizeof o);
+  sd_scene_set_default(&o.scene);
+  o.format = FORMAT_TEXT;
+  o.fft_far_field = "subtract";
+  const char *against = NULL;
+  /* --against is validate's own option; the rest are solve's */
+  char **args = malloc((argc + 1) * sizeof(char *));
+  int na = 0;
+  for (int i = 0; i < argc; i++) {
+    if (i >= first && !strcmp(argv[i], "--against")) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, "softdrop: --against needs a file name\n");
+        free(args);
+        return EXIT_INPUT;
+      }
+      against = argv[++i];
+      continue;
+    }
+    args[na++] = argv[i];
+  }
+  int help;
+  if (cli_parse_solve(na, args, first, &o, &help)) {
+    fprintf(stderr, "softdrop: %s\n", o.err);
+    free(args);
+    return EXIT_INPUT;
+  }
+  free(args);
+  if (help) {
+    cli_usage(stdout, "validate");
+    return EXIT_OK;
+  }
+  char msg[1024];
+  if (sd_scene_check(&o.scene, msg, sizeof msg) || cli_not_yet(&o, msg, sizeof msg)) {
+    fprintf(stderr, "softdrop: %s\n", msg);
+    return EXIT_INPUT;
+  }
+  if (against)
+    return against_file(&o, against);
+  size_t n;
+  double L;
+  int fft_ok = cli_fft_grid(&o, &n, &L, msg, sizeof msg) == 0;
+  sd_result b, f;
+  int sb = sd_solve_scene(&o.scene, &b);
+  if (sb != SD_SUCCESS && sb != SD_ETOL) {
+    fprintf(stderr, "softdrop: real-space solve failed: %s\n", sd_strerror(sb));
+    return EXIT_TOL;
+  }
+  int sf = -1;
+  if (fft_ok)
+    sf = sd_fft_solve_scene(&o.scene, strcmp(o.fft_far_field, "none") != 0, n, L, &f);
+  double q0, q1, qw, qd;
+  sd_scene sc = o.scene;
+  int sq = sc.softness > 0 ? sd_fourier_point_values(&sc, &q0, &q1, &qw, &qd) : -1;
+  double s = sin(b.theta), qest = o.scene.width > 0 ? 1e-8 : 1e-11;
+  printf("# softdrop validate: S = %g, c = %g, A = %g, tol = %g\n", sc.softness, sc.gamma_ratio, sc.width, sc.tol);
+  if (fft_ok && (sf == SD_SUCCESS || sf == SD_ETOL))
+    printf("# bie: %zu unknowns, %.3f s, estimate %.2e | fft: N = 2^%.0f, L = %g, far field %s, %.3f s, estimate %.2e | quadrature (QAWF), estimate %.0e\n",
+           b.unknowns, b.seconds, b.error_estimate, log2((double)n), L, o.fft_far_field, f.seconds, f.error_estimate, qest);
+  else
+    printf("# bie: %zu unknowns, %.3f s, estimate %.2e | fft: not run (%s)\n", b.unknowns, b.seconds,
+           b.error_estimate, fft_ok ? "failed" : msg);
+  printf("%-10s %22s %22s %22s %10s %10s\n", "quantity", "bie", "fft", "quadrature", "bie-fft", "bie-quad");
+  struct { const char *name; double vb, vf, vq; int angle, hasq; } rows[] = {
+    {"theta", b.theta, f.theta, NAN, 1, 0},
+    {"theta_sl", b.theta_sl, f.theta_sl, sc.width == 0 && sq == 0 ? atan(s * qw) : NAN, 1, sc.width == 0},
+    {"theta_sv", b.theta_sv, f.theta_sv, sc.width == 0 && sq == 0 ? -atan(s * qd) : NAN, 1, sc.width == 0},
+    {"epsilon", b.epsilon, f.epsilon, NAN, 1, 0},
+    {"h0", b.h0, f.h0, sq == 0 ? s * q0 : NAN, 0, 1},
+    {"h1", b.h1, f.h1, sq == 0 ? s * q1 : NAN, 0, 1},
+  };
+  int fail = 0;
+  const char *bad = NULL;
+  int have_f = fft_ok && (sf == SD_SUCCESS || sf == SD_ETOL);
+  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+    double k = rows[i].angle ? DEG : 1.0;
+    double df = have_f ? (rows[i].angle ? fabs(rows[i].vb - rows[i].vf) : rel(rows[i].vb, rows[i].vf)) : NAN;
+    double dq = rows[i].hasq && sq == 0 ? (rows[i].angle ? fabs(rows[i].vb - rows[i].vq) : rel(rows[i].vb, rows[i].vq)) : NAN;
+    char bf[32] = "-", bq[32] = "-", vf[32] = "-", vq[32] = "-";
+    if (have_f) { snprintf(bf, sizeof bf, "%.2e", df); snprintf(vf, sizeof vf, "%.15g", rows[i].vf * k); }
+    if (isfinite(dq)) { snprintf(bq, sizeof bq, "%.2e", dq); snprintf(vq, sizeof vq, "%.15g", rows[i].vq * k); }
+    printf("%-10s %22.15g %22s %22s %10s %10s\n", rows[i].name, rows[i].vb * k, vf, vq, bf, bq);
+    /* an angle's difference in radians, a height's relative: as the estimates */
+    if (have_f && df > 2.0 * (b.error_estimate + f.error_estimate) + 1e-14) { fail = 1; if (!bad) bad = rows[i].name; }
+    if (isfinite(dq) && dq > 2.0 * (b.error_estimate + qest) + 1e-14) { fail = 1; if (!bad) bad = rows[i].name; }
+  }
+  printf("(angles in degrees; differences: angles in radians, heights relative)\n");
+  if (fail) {
+    fprintf(stderr, "softdrop: validate: the methods disagree beyond their estimates in %s\n", bad);
+    return EXIT_TOL;
+  }
+  printf("agree within the combined error estimates\n");
+  return EXIT_OK;
+}

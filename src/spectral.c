@@ -1,0 +1,419 @@
+/* spectral.c: the paper's Fourier method, as the independent reference
+ * (MODEL.md, Reference method), and point values of the inverse transform
+ * by oscillatory quadrature.
+ *
+ * Per unit sin(theta) the transform of the deflection is
+ *     F(q) = (3 S / 2) fhat(q) / (|q| (1 + k |q|)),  k = 3 S G / 2,
+ *     fhat(q) = 2 (exp(-A^2 q^2 / 2) cos q - sin(q)/q).
+ * On a periodic grid of half-period L and spacing dx (x = 1 a grid point),
+ * one complex-to-real FFT of F + i q F gives h + h' at once: h is even and
+ * h' odd, so they are the even and odd parts of the output (NUMERICS.md).
+ *
+ * Far field: the non-analytic terms -a2 |q| and a4 |q|^3 of the small-q
+ * expansion of F are the algebraic tail of h (1/x^2, 1/x^4), whose
+ * periodic images dominate the error of the plain method ((max(1,k)/L)^2).
+ * With far_field on, two Lorentzians c1/(x^2+b^2) + c2/(x^2+4b^2), whose
+ * transforms pi c/b exp(-b|q|) carry the same two terms, are subtracted in
+ * q and added back exactly in x: the images then cost about L^-6.
+ *
+ * A = 0: the slope jumps by -c at x = 1 and grid extrema of h' converge to
+ * the Gibbs overshoot; the grid value at x = 1 converges (first order) to
+ * the mean of the two sides, and the exact jump gives each side.
+ * A > 0: slope extrema by Brent's method on a degree-15 interpolant of the
+ * grid values of h' round the grid extremum.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <fftw3.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_min.h>
+#include "softdrop.h"
+#include "internal.h"
+
+/* F(q) per unit sin(theta), q > 0 */
+static double transform(double q, double S, double k, double A)
+{
+  double fh = 2.0 * (exp(-0.5 * A * A * q * q) * cos(q) - (q < 1e-4 ? 1.0 - q * q / 6.0 : sin(q) / q));
+  if (q < 1e-4) /* the series: fhat = -(A^2 + 2/3) q^2 + O(q^4) */
+    fh = -(A * A + 2.0 / 3.0) * q * q;
+  return 1.5 * S * fh / (q * (1.0 + k * q));
+}
+
+/* the two Lorentzians carrying the |q| and |q|^3 terms */
+struct far_model { double c1, c2, b1, b2; };
+
+static void far_model_set(struct far_model *fm, double S, double k, double A)
+{
+  double a2 = A * A + 2.0 / 3.0;
+  double a4 = 0.25 * A * A * A * A + 0.5 * A * A + 1.0 / 15.0;
+  /* F = (3S/2) (-a2 |q| + a2 k q^2 + (a4 - a2 k^2) |q|^3 + ...);
+   * model: sum pi c/b exp(-b|q|) = sum pi c (1/b - |q| + b q^2/2 - b^2 |q|^3/6) */
+  double s1 = 1.5 * S * a2 / M_PI;
+  double s3 = -9.0 * S * (a4 - a2 * k * k) / M_PI;
+  fm->b1 = k > 1.0 ? k : 1.0;
+  fm->b2 = 2.0 * fm->b1;
+  fm->c2 = (s3 / (fm->b1 * fm->b1) - s1) / 3.0;
+  fm->c1 = s1 - fm->c2;
+}
+
+static double far_model_q(const struct far_model *fm, double q)
+{
+  return M_PI * (fm->c1 / fm->b1 * exp(-fm->b1 * q) + fm->c2 / fm->b2 * exp(-fm->b2 * q));
+}
+
+static void far_model_x(const struct far_model *fm, double x, double *h, double *dh)
+{
+  double d1 = x * x + fm->b1 * fm->b1, d2 = x * x + fm->b2 * fm->b2;
+  *h = fm->c1 / d1 + fm->c2 / d2;
+  *dh = -2.0 * x * (fm->c1 / (d1 * d1) + fm->c2 / (d2 * d2));
+}
+
+double sd_fft_memory(size_t n)
+{
+  return 16.0 * (n / 2 + 1) + 8.0 * n + 4096.0;
+}
+
+double sd_memory_available(void)
+{
+  long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || size <= 0)
+    return 1e9;
+  return 0.7 * (double)pages * (double)size;
+}
+
+/* grid spacing and half-period for tol (1/dx and L powers of 2) */
+void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L)
+{
+  double tol = sc->tol, k = 1.5 * sc->softness / sc->gamma_ratio, A = sc->width;
+  double big = k > 1.0 ? k : 1.0;
+  double Lmin;
+  if (far_field)
+    Lmin = 16.0 * big * pow(1e-8 / tol, 1.0 / 6.0); /* images ~ (k/L)^6 */
+  else /* images cost about (pi S / 12 h1) / L^2 relative: S over the drop scale */
+    Lmin = sqrt(10.0 * big / tol);
+  double dx;
+  if (A > 0.0)
+    dx = M_PI * A / sqrt(2.0 * log(1e4 / tol));
+  else
+    dx = 0.1 * tol; /* first order in dx at the slope jump */
+  /* the Laplace-pressure step leaves a kink in h' at x = 1 whose spectrum
+   * falls like q^-2: its truncation costs about c dx^2 in the slopes */
+  if (dx > 0.3 * sqrt(tol)) dx = 0.3 * sqrt(tol);
+  if (dx > 0.05) dx = 0.05;
+  double inv = ldexp(1.0, (int)ceil(log2(1.0 / dx)));
+  double Lp = ldexp(1.0, (int)ceil(log2(Lmin)));
+  *L = Lp;
+  double nn = 2.0 * Lp * inv;
+  *n = nn > 9e18 ? (size_t)9e18 : (size_t)nn;
+}
+
+struct grid_values { size_t n; double L, dx; double *h, *dh; };
+
+/* h1 and h1' on the grid x_j = j dx, j <= n/2 */
+static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
+                      struct grid_values *gv)
+{
+  double S = sc->softness, k = 1.5 * S / sc->gamma_ratio, A = sc->width;
+  fftw_complex *in = fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1));
+  double *out = fftw_malloc(sizeof(double) * n);
+  if (!in || !out) {
+    fftw_free(in);
+    fftw_free(out);
+    return SD_ENOMEM;
+  }
+  fftw_plan plan = fftw_plan_dft_c2r_1d((int)n, in, out, FFTW_ESTIMATE);
+  if (!plan) {
+    fftw_free(in);
+    fftw_free(out);
+    return SD_ENOMEM;
+  }
+  struct far_model fm;
+  far_model_set(&fm, S, k, A);
+  double dq = M_PI / L;
+  for (size_t m = 0; m <= n / 2; m++) {
+    double q = m * dq, F = m == 0 ? 0.0 : transform(q, S, k, A);
+    if (far_field)
+      F -= far_model_q(&fm, q);
+    in[m][0] = F;
+    in[m][1] = q * F;
+  }
+  in[n / 2][1] = 0.0;
+  fftw_execute(plan);
+  size_t half = n / 2;
+  gv->n = n;
+  gv->L = L;
+  gv->dx = 2.0 * L / n;
+  gv->h = malloc((half + 1) * sizeof(double));
+  gv->dh = malloc((half + 1) * sizeof(double));
+  int status = SD_SUCCESS;
+  if (!gv->h || !gv->dh) {
+    status = SD_ENOMEM;
+  } else {
+    double norm = 1.0 / (4.0 * L);
+    for (size_t j = 0; j <= half; j++) {
+      size_t jm = j == 0 ? 0 : n - j;
+      gv->h[j] = (out[j] + out[jm]) * norm;
+      gv->dh[j] = (out[j] - out[jm]) * norm;
+      if (far_field) {
+        double hm, dhm;
+        far_model_x(&fm, j * gv->dx, &hm, &dhm);
+        gv->h[j] += hm;
+        gv->dh[j] += dhm;
+      }
+    }
+  }
+  fftw_destroy_plan(plan);
+  fftw_free(in);
+  fftw_free(out);
+  return status;
+}
+
+/* degree-15 Lagrange interpolant of the grid slope round index j0 */
+struct interp { const struct grid_values *gv; size_t j0; double sign; };
+
+static double interp_slope(double x, void *vp)
+{
+  struct interp *ip = vp;
+  const struct grid_values *g = ip->gv;
+  const int w = 8;
+  long lo = (long)ip->j0 - w + 1;
+  if (lo < 0) lo = 0;
+  if ((size_t)(lo + 2 * w) > g->n / 2) lo = (long)(g->n / 2) - 2 * w;
+  double s = 0.0;
+  for (int a = 0; a < 2 * w; a++) {
+    double xa = (lo + a) * g->dx, la = 1.0;
+    for (int b = 0; b < 2 * w; b++)
+      if (b != a)
+        la *= (x - (lo + b) * g->dx) / (xa - (lo + b) * g->dx);
+    s += la * g->dh[lo + a];
+  }
+  return -ip->sign * s;
+}
+
+static double refine_extremum(const struct grid_values *g, size_t j0, double sign)
+{
+  struct interp ip = {g, j0, sign};
+  gsl_function F = {interp_slope, &ip};
+  double a = (j0 - 1.0) * g->dx, b = (j0 + 1.0) * g->dx, x = j0 * g->dx;
+  double best = interp_slope(x, &ip);
+  gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  if (m && gsl_min_fminimizer_set(m, &F, x, a, b) == GSL_SUCCESS) {
+    for (int it = 0; it < 100; it++) {
+      gsl_min_fminimizer_iterate(m);
+      double lo = gsl_min_fminimizer_x_lower(m), hi = gsl_min_fminimizer_x_upper(m);
+      if (gsl_min_test_interval(lo, hi, 1e-6 * g->dx, 0.0) == GSL_SUCCESS)
+        break;
+    }
+    double v = gsl_min_fminimizer_f_minimum(m);
+    if (v < best)
+      best = v;
+  }
+  gsl_min_fminimizer_free(m);
+  return -sign * best;
+}
+
+/* one grid: the numbers of sd_result that the Fourier method gives */
+static int fft_once(const sd_scene *sc, size_t n, double L, int far_field,
+                    sd_result *r)
+{
+  double t0 = sd_clock();
+  struct grid_values g = {0, 0, 0, NULL, NULL};
+  int st = grid_solve(sc, n, L, far_field, &g);
+  if (st) {
+    free(g.h);
+    free(g.dh);
+    return st;
+  }
+  size_t i1 = (size_t)llround(1.0 / g.dx), half = n / 2;
+  double c = sc->gamma_ratio, mw, md;
+  if (sc->width == 0.0) {
+    double mean = g.dh[i1];
+    mw = mean + 0.5 * c;
+    md = mean - 0.5 * c;
+  } else {
+    size_t jw = 0, jd = i1;
+    for (size_t j = 0; j <= i1; j++)
+      if (g.dh[j] > g.dh[jw]) jw = j;
+    size_t jend = half - 8;
+    for (size_t j = i1; j < jend; j++)
+      if (g.dh[j] < g.dh[jd]) jd = j;
+    mw = refine_extremum(&g, jw, 1.0);
+    md = refine_extremum(&g, jd, -1.0);
+  }
+  st = sd_theta_solve(c, mw, md, &r->theta);
+  if (!st) {
+    double s = sin(r->theta);
+    r->theta_sl = atan(s * mw);
+    r->theta_sv = -atan(s * md);
+    r->theta_s = M_PI - r->theta_sl - r->theta_sv;
+    r->epsilon = 0.5 * (r->theta_sl - r->theta_sv);
+    r->h0 = s * g.h[0];
+    r->h1 = s * g.h[i1];
+    /* energies on the grid: F_el = -2 Int_0^L P h', P = h'/c + F */
+    double el = 0.0, fs = 0.0, ar = 0.0;
+    for (size_t j = 0; j <= half; j++) {
+      double u = j * g.dx - 1.0, wj = (j == 0 || j == half) ? 0.5 * g.dx : g.dx;
+      double dh = s * g.dh[j];
+      double P = g.dh[j] / c + sd_line_force_cumulative(u, sc->width);
+      el -= wj * s * P * dh;
+      fs += wj * dh * dh / (sqrt(1.0 + dh * dh) + 1.0);
+      if (j <= i1)
+        ar += (j == i1 ? 0.5 * g.dx : wj) * (1.0 + u) * dh;
+    }
+    r->F_el = el;
+    r->F_S = 2.0 * fs / c;
+    r->F_gamma = 2.0 * r->theta / s;
+    r->area = (r->theta - s * cos(r->theta)) / (s * s) + 2.0 * ar;
+    r->unknowns = n;
+    r->rcond = 1.0;
+    r->u_wet = r->u_dry = 0.0;
+    r->seconds_assembly = r->seconds_factor = 0.0;
+  }
+  free(g.h);
+  free(g.dh);
+  r->seconds = sd_clock() - t0;
+  return st;
+}
+
+int sd_fft_solve_scene(const sd_scene *sc, int far_field, size_t n, double L,
+                       sd_result *r)
+{
+  double t0 = sd_clock();
+  if (sc->softness == 0.0) {
+    memset(r, 0, sizeof *r);
+    r->theta = 0.5 * M_PI;
+    r->theta_s = M_PI;
+    r->F_gamma = M_PI;
+    r->area = 0.5 * M_PI;
+    return SD_SUCCESS;
+  }
+  sd_result rdx, rL;
+  int st = fft_once(sc, n, L, far_field, r);
+  if (!st)
+    st = fft_once(sc, n / 2, L, far_field, &rdx); /* dx doubled */
+  if (!st)
+    st = fft_once(sc, n / 2, L / 2, far_field, &rL); /* period halved */
+  if (st)
+    return st;
+  /* dx: spectral (A > 0) or first order (A = 0): the difference itself;
+   * period: images fall like L^-6 (corrected) or L^-2 (plain) */
+  double pL = far_field ? 63.0 : 3.0;
+  double e = fmax(sd_result_distance(r, &rdx), sd_result_distance(r, &rL) / pL);
+  r->error_estimate = fmax(e, 1e-15);
+  r->seconds = sd_clock() - t0;
+  return r->error_estimate <= sc->tol ? SD_SUCCESS : SD_ETOL;
+}
+
+/* ---- point values by oscillatory quadrature (GSL QAWF) */
+struct pv { double S, k, A, x; int slope; };
+
+/* the whole integrand on [0, q0]: F(q) cos(qx) or -q F(q) sin(qx) */
+static double pv_full(double q, void *vp)
+{
+  struct pv *p = vp;
+  double F = transform(q, p->S, p->k, p->A);
+  return p->slope ? -q * F * sin(q * p->x) : F * cos(q * p->x);
+}
+
+/* pieces of the product on [q0, inf), each a smooth amplitude times one
+ * trigonometric weight: F(q) cos(qx) = amp_g [cos(q(1+x)) + cos(q(1-x))]/2
+ *   - amp_s [sin(q(1+x)) + sin(q(1-x))]/2,  amp_g = (3S/2) 2 e^{-A^2q^2/2}/(q(1+kq)),
+ * amp_s = (3S/2) 2/(q^2 (1+kq)); with q sin(qx) for the slope */
+struct amp { double S, k, A; int which, slope; };
+static double amp_f(double q, void *vp)
+{
+  struct amp *a = vp;
+  double base = 3.0 * a->S / (q * (1.0 + a->k * q));
+  double v = a->which == 0 ? base * exp(-0.5 * a->A * a->A * q * q) : base / q;
+  return a->slope ? q * v : v;
+}
+
+static double qawf_term(struct amp *a, double omega, int sine, double q0,
+                        gsl_integration_workspace *w, gsl_integration_workspace *cw,
+                        gsl_integration_qawo_table **tab)
+{
+  gsl_function F = {amp_f, a};
+  double r = 0.0, e;
+  if (omega == 0.0) {
+    if (sine)
+      return 0.0;
+    if (a->A > 0.0 && a->which == 0) {
+      /* the Gaussian cut-off near q = 1/A is too narrow for QAGIU's map:
+       * break the range there, nothing is left beyond 40/A */
+      double pts[8];
+      size_t np = 0;
+      pts[np++] = q0;
+      double b[5] = {0.1, 1.0, 3.0, 10.0, 40.0};
+      for (int i = 0; i < 5; i++)
+        if (b[i] / a->A > q0)
+          pts[np++] = b[i] / a->A;
+      if (np == 1)
+        pts[np++] = 40.0 / a->A + q0;
+      gsl_integration_qagp(&F, pts, np, 0.0, 1e-13, 2000, w, &r, &e);
+      return r;
+    }
+    gsl_integration_qagiu(&F, q0, 0.0, 1e-13, 2000, w, &r, &e);
+    return r;
+  }
+  if (*tab)
+    gsl_integration_qawo_table_set(*tab, omega, 1.0, sine ? GSL_INTEG_SINE : GSL_INTEG_COSINE);
+  else
+    *tab = gsl_integration_qawo_table_alloc(omega, 1.0, sine ? GSL_INTEG_SINE : GSL_INTEG_COSINE, 60);
+  gsl_integration_qawf(&F, q0, 1e-15, 2000, w, cw, *tab, &r, &e);
+  return r;
+}
+
+/* (1/pi) Int_0^inf F(q) cos(qx) dq, or the slope (x = 1: the mean of the
+ * two sides when A = 0) */
+static double point_value(double S, double k, double A, double x, int slope)
+{
+  gsl_set_error_handler_off();
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(2000);
+  gsl_integration_workspace *cw = gsl_integration_workspace_alloc(2000);
+  gsl_integration_qawo_table *tab = NULL;
+  double q0 = 2.0 * M_PI, r, e;
+  struct pv p = {S, k, A, x, slope};
+  gsl_function Ff = {pv_full, &p};
+  gsl_integration_qag(&Ff, 0.0, q0, 1e-16, 1e-14, 2000, GSL_INTEG_GAUSS61, w, &r, &e);
+  double total = r;
+  double om[2] = {1.0 + x, fabs(1.0 - x)};
+  double sg1 = (1.0 - x) < 0.0 ? -1.0 : 1.0;
+  for (int t = 0; t < 2; t++) {
+    double o = om[t], s1 = t == 0 ? 1.0 : sg1;
+    struct amp ag = {S, k, A, 0, slope}, as = {S, k, A, 1, slope};
+    if (!slope) {
+      total += 0.5 * qawf_term(&ag, o, 0, q0, w, cw, &tab);
+      total -= 0.5 * s1 * qawf_term(&as, o, 1, q0, w, cw, &tab);
+    } else {
+      /* -q F sin(qx): sin(qx) cos(q) = [sin(q(x+1)) + sin(q(x-1))]/2,
+       * sin(qx) sin(q) = [cos(q(x-1)) - cos(q(x+1))]/2 */
+      double sx = t == 0 ? 1.0 : -sg1; /* sin(q(x-1)) = -sgn(1-x) sin(q|1-x|) */
+      total -= 0.5 * sx * qawf_term(&ag, o, 1, q0, w, cw, &tab);
+      total += 0.5 * (t == 0 ? -1.0 : 1.0) * qawf_term(&as, o, 0, q0, w, cw, &tab);
+    }
+  }
+  if (tab)
+    gsl_integration_qawo_table_free(tab);
+  gsl_integration_workspace_free(w);
+  gsl_integration_workspace_free(cw);
+  return total / M_PI;
+}
+
+int sd_fourier_point_values(const sd_scene *sc, double *h0, double *h1,
+                            double *m_wet, double *m_dry)
+{
+  double S = sc->softness, k = 1.5 * S / sc->gamma_ratio, A = sc->width;
+  *h0 = point_value(S, k, A, 0.0, 0);
+  *h1 = point_value(S, k, A, 1.0, 0);
+  if (A == 0.0) {
+    double mean = point_value(S, k, A, 1.0, 1);
+    *m_wet = mean + 0.5 * sc->gamma_ratio;
+    *m_dry = mean - 0.5 * sc->gamma_ratio;
+  } else {
+    *m_wet = *m_dry = NAN; /* slope extrema need the profile: not a point value */
+  }
+  return isfinite(*h0) && isfinite(*h1) ? SD_SUCCESS : SD_ENAN;
+}
