@@ -122,10 +122,11 @@ double sd_result_distance(const sd_result *a, const sd_result *b)
 }
 
 /* Error of the finest of three solves of orders n-4, n-2, n on the same
- * breakpoints.  The panel error falls geometrically with the order, so the
- * next difference predicts the error of the finest, d2^2 / d1; it is
- * floored at d2 / 20 (a rate no faster than measured here) and becomes d2
- * itself when the differences do not shrink. */
+ * breakpoints: the last difference d2, an estimate of the error of order
+ * n-2 and so a bound for order n.  Geometric extrapolation (d2^2/d1) was
+ * tried and found optimistic: at low orders the convergence is erratic
+ * (S = 1e-3, A = 1e-2: errors 1.8e-5, 7.9e-8, 4.8e-8, 5e-11 at orders 8 to
+ * 14).  d1 still guards against differences that grow. */
 static double extrapolated_error(const sd_result *r0, const sd_result *r1,
                                  const sd_result *r2)
 {
@@ -137,10 +138,7 @@ static double extrapolated_error(const sd_result *r0, const sd_result *r1,
     double d1 = qdiff(q0, q1, i), d2 = qdiff(q1, q2, i), est;
     if (isnan(d1) || isnan(d2))
       return NAN;
-    if (d2 < d1)
-      est = fmax(d2 * d2 / d1, d2 / 20.0);
-    else
-      est = d2;
+    est = d2 < d1 ? d2 : fmax(d1, d2);
     if (est > e)
       e = est;
   }

@@ -24,7 +24,7 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   /* measured against the closed forms (README, accuracy table): the
    * heights, small differences of O(1) running forces amplified by ln L,
    * set the order; the angles converge much sooner */
-  p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 3e-7 ? 16 : (t < 3e-5 ? 12 : 10)));
+  p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 1e-7 ? 18 : (t < 1e-5 ? 14 : 10)));
   p->ratio = 2.0;
   p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
   p->inner = 1e-3;
@@ -33,15 +33,17 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
    * weight predicts (S = 1, A = 1e-9: 1e-12 -> 1e-10 with 8 points there),
    * so every panel keeps the full order for now */
   p->min_order = p->order;
-  /* truncation of the line: the error falls like (max(1,k)/L)^2, about
-   * 4e-4 (max(1,k)/L)^2 in h (measured at S = 1, c = 1): 3/sqrt(tol) keeps
-   * it a thousand times below tol; the order-difference estimate does not
-   * see it, so it is bounded here a priori */
-  p->extent = 3.0 / sqrt(t);
+  /* truncation of the line: the error falls like (max(1,k)/L)^2, up to
+   * 0.35 (max(1,k)/L)^2 relative in h (measured: S = 1e-3, c = 0.1,
+   * A = 1e-2; 4.5e-3 at S = 1, c = 1): 20/sqrt(tol) keeps it a thousand
+   * times below tol.  The order-difference estimate does not see it, so
+   * it is bounded here a priori */
+  p->extent = 20.0 / sqrt(t);
   /* the pressure step at the contact line leaves a u ln|u| term in p whose
    * error on a panel of size d is about 1e-4 d^2 (measured at A = 1e-2,
-   * c = 1): grade the force core toward it down to this size */
-  p->step_panel = 10.0 * sqrt(t);
+   * c = 1), and it does not fall with the order, so the estimate cannot see
+   * it: grade the force core toward it down to sqrt(tol) */
+  p->step_panel = sqrt(t);
 }
 
 /* distances from the contact line, increasing, first = 0, last = dmax */

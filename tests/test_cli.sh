@@ -94,5 +94,29 @@ elif [ $rc -eq 1 ] && grep -q error_estimate "$tmp/j3" && grep -q warning "$tmp/
   ok "hard scene: exit 1 with numbers and a warning"
 else bad "hard scene: rc=$rc"; fi
 
+# the Fourier method and validate
+"$SOFTDROP" --method fft --softness 1e-3 --width 1e-2 --tol 1e-6 --format json >"$tmp/f" 2>"$tmp/fe"
+rc=$?
+{ [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && grep -q '"method": "fft"' "$tmp/f" &&
+  ok "--method fft solves (exit $rc)" || bad "--method fft: rc=$rc $(cat "$tmp/fe")"
+expect_bad "largest grid that fits" --method fft --width 1e-11 --tol 1e-10
+expect_bad "whole number of points" --method fft --grid 1000 --period 3
+expect_bad "--profile" --method fft --profile "$tmp/prof.txt"
+"$SOFTDROP" validate --softness 1e-3 --width 1e-2 --tol 1e-6 >"$tmp/v" 2>"$tmp/ve"
+rc=$?
+[ $rc -eq 0 ] && grep -q "agree within" "$tmp/v" && ok "validate: bie, fft and quadrature agree" ||
+  bad "validate: rc=$rc $(cat "$tmp/ve")"
+printf '1 2\n1.5 oops\n' >"$tmp/bad.prof"
+expect_bad "bad.prof:2: expected numbers" validate --against "$tmp/bad.prof"
+printf '1 2 3\n1.5 2\n' >"$tmp/cols.prof"
+expect_bad "cols.prof:2: expected 3 columns" validate --against "$tmp/cols.prof"
+"$SOFTDROP" solve --width 1e-3 --softness 1e-2 --profile "$tmp/mine.prof" >/dev/null 2>&1
+awk '!/^#/ { print $1, $2, $3 }' "$tmp/mine.prof" >"$tmp/mine3.prof"
+"$SOFTDROP" validate --width 1e-3 --softness 1e-2 --against "$tmp/mine3.prof" >"$tmp/va" 2>&1
+rc=$?
+maxd=$(awk '/^max \|h - h_bie\|  / { print $5 }' "$tmp/va")
+[ $rc -eq 0 ] && awk -v d="$maxd" 'BEGIN { exit !(d + 0 < 1e-12) }' &&
+  ok "validate --against its own profile: max difference $maxd" || bad "validate --against: rc=$rc $(cat "$tmp/va")"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -63,6 +63,7 @@ static int against_file(const cli_options *o, const char *path)
   char line[4096];
   while (fgets(line, sizeof line, f)) {
     lineno++;
+    line[strcspn(line, "\r\n")] = '\0';
     char *hash = strchr(line, '#');
     if (hash) *hash = '\0';
     char *p = line, *end;
