@@ -31,18 +31,23 @@ tests_test_spectral_LDADD = $(SD_LIBS)
 
 TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_cli.sh
 TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh data/.keep m4/.keep .ci/run bench/accuracy.c
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh data/.keep m4/.keep .ci/run bench/accuracy.c bench/speed.c bench/speed.gp
 
 # speed against error (README): make bench writes bench/accuracy.tsv
-EXTRA_PROGRAMS = bench/accuracy
+EXTRA_PROGRAMS = bench/accuracy bench/speed
+bench_speed_SOURCES = bench/speed.c tests/reference.c tests/reference.h
+bench_speed_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
+bench_speed_LDADD = $(SD_LIBS)
 bench_accuracy_SOURCES = bench/accuracy.c tests/reference.c tests/reference.h
 bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_accuracy_LDADD = $(SD_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS)
 
-bench: bench/accuracy$(EXEEXT)
+bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT)
 	@mkdir -p bench
 	./bench/accuracy$(EXEEXT) | tee bench/accuracy.tsv
+	./bench/speed$(EXEEXT) | tee bench/speed.tsv
+	if command -v gnuplot >/dev/null; then gnuplot -e "tsv='bench/speed.tsv'; out='bench/speed.png'" $(srcdir)/bench/speed.gp; else echo "gnuplot not installed: no plot"; fi
 
 bench-quick: bench/accuracy$(EXEEXT)
 	./bench/accuracy$(EXEEXT) --quick

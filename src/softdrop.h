@@ -205,6 +205,9 @@ double sd_fft_memory(size_t n);
 /* automatic grid for tol: n points, half-period L */
 void sd_fft_grid_for_tol(const sd_scene *scene, int far_field, size_t *n,
                          double *L);
+/* one grid, no error estimate (benchmarks) */
+int sd_fft_solve_grid(const sd_scene *scene, size_t n, double L,
+                      int far_field, sd_result *result);
 /* solve on the grid (n, L), with the error estimate from (n/2, L) and
  * (n/2, L/2); SD_ETOL when it exceeds tol */
 int sd_fft_solve_scene(const sd_scene *scene, int far_field, size_t n,

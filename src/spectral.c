@@ -216,7 +216,7 @@ static double refine_extremum(const struct grid_values *g, size_t j0, double sig
 }
 
 /* one grid: the numbers of sd_result that the Fourier method gives */
-static int fft_once(const sd_scene *sc, size_t n, double L, int far_field,
+int sd_fft_solve_grid(const sd_scene *sc, size_t n, double L, int far_field,
                     sd_result *r)
 {
   double t0 = sd_clock();
@@ -291,11 +291,11 @@ int sd_fft_solve_scene(const sd_scene *sc, int far_field, size_t n, double L,
     return SD_SUCCESS;
   }
   sd_result rdx, rL;
-  int st = fft_once(sc, n, L, far_field, r);
+  int st = sd_fft_solve_grid(sc, n, L, far_field, r);
   if (!st)
-    st = fft_once(sc, n / 2, L, far_field, &rdx); /* dx doubled */
+    st = sd_fft_solve_grid(sc, n / 2, L, far_field, &rdx); /* dx doubled */
   if (!st)
-    st = fft_once(sc, n / 2, L / 2, far_field, &rL); /* period halved */
+    st = sd_fft_solve_grid(sc, n / 2, L / 2, far_field, &rL); /* period halved */
   if (st)
     return st;
   /* dx: spectral (A > 0) or first order (A = 0): the difference itself;
