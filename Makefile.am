@@ -10,7 +10,7 @@ src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/profile.c src/singular.c src/spectral.c src/internal.h src/lapack.h
 
 bin_PROGRAMS = src/softdrop
-src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c \
+src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c \
 	src/cli/cli.h
 src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_LDADD = $(SD_LIBS)
@@ -47,6 +47,7 @@ bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT)
 	@mkdir -p bench
 	./bench/accuracy$(EXEEXT) | tee bench/accuracy.tsv
 	./bench/speed$(EXEEXT) | tee bench/speed.tsv
+	./bench/speed$(EXEEXT) --gibbs | tee bench/gibbs.tsv
 	if command -v gnuplot >/dev/null; then gnuplot -e "tsv='bench/speed.tsv'; out='bench/speed.png'" $(srcdir)/bench/speed.gp; else echo "gnuplot not installed: no plot"; fi
 
 bench-quick: bench/accuracy$(EXEEXT)

@@ -34,8 +34,47 @@ static double err_of(const sd_result *r, const struct ref *f, double *eh, double
   return fmax(*eh, *ea);
 }
 
+/* A = 0 read the paper's way: grid extrema of h' (Gibbs) against the
+ * mean-plus-jump reading, on the same grids */
+static void gibbs_rows(void)
+{
+  double Ss[] = {1e-3, 1.0}, c = 0.1;
+  for (int is = 0; is < 2; is++) {
+    double S = Ss[is];
+    struct ref f;
+    double mw = ref_dirac_slope(S, c, 1.0, -1), md = ref_dirac_slope(S, c, 1.0, 1);
+    double th = ref_theta(c, mw, md), s = sin(th);
+    f.h1 = s * ref_dirac_height(S, c, 1.0);
+    f.tsl = atan(s * mw);
+    sd_scene sc;
+    sd_scene_set_default(&sc);
+    sc.softness = S;
+    sc.gamma_ratio = c;
+    sc.width = 0.0;
+    sc.tol = 1e-8;
+    size_t n0;
+    double L;
+    sd_fft_grid_for_tol(&sc, 1, &n0, &L);
+    for (int mode = 1; mode >= 0; mode--)
+      for (int p = 16; p <= 24; p += 2) {
+        size_t n = (size_t)1 << p;
+        sd_result r;
+        sd_fft_solve_grid_slopes(&sc, n, L, 1, mode, &r);
+        double eh, ea, e = err_of(&r, &f, &eh, &ea);
+        printf("%s\t0\t%g\tN 2^%d, L %g\t%.4f\t%.1f\t%.2e\t%.2e\t%.2e\t(theta %.4f deg, exact %.4f)\n",
+               mode ? "fft_grid_extrema" : "fft_mean_jump", S, p, L, r.seconds,
+               (sd_fft_memory(n) + 16.0 * n) / 1e6, eh, ea, e, r.theta * 180 / M_PI, th * 180 / M_PI);
+        fflush(stdout);
+      }
+  }
+}
+
 int main(int argc, char **argv)
 {
+  if (argc > 1 && !strcmp(argv[1], "--gibbs")) {
+    gibbs_rows();
+    return 0;
+  }
   int quick = argc > 1 && !strcmp(argv[1], "--quick");
   double As[] = {0.0, 1e-3, 1e-5, 1e-7, 1e-9};
   double Ss[] = {1e-3, 1.0, 1e2};

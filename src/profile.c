@@ -9,11 +9,12 @@
 sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
                              double h1_value)
 {
-  const sd_mesh *m = sol->mesh;
-  double A = sol->width, k = 1.5 * sol->softness / sol->gamma_ratio;
-  double fine = A > 0.0 ? A / 10.0 : (k < 1.0 ? k : 1.0) * 1e-4;
+  /* sol = NULL: the rigid solid, flat */
+  const sd_mesh *m = sol ? sol->mesh : NULL;
+  double A = sol ? sol->width : 0.0, k = sol ? 1.5 * sol->softness / sol->gamma_ratio : 0.0;
+  double fine = A > 0.0 ? A / 10.0 : (k < 1.0 && k > 0.0 ? k : 1.0) * 1e-4;
   if (fine < 1e-14) fine = 1e-14;
-  double far = m->ub[m->npanels - 1];
+  double far = m ? m->ub[m->npanels - 1] : 1e4;
   if (far > 1e4) far = 1e4;
   const size_t nlog = 120, nuni = 50, nfar = 60;
   size_t n = 2 * nlog + nuni + nfar + 1;
@@ -25,9 +26,9 @@ sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
   p->dh = malloc(n * sizeof(double));
   p->H = malloc(n * sizeof(double));
   p->wet = malloc(n * sizeof(int));
-  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
+  sd_kernel_workspace *ws = m ? sd_kernel_workspace_alloc(m->order) : NULL;
   double *u = malloc(n * sizeof(double));
-  if (!p->x || !p->h || !p->dh || !p->H || !p->wet || !ws || !u) {
+  if (!p->x || !p->h || !p->dh || !p->H || !p->wet || (m && !ws) || !u) {
     free(u);
     sd_kernel_workspace_free(ws);
     sd_profile_free(p);
@@ -48,6 +49,9 @@ sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
   for (size_t i = 0; i < c; i++) {
     double x = 1.0 + u[i];
     p->x[i] = x;
+    if (!sol) {
+      p->h[i] = p->dh[i] = 0.0;
+    } else {
     p->h[i] = s * sd_solution_height(sol, u[i], ws);
     /* at the contact line itself (A = 0) the slope jumps: report the
      * mean of the two sides */
@@ -55,6 +59,7 @@ sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
       p->dh[i] = 0.5 * s * (sd_solution_slope(sol, -1e-300) + sd_solution_slope(sol, 1e-300));
     else
       p->dh[i] = s * sd_solution_slope(sol, u[i]);
+    }
     p->wet[i] = x <= 1.0;
     p->H[i] = p->wet[i] ? h1_value + sqrt(fmax(0.0, R * R - x * x)) - ct : 0.0;
   }

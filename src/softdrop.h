@@ -208,6 +208,11 @@ void sd_fft_grid_for_tol(const sd_scene *scene, int far_field, size_t *n,
 /* one grid, no error estimate (benchmarks) */
 int sd_fft_solve_grid(const sd_scene *scene, size_t n, double L,
                       int far_field, sd_result *result);
+/* the same, with A = 0 read the paper's way (grid extrema of h', which
+ * converge to the Gibbs overshoot) when grid_extrema is 1 */
+int sd_fft_solve_grid_slopes(const sd_scene *scene, size_t n, double L,
+                             int far_field, int grid_extrema,
+                             sd_result *result);
 /* solve on the grid (n, L), with the error estimate from (n/2, L) and
  * (n/2, L/2); SD_ETOL when it exceeds tol */
 int sd_fft_solve_scene(const sd_scene *scene, int far_field, size_t n,

@@ -219,6 +219,14 @@ static double refine_extremum(const struct grid_values *g, size_t j0, double sig
 int sd_fft_solve_grid(const sd_scene *sc, size_t n, double L, int far_field,
                     sd_result *r)
 {
+  return sd_fft_solve_grid_slopes(sc, n, L, far_field, 0, r);
+}
+
+/* grid_extrema = 1 (A = 0 only): the paper's reading, the extrema of h' on
+ * the grid, which converge to the Gibbs overshoot; kept for comparison */
+int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
+                             int far_field, int grid_extrema, sd_result *r)
+{
   double t0 = sd_clock();
   struct grid_values g = {0, 0, 0, NULL, NULL};
   int st = grid_solve(sc, n, L, far_field, &g);
@@ -229,7 +237,15 @@ int sd_fft_solve_grid(const sd_scene *sc, size_t n, double L, int far_field,
   }
   size_t i1 = (size_t)llround(1.0 / g.dx), half = n / 2;
   double c = sc->gamma_ratio, mw, md;
-  if (sc->width == 0.0) {
+  if (sc->width == 0.0 && grid_extrema) {
+    size_t jw = 0, jd = i1;
+    for (size_t j = 0; j <= i1; j++)
+      if (g.dh[j] > g.dh[jw]) jw = j;
+    for (size_t j = i1; j < half; j++)
+      if (g.dh[j] < g.dh[jd]) jd = j;
+    mw = g.dh[jw];
+    md = g.dh[jd];
+  } else if (sc->width == 0.0) {
     double mean = g.dh[i1];
     mw = mean + 0.5 * c;
     md = mean - 0.5 * c;

@@ -94,6 +94,16 @@ elif [ $rc -eq 1 ] && grep -q error_estimate "$tmp/j3" && grep -q warning "$tmp/
   ok "hard scene: exit 1 with numbers and a warning"
 else bad "hard scene: rc=$rc"; fi
 
+# the bench command runs and prints both methods
+"$SOFTDROP" bench --softness 1e-3 --width 1e-2 --gamma-ratio 0.3 >"$tmp/b" 2>&1
+rc=$?
+[ $rc -eq 0 ] && grep -q "^bie" "$tmp/b" && grep -q "^fft" "$tmp/b" && ok "bench: real-space and FFT rows" || bad "bench: rc=$rc"
+
+# the rigid solid writes a flat profile
+"$SOFTDROP" --softness 0 --profile "$tmp/flat.prof" >/dev/null 2>&1
+rc=$?
+[ $rc -eq 0 ] && [ "$(grep -vc '^#' "$tmp/flat.prof")" -gt 100 ] && ok "S = 0: flat profile written" || bad "S = 0 profile: rc=$rc"
+
 # the Fourier method and validate
 "$SOFTDROP" --method fft --softness 1e-3 --width 1e-2 --tol 1e-6 --format json >"$tmp/f" 2>"$tmp/fe"
 rc=$?

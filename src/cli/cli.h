@@ -40,4 +40,5 @@ int cli_not_yet(const cli_options *o, char *err, size_t len);
  * not fit in memory */
 int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t len);
 int cli_validate(int argc, char **argv, int first);
+int cli_bench(int argc, char **argv, int first);
 #endif

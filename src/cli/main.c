@@ -34,7 +34,7 @@ void cli_usage(FILE *out, const char *command)
       "  solve      one scene, solved and summarised (the default command)\n"
       "  sweep      many scenes, one table      (not in this version yet)\n"
       "  validate   real-space against Fourier and quadrature, or --against FILE\n"
-      "  bench      speed against error         (make bench for now)\n"
+      "  bench      speed against error for one scene (the full study: make bench)\n"
       "\n"
       "softdrop COMMAND --help describes the options of a command.\n");
     return;
@@ -141,13 +141,9 @@ static int cmd_solve(int argc, char **argv, int first)
   }
   int rc = EXIT_OK;
   if (o.profile) {
-    sd_profile *p = NULL;
-    if (sol)
-      p = sd_profile_alloc(sol, r.theta, r.h1);
-    else { /* rigid: a flat solid, written analytically */
-      p = NULL;
-    }
-    if (sol && !p) {
+    /* sol is NULL for the rigid solid: a flat profile */
+    sd_profile *p = sd_profile_alloc(sol, r.theta, r.h1);
+    if (!p) {
       fprintf(stderr, "softdrop: --profile: out of memory\n");
       rc = EXIT_TOL;
     } else if (p) {
@@ -187,7 +183,9 @@ int main(int argc, char **argv)
     return cmd_solve(argc, argv, 1);
   if (!strcmp(c, "validate"))
     return cli_validate(argc, argv, 2);
-  if (!strcmp(c, "sweep") || !strcmp(c, "bench")) {
+  if (!strcmp(c, "bench"))
+    return cli_bench(argc, argv, 2);
+  if (!strcmp(c, "sweep")) {
     fprintf(stderr, "softdrop: the command '%s' is not available in this version (use solve)\n", c);
     return EXIT_INPUT;
   }

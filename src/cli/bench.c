@@ -1,0 +1,87 @@
+/* bench.c: `softdrop bench`: speed against error for one scene, the
+ * real-space method over --tol and the Fourier method over grid sizes.
+ * The error is measured against the real-space solve at --tol 1e-12 (for
+ * the real-space rows that is self-convergence; the Fourier rows are an
+ * independent comparison).  `make bench` runs the full study against
+ * closed-form references (bench/speed.c, bench/accuracy.c). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+static double distance(const sd_result *a, const sd_result *b)
+{
+  double e = fabs(a->h1 - b->h1) / fmax(fabs(b->h1), 1e-300);
+  e = fmax(e, fabs(a->h0 - b->h0) / fmax(fabs(b->h0), 1e-300));
+  e = fmax(e, fabs(a->theta_sl - b->theta_sl));
+  e = fmax(e, fabs(a->theta_sv - b->theta_sv));
+  return fmax(e, fabs(a->theta - b->theta));
+}
+
+int cli_bench(int argc, char **argv, int first)
+{
+  cli_options o;
+  memset(&o, 0, sizeof o);
+  sd_scene_set_default(&o.scene);
+  o.format = FORMAT_TEXT;
+  o.fft_far_field = "subtract";
+  int help;
+  if (cli_parse_solve(argc, argv, first, &o, &help)) {
+    fprintf(stderr, "softdrop: %s\n", o.err);
+    return EXIT_INPUT;
+  }
+  if (help) {
+    printf("usage: softdrop bench [scene options]\n\n"
+           "Speed against error for one scene: the real-space solve at --tol 1e-4 ..\n"
+           "1e-10 and the Fourier method (far field subtracted) over grid sizes, against\n"
+           "the real-space solve at --tol 1e-12.  One TSV table on stdout.  The full\n"
+           "study against closed-form references is make bench.\n");
+    return EXIT_OK;
+  }
+  char msg[1024];
+  if (sd_scene_check(&o.scene, msg, sizeof msg) || cli_not_yet(&o, msg, sizeof msg)) {
+    fprintf(stderr, "softdrop: %s\n", msg);
+    return EXIT_INPUT;
+  }
+  if (o.scene.softness == 0.0) {
+    fprintf(stderr, "softdrop: bench: --softness must be > 0 (the rigid solid needs no solve)\n");
+    return EXIT_INPUT;
+  }
+  sd_scene sc = o.scene;
+  sd_result ref;
+  sc.tol = 1e-12;
+  int st = sd_solve_scene(&sc, &ref);
+  if (st != SD_SUCCESS && st != SD_ETOL) {
+    fprintf(stderr, "softdrop: bench: reference solve failed: %s\n", sd_strerror(st));
+    return EXIT_TOL;
+  }
+  printf("# softdrop bench: S = %g, c = %g, A = %g; reference: real space at tol 1e-12 (estimate %.1e)\n",
+         sc.softness, sc.gamma_ratio, sc.width, ref.error_estimate);
+  printf("method\tresolution\tseconds\tmemory_MB\terror\n");
+  double tols[] = {1e-4, 1e-6, 1e-8, 1e-10};
+  for (int i = 0; i < 4; i++) {
+    sd_result r;
+    sc.tol = tols[i];
+    sd_solve_scene(&sc, &r);
+    printf("bie\ttol %g, N %zu\t%.4f\t%.1f\t%.2e\n", tols[i], r.unknowns, r.seconds,
+           8e-6 * r.unknowns * r.unknowns, distance(&r, &ref));
+    fflush(stdout);
+  }
+  size_t nmax, n;
+  double L, Lx;
+  sc.tol = 1e-10;
+  sd_fft_grid_for_tol(&sc, 1, &nmax, &L);
+  sc.tol = 1e-8;
+  sd_fft_grid_for_tol(&sc, 1, &n, &Lx);
+  nmax = (size_t)(nmax * (Lx / L));
+  for (n = (size_t)(2 * Lx * 256); n <= nmax && n <= ((size_t)1 << 25); n *= 2) {
+    if (1.5 * sd_fft_memory(n) > sd_memory_available())
+      break;
+    sd_result r;
+    sd_fft_solve_grid(&sc, n, Lx, 1, &r);
+    printf("fft\tN 2^%.0f, L %g\t%.4f\t%.1f\t%.2e\n", log2((double)n), Lx, r.seconds,
+           (sd_fft_memory(n) + 16.0 * n) / 1e6, distance(&r, &ref));
+    fflush(stdout);
+  }
+  return EXIT_OK;
+}
