@@ -21,28 +21,9 @@ static double distance(const sd_result *a, const sd_result *b)
 int cli_bench(int argc, char **argv, int first)
 {
   cli_options o;
-  memset(&o, 0, sizeof o);
-  sd_scene_set_default(&o.scene);
-  o.format = FORMAT_TEXT;
-  o.fft_far_field = "subtract";
-  int help;
-  if (cli_parse_solve(argc, argv, first, &o, &help)) {
-    fprintf(stderr, "softdrop: %s\n", o.err);
-    return EXIT_INPUT;
-  }
-  if (help) {
-    printf("usage: softdrop bench [scene options]\n\n"
-           "Speed against error for one scene: the real-space solve at --tol 1e-4 ..\n"
-           "1e-10 and the Fourier method (far field subtracted) over grid sizes, against\n"
-           "the real-space solve at --tol 1e-12.  One TSV table on stdout.  The full\n"
-           "study against closed-form references is make bench.\n");
-    return EXIT_OK;
-  }
-  char msg[1024];
-  if (sd_scene_check(&o.scene, msg, sizeof msg) || cli_not_yet(&o, msg, sizeof msg)) {
-    fprintf(stderr, "softdrop: %s\n", msg);
-    return EXIT_INPUT;
-  }
+  int done, rc0 = cli_setup(argc, argv, first, "bench", &o, &done);
+  if (done)
+    return rc0;
   if (o.scene.softness == 0.0) {
     fprintf(stderr, "softdrop: bench: --softness must be > 0 (the rigid solid needs no solve)\n");
     return EXIT_INPUT;

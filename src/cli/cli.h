@@ -41,4 +41,8 @@ int cli_not_yet(const cli_options *o, char *err, size_t len);
 int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t len);
 int cli_validate(int argc, char **argv, int first);
 int cli_bench(int argc, char **argv, int first);
+/* defaults, options, --help and range checks shared by the commands: when
+ * *done is set, return the value (the error or help is printed) */
+int cli_setup(int argc, char **argv, int first, const char *command,
+              cli_options *o, int *done);
 #endif

@@ -8,6 +8,14 @@
 
 void cli_usage(FILE *out, const char *command)
 {
+  if (command && !strcmp(command, "bench")) {
+    fprintf(out, "usage: softdrop bench [scene options]\n\n"
+            "Speed against error for one scene: the real-space solve at --tol 1e-4 ..\n"
+            "1e-10 and the Fourier method (far field subtracted) over grid sizes, against\n"
+            "the real-space solve at --tol 1e-12.  One TSV table on stdout.  The full\n"
+            "study against closed-form references is make bench.\n");
+    return;
+  }
   if (command && !strcmp(command, "validate")) {
     fprintf(out,
       "usage: softdrop validate [solve options] [--against FILE]\n"
@@ -98,24 +106,10 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
 static int cmd_solve(int argc, char **argv, int first)
 {
   cli_options o;
-  memset(&o, 0, sizeof o);
-  sd_scene_set_default(&o.scene);
-  o.format = FORMAT_TEXT;
-  o.fft_far_field = "subtract";
-  int help;
-  if (cli_parse_solve(argc, argv, first, &o, &help)) {
-    fprintf(stderr, "softdrop: %s\n", o.err);
-    return EXIT_INPUT;
-  }
-  if (help) {
-    cli_usage(stdout, "solve");
-    return EXIT_OK;
-  }
-  char msg[512];
-  if (sd_scene_check(&o.scene, msg, sizeof msg) || cli_not_yet(&o, msg, sizeof msg)) {
-    fprintf(stderr, "softdrop: %s\n", msg);
-    return EXIT_INPUT;
-  }
+  int done, rc0 = cli_setup(argc, argv, first, "solve", &o, &done);
+  if (done)
+    return rc0;
+  char msg[1024];
   sd_result r;
   sd_solution *sol = NULL;
   sd_mesh *mesh = NULL;

@@ -220,3 +220,31 @@ int cli_parse_solve(int argc, char **argv, int first, cli_options *o, int *help)
   }
   return 0;
 }
+
+int cli_setup(int argc, char **argv, int first, const char *command,
+              cli_options *o, int *done)
+{
+  memset(o, 0, sizeof *o);
+  sd_scene_set_default(&o->scene);
+  o->format = FORMAT_TEXT;
+  o->fft_far_field = "subtract";
+  *done = 0;
+  int help;
+  if (cli_parse_solve(argc, argv, first, o, &help)) {
+    fprintf(stderr, "softdrop: %s\n", o->err);
+    *done = 1;
+    return EXIT_INPUT;
+  }
+  if (help) {
+    cli_usage(stdout, command);
+    *done = 1;
+    return EXIT_OK;
+  }
+  char msg[1024];
+  if (sd_scene_check(&o->scene, msg, sizeof msg) || cli_not_yet(o, msg, sizeof msg)) {
+    fprintf(stderr, "softdrop: %s\n", msg);
+    *done = 1;
+    return EXIT_INPUT;
+  }
+  return 0;
+}

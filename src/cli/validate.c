@@ -152,10 +152,6 @@ static int against_file(const cli_options *o, const char *path)
 int cli_validate(int argc, char **argv, int first)
 {
   cli_options o;
-  memset(&o, 0, sizeof o);
-  sd_scene_set_default(&o.scene);
-  o.format = FORMAT_TEXT;
-  o.fft_far_field = "subtract";
   const char *against = NULL;
   /* --against is validate's own option; the rest are solve's */
   char **args = malloc((argc + 1) * sizeof(char *));
@@ -172,22 +168,11 @@ int cli_validate(int argc, char **argv, int first)
     }
     args[na++] = argv[i];
   }
-  int help;
-  if (cli_parse_solve(na, args, first, &o, &help)) {
-    fprintf(stderr, "softdrop: %s\n", o.err);
-    free(args);
-    return EXIT_INPUT;
-  }
+  int done, rc0 = cli_setup(na, args, first, "validate", &o, &done);
   free(args);
-  if (help) {
-    cli_usage(stdout, "validate");
-    return EXIT_OK;
-  }
+  if (done)
+    return rc0;
   char msg[1024];
-  if (sd_scene_check(&o.scene, msg, sizeof msg) || cli_not_yet(&o, msg, sizeof msg)) {
-    fprintf(stderr, "softdrop: %s\n", msg);
-    return EXIT_INPUT;
-  }
   if (against)
     return against_file(&o, against);
   size_t n;
