@@ -15,7 +15,7 @@ src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli
 src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_LDADD = $(SD_LIBS)
 
-check_PROGRAMS = tests/test_closed_form tests/test_gaussian tests/test_kernel tests/test_spectral
+check_PROGRAMS = tests/test_closed_form tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy
 tests_test_closed_form_SOURCES = tests/test_closed_form.c tests/reference.c tests/reference.h tests/check.h
 tests_test_closed_form_CPPFLAGS = -I$(srcdir)/src
 tests_test_closed_form_LDADD = $(SD_LIBS)
@@ -28,8 +28,11 @@ tests_test_kernel_LDADD = $(SD_LIBS)
 tests_test_spectral_SOURCES = tests/test_spectral.c tests/reference.c tests/reference.h tests/check.h
 tests_test_spectral_CPPFLAGS = -I$(srcdir)/src
 tests_test_spectral_LDADD = $(SD_LIBS)
+tests_test_energy_SOURCES = tests/test_energy.c tests/reference.c tests/reference.h tests/check.h
+tests_test_energy_CPPFLAGS = -I$(srcdir)/src
+tests_test_energy_LDADD = $(SD_LIBS)
 
-TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_cli.sh
+TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_cli.sh
 TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP;
 EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh data/.keep m4/.keep .ci/run bench/accuracy.c bench/speed.c bench/speed.gp
 

@@ -1,0 +1,111 @@
+/* test_energy.c: the energies of a 2D solve (A = 0) against the Fourier
+ * transform of MODEL.md, independently of the real-space solver:
+ *  - F_el = (1/2) Int p h = s^2 (1/2pi) Int_0^inf (3S/2) fhat^2 / (q (1+kq)^2) dq
+ *    (Parseval, with p^ = s fhat/(1+k|q|) and h^ = s (3S/2) fhat/(|q|(1+k|q|)));
+ *  - F_S against its quadratic approximation (G/2) Int h'^2, with
+ *    Int h'^2 = s^2 (1/pi) Int_0^inf (9S^2/4) fhat^2/(1+kq)^2 dq: F_S is below
+ *    it, by no more than max(h')^2/4 relatively;
+ *  - F_gamma = 2 theta / sin theta, with theta against the closed form.
+ * The transform integrals: adaptive quadrature on [0, Q] and the tail
+ * beyond Q in closed form (fhat^2 -> 4 cos^2 q, averaged to 2). */
+#include <stdlib.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_errno.h>
+#include "softdrop.h"
+#include "reference.h"
+#include "check.h"
+
+struct par { double S, k; int which; };
+
+static double fhat2(double q)
+{
+  double f = q < 1e-3 ? -(2.0 / 3.0) * q * q + q * q * q * q / 15.0 : 2.0 * (cos(q) - sin(q) / q);
+  return f * f;
+}
+
+static double integrand(double q, void *vp)
+{
+  struct par *p = vp;
+  double d = 1.0 + p->k * q;
+  if (p->which == 0)
+    return q == 0.0 ? 0.0 : 1.5 * p->S * fhat2(q) / (q * d * d);
+  return 2.25 * p->S * p->S * fhat2(q) / (d * d);
+}
+
+struct tailp { double S, k; int which, part; };
+
+/* amplitudes of the tail pieces: smooth, times cos 2q, times sin 2q */
+static double tail_amp(double q, void *vp)
+{
+  struct tailp *t = vp;
+  double d = 1.0 + t->k * q;
+  double pre = t->which == 0 ? 6.0 * t->S / (q * d * d) : 9.0 * t->S * t->S / (d * d);
+  if (t->part == 0) return pre * (0.5 + 0.5 / (q * q));
+  if (t->part == 1) return pre * (0.5 - 0.5 / (q * q));
+  return -pre / q;
+}
+
+static double transform_integral(double S, double k, int which)
+{
+  gsl_set_error_handler_off();
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(5000);
+  struct par p = {S, k, which};
+  gsl_function F = {integrand, &p};
+  double Q = 400.0 * M_PI, total = 0.0, r, e;
+  for (double a = 0.0; a < Q; a += 20.0 * M_PI) {
+    gsl_integration_qag(&F, a, a + 20.0 * M_PI, 0.0, 1e-13, 5000, GSL_INTEG_GAUSS61, w, &r, &e);
+    total += r;
+  }
+  /* tail: fhat^2 = 4 [1/2 + 1/(2q^2) + cos 2q (1/2 - 1/(2q^2)) - sin(2q)/q]:
+   * the smooth part by QAGIU, the two oscillatory ones by QAWF */
+  gsl_integration_workspace *cw = gsl_integration_workspace_alloc(5000);
+  gsl_integration_qawo_table *tc = gsl_integration_qawo_table_alloc(2.0, 1.0, GSL_INTEG_COSINE, 60);
+  gsl_integration_qawo_table *ts = gsl_integration_qawo_table_alloc(2.0, 1.0, GSL_INTEG_SINE, 60);
+  for (int part = 0; part < 3; part++) {
+    struct tailp tp = {S, k, which, part};
+    gsl_function T = {tail_amp, &tp};
+    if (part == 0)
+      gsl_integration_qagiu(&T, Q, 0.0, 1e-13, 5000, w, &r, &e);
+    else
+      gsl_integration_qawf(&T, Q, 1e-18, 5000, w, cw, part == 1 ? tc : ts, &r, &e);
+    total += r;
+  }
+  gsl_integration_qawo_table_free(tc);
+  gsl_integration_qawo_table_free(ts);
+  gsl_integration_workspace_free(cw);
+  gsl_integration_workspace_free(w);
+  return total;
+}
+
+int main(void)
+{
+  double Ss[] = {1e-3, 1.0, 1e2};
+  double cs[] = {0.1, 1.0};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 2; j++) {
+      double S = Ss[i], c = cs[j], k = 1.5 * S / c;
+      sd_scene sc;
+      sd_scene_set_default(&sc);
+      sc.softness = S;
+      sc.gamma_ratio = c;
+      sc.width = 0.0;
+      sc.tol = 1e-10;
+      sd_result r;
+      sd_solve_scene(&sc, &r);
+      double s = sin(r.theta);
+      double Fel = s * s / (2.0 * M_PI) * transform_integral(S, k, 0);
+      check_close(r.F_el, Fel, 1e-9, 1e-16, "F_el (Parseval), S=%g c=%g", S, c);
+      double quad = 0.5 / c * s * s / M_PI * transform_integral(S, k, 1);
+      double m = tan(r.theta_sl);
+      check_true(r.F_S < quad && r.F_S > quad * (1.0 - 0.25 * m * m * 1.01),
+                 "F_S = %.12e below its quadratic form %.12e by at most max(h')^2/4 = %.2e (S=%g c=%g)",
+                 r.F_S, quad, 0.25 * m * m, S, c);
+      double th = r.theta;
+      check_close(r.F_gamma, 2.0 * th / sin(th), 1e-15, 0, "F_gamma = 2 theta / sin theta");
+      /* theta itself against the closed form, which the liquid terms use */
+      double mw = ref_dirac_slope(S, c, 1.0, -1), md = ref_dirac_slope(S, c, 1.0, 1);
+      double tr = ref_theta(c, mw, md);
+      check_close(r.theta, tr, 0, 1e-12, "theta against the closed form (S=%g c=%g)", S, c);
+    }
+  return check_summary();
+}
