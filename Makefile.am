@@ -10,10 +10,11 @@ src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/profile.c src/singular.c src/spectral.c src/internal.h src/lapack.h
 
 bin_PROGRAMS = src/softdrop
-src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c \
+src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c src/cli/sweep.c \
 	src/cli/cli.h
 src_softdrop_CPPFLAGS = -I$(srcdir)/src
-src_softdrop_LDADD = $(SD_LIBS)
+src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
+src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
 check_PROGRAMS = tests/test_closed_form tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy
 tests_test_closed_form_SOURCES = tests/test_closed_form.c tests/reference.c tests/reference.h tests/check.h

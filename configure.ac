@@ -35,6 +35,7 @@ AC_LINK_IFELSE([AC_LANG_CALL([], [umfpack_di_symbolic])], [],
 LIBS=$save_LIBS
 
 AC_SEARCH_LIBS([cos], [m])
+AC_OPENMP
 AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 

@@ -8,6 +8,7 @@
 enum { EXIT_OK = 0, EXIT_TOL = 1, EXIT_INPUT = 2 };
 
 typedef enum { FORMAT_TEXT, FORMAT_JSON } out_format;
+enum { TABLE_TSV, TABLE_CSV, TABLE_JSONL };
 
 typedef struct {
   sd_scene scene;
@@ -29,6 +30,9 @@ int cli_apply(cli_options *opts, const char *key, const char *value,
 int cli_read_scene_file(cli_options *opts, const char *path);
 
 void cli_print_result(FILE *out, const cli_options *o, const sd_result *r);
+void cli_print_header(FILE *out, int table);
+void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int table,
+                   const char *status);
 /* write the profile table atomically (temporary file, then rename) */
 int cli_write_profile(const char *path, const cli_options *o,
                       const sd_result *r, const sd_profile *prof, char *err,
@@ -41,6 +45,7 @@ int cli_not_yet(const cli_options *o, char *err, size_t len);
 int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t len);
 int cli_validate(int argc, char **argv, int first);
 int cli_bench(int argc, char **argv, int first);
+int cli_sweep(int argc, char **argv, int first);
 /* defaults, options, --help and range checks shared by the commands: when
  * *done is set, return the value (the error or help is printed) */
 int cli_setup(int argc, char **argv, int first, const char *command,

@@ -8,6 +8,19 @@
 
 void cli_usage(FILE *out, const char *command)
 {
+  if (command && !strcmp(command, "sweep")) {
+    fprintf(out, "usage: softdrop sweep [scene options] --vary NAME --from X --to Y --points N\n"
+            "                      [--linear] [--shard K/N] [--table tsv|csv|jsonl] [--output FILE]\n\n"
+            "Many scenes, one table: NAME is softness (default), gamma-ratio, width, tol\n"
+            "or young; log-spaced from X to Y unless --linear.  One row a scene, in order,\n"
+            "the JSON keys of solve as columns plus status (ok, tol: the estimate exceeded\n"
+            "--tol, failed: inputs only).  Rows are flushed as they finish; with --output\n"
+            "they go to FILE.partial, renamed to FILE at the end.  --shard K/N keeps the\n"
+            "scenes i with i mod N = K-1: the shards concatenated and sorted by the varied\n"
+            "column give the one-run table.  Real-space scenes run in parallel (OpenMP).\n"
+            "Exit 1 when any scene did not reach --tol or failed.\n");
+    return;
+  }
   if (command && !strcmp(command, "bench")) {
     fprintf(out, "usage: softdrop bench [scene options]\n\n"
             "Speed against error for one scene: the real-space solve at --tol 1e-4 ..\n"
@@ -40,7 +53,7 @@ void cli_usage(FILE *out, const char *command)
       "\n"
       "commands:\n"
       "  solve      one scene, solved and summarised (the default command)\n"
-      "  sweep      many scenes, one table      (not in this version yet)\n"
+      "  sweep      many scenes, one table (one option varied, rows in order)\n"
       "  validate   real-space against Fourier and quadrature, or --against FILE\n"
       "  bench      speed against error for one scene (the full study: make bench)\n"
       "\n"
@@ -179,10 +192,8 @@ int main(int argc, char **argv)
     return cli_validate(argc, argv, 2);
   if (!strcmp(c, "bench"))
     return cli_bench(argc, argv, 2);
-  if (!strcmp(c, "sweep")) {
-    fprintf(stderr, "softdrop: the command '%s' is not available in this version (use solve)\n", c);
-    return EXIT_INPUT;
-  }
+  if (!strcmp(c, "sweep"))
+    return cli_sweep(argc, argv, 2);
   fprintf(stderr, "softdrop: unknown command '%s' (commands: solve, sweep, validate, bench; see softdrop --help)\n", c);
   return EXIT_INPUT;
 }

@@ -14,6 +14,79 @@
 static const char *geometry_name(sd_geometry g) { return g == SD_GEOMETRY_AXI ? "axi" : "2d"; }
 static const char *method_name(sd_method m) { return m == SD_METHOD_FFT ? "fft" : "bie"; }
 
+/* the keys of one solve (INTERFACE.md) in one place: JSON objects, sweep
+ * tables and their header all read this list */
+#define NFIELDS 25
+static const char *field_keys[NFIELDS] = {
+  "geometry", "softness", "gamma_ratio", "width", "tol", "method", "assembly",
+  "theta", "theta_sl", "theta_sv", "theta_s", "epsilon", "h0", "h1", "F_el",
+  "F_S", "F_gamma", "area", "unknowns", "seconds", "error_estimate", "rcond",
+  "seconds_assembly", "seconds_factor", "status"};
+
+static void field_values(const cli_options *o, const sd_result *r, const char *status,
+                         char v[NFIELDS][40], int *is_text)
+{
+  const sd_scene *s = &o->scene;
+  const char *asm_used = s->method == SD_METHOD_FFT ? "none" :
+                         (s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "dense");
+  const char *text[] = {geometry_name(s->geometry), method_name(s->method), asm_used, status};
+  int ti[] = {0, 5, 6, 24};
+  double num[NFIELDS] = {0, s->softness, s->gamma_ratio, s->width, s->tol, 0, 0,
+    r->theta * DEG, r->theta_sl * DEG, r->theta_sv * DEG, r->theta_s * DEG,
+    r->epsilon * DEG, r->h0, r->h1, r->F_el, r->F_S, r->F_gamma, r->area,
+    (double)r->unknowns, r->seconds, r->error_estimate, r->rcond,
+    r->seconds_assembly, r->seconds_factor, 0};
+  for (int i = 0; i < NFIELDS; i++)
+    is_text[i] = 0;
+  for (int t = 0; t < 4; t++) {
+    is_text[ti[t]] = 1;
+    snprintf(v[ti[t]], 40, "%s", text[t]);
+  }
+  for (int i = 0; i < NFIELDS; i++) {
+    if (is_text[i])
+      continue;
+    if (i == 18)
+      snprintf(v[i], 40, "%zu", r->unknowns);
+    else if (i == 19 || i >= 20)
+      snprintf(v[i], 40, "%.3g", num[i]);
+    else
+      snprintf(v[i], 40, "%.17g", num[i]);
+  }
+}
+
+void cli_print_header(FILE *out, int table)
+{
+  if (table == TABLE_JSONL)
+    return;
+  for (int i = 0; i < NFIELDS; i++)
+    fprintf(out, "%s%s", i ? (table == TABLE_CSV ? "," : "\t") : "", field_keys[i]);
+  fprintf(out, "\n");
+}
+
+/* one row; status NULL for solve (no status key), else ok, tol or failed;
+ * a failed row carries the inputs only, never a NaN */
+void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int table,
+                   const char *status)
+{
+  char v[NFIELDS][40];
+  int is_text[NFIELDS];
+  field_values(o, r, status ? status : "", v, is_text);
+  int n = status ? NFIELDS : NFIELDS - 1, failed = status && !strcmp(status, "failed");
+  if (table == TABLE_JSONL)
+    fprintf(out, "{");
+  for (int i = 0; i < n; i++) {
+    int empty = failed && i >= 7 && i < NFIELDS - 1;
+    if (table == TABLE_JSONL) {
+      if (empty) continue;
+      fprintf(out, "%s\"%s\": ", i ? ", " : "", field_keys[i]);
+      fprintf(out, is_text[i] ? "\"%s\"" : "%s", v[i]);
+    } else {
+      fprintf(out, "%s%s", i ? (table == TABLE_CSV ? "," : "\t") : "", empty ? "" : v[i]);
+    }
+  }
+  fprintf(out, table == TABLE_JSONL ? "}\n" : "\n");
+}
+
 void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
 {
   const sd_scene *s = &o->scene;
@@ -21,21 +94,7 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   const char *asm_used = s->method == SD_METHOD_FFT ? "none" :
                          (s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "dense");
   if (o->format == FORMAT_JSON) {
-    fprintf(out, "{\"geometry\": \"%s\", \"softness\": %.17g, \"gamma_ratio\": %.17g, "
-            "\"width\": %.17g, \"tol\": %.17g, \"method\": \"%s\", \"assembly\": \"%s\", ",
-            geometry_name(s->geometry), s->softness, s->gamma_ratio, s->width, s->tol,
-            method_name(s->method), asm_used);
-    fprintf(out, "\"theta\": %.17g, \"theta_sl\": %.17g, \"theta_sv\": %.17g, "
-            "\"theta_s\": %.17g, \"epsilon\": %.17g, ",
-            r->theta * DEG, r->theta_sl * DEG, r->theta_sv * DEG, r->theta_s * DEG,
-            r->epsilon * DEG);
-    fprintf(out, "\"h0\": %.17g, \"h1\": %.17g, \"F_el\": %.17g, \"F_S\": %.17g, "
-            "\"F_gamma\": %.17g, \"area\": %.17g, ",
-            r->h0, r->h1, r->F_el, r->F_S, r->F_gamma, r->area);
-    fprintf(out, "\"unknowns\": %zu, \"seconds\": %.6g, \"error_estimate\": %.3g, "
-            "\"rcond\": %.3g, \"seconds_assembly\": %.3g, \"seconds_factor\": %.3g}\n",
-            r->unknowns, r->seconds, r->error_estimate, r->rcond,
-            r->seconds_assembly, r->seconds_factor);
+    cli_print_row(out, o, r, TABLE_JSONL, NULL);
     return;
   }
   fprintf(out, "# softdrop solve: geometry %s, S = %g, c = %g, A = %g, tol = %g, method %s, assembly %s\n",
