@@ -171,11 +171,18 @@ typedef struct {
   double rcond;
   double u_wet, u_dry; /* where the slope extrema sit (offsets from x = 1) */
   double seconds_assembly, seconds_factor; /* of the reported solve */
+  /* --fixed-volume (volume.c): R/R0 and energies in units gamma R0 relative
+   * to the rigid drop of the same volume */
+  double R_over_R0, dF_el, dF_S, dF_gamma, dF_total;
 } sd_result;
 
 /* The full driver: mesh from tol, solve, second mesh for the error
  * estimate.  Returns SD_ETOL when the estimate exceeds tol (result valid). */
 int sd_solve_scene(const sd_scene *scene, sd_result *result);
+/* The drop of fixed volume: softness and width of the scene are S0 =
+ * gamma/(E R0) and a/R0; the result is the scene at the R found (2D). */
+int sd_solve_fixed_volume(const sd_scene *scene, sd_result *result);
+
 /* The same, keeping the reported solution, its mesh and rule for profiles
  * (the caller frees both; NULL for a rigid solid). */
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,

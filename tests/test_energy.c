@@ -107,5 +107,33 @@ int main(void)
       double tr = ref_theta(c, mw, md);
       check_close(r.theta, tr, 0, 1e-12, "theta against the closed form (S=%g c=%g)", S, c);
     }
+  /* fixed volume, c = 0.5 (the paper's Fig. 4b): F_S rises, F_gamma falls
+   * faster, the total falls monotonically; F_el rises, then returns
+   * towards zero; the volume is held */
+  double S0s[] = {1e-3, 1e-2, 1e-1, 1.0, 1e1, 1e2}, fel[6], fs[6], fg[6], ft[6];
+  for (int i = 0; i < 6; i++) {
+    sd_scene sc;
+    sd_scene_set_default(&sc);
+    sc.softness = S0s[i];
+    sc.gamma_ratio = 0.5;
+    sc.width = 0.0;
+    sc.tol = 1e-8;
+    sd_result r;
+    int st = sd_solve_fixed_volume(&sc, &r);
+    check_true(st == SD_SUCCESS || st == SD_ETOL, "fixed volume S0=%g: status %d, R/R0 = %.10f", S0s[i], st, r.R_over_R0);
+    check_close(r.R_over_R0 * r.R_over_R0 * r.area, M_PI / 2, 1e-8, 0, "fixed volume S0=%g: (R/R0)^2 area = pi/2", S0s[i]);
+    fel[i] = r.dF_el; fs[i] = r.dF_S; fg[i] = r.dF_gamma; ft[i] = r.dF_total;
+  }
+  int rises = 1, falls = 1, faster = 1;
+  for (int i = 1; i < 6; i++) {
+    rises &= fs[i] > fs[i - 1];
+    falls &= ft[i] < ft[i - 1];
+    faster &= fg[i] - fg[i - 1] < -(fs[i] - fs[i - 1]);
+  }
+  check_true(rises, "fixed volume: dF_S rises with S0 (%.3e .. %.3e)", fs[0], fs[5]);
+  check_true(falls, "fixed volume: dF_total falls monotonically (%.3e .. %.3e)", ft[0], ft[5]);
+  check_true(faster, "fixed volume: dF_gamma falls faster than dF_S rises");
+  check_true(fel[2] > fel[0] && fel[2] > 10 * fel[5] && fel[5] > 0,
+             "fixed volume: dF_el rises (%.3e at 1e-3, %.3e at 0.1), then returns to %.3e", fel[0], fel[2], fel[5]);
   return check_summary();
 }

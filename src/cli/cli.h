@@ -30,7 +30,7 @@ int cli_apply(cli_options *opts, const char *key, const char *value,
 int cli_read_scene_file(cli_options *opts, const char *path);
 
 void cli_print_result(FILE *out, const cli_options *o, const sd_result *r);
-void cli_print_header(FILE *out, int table);
+void cli_print_header(FILE *out, const cli_options *o, int table);
 void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int table,
                    const char *status);
 /* write the profile table atomically (temporary file, then rename) */

@@ -109,7 +109,7 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
   else if (s->assembly == SD_ASSEMBLY_SPARSE) what = "--assembly sparse";
   else if (s->young_deg != 90.0) what = "--young other than 90";
   else if (s->nonlinear) what = "--nonlinear";
-  else if (s->fixed_volume) what = "--fixed-volume";
+  else if (s->fixed_volume && s->method == SD_METHOD_FFT) what = "--fixed-volume with --method fft";
   if (!what)
     return 0;
   snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --geometry 2d, --assembly dense|auto, --young 90)", what);
@@ -140,7 +140,15 @@ static int cmd_solve(int argc, char **argv, int first)
     }
     status = sd_fft_solve_scene(&o.scene, strcmp(o.fft_far_field, "none") != 0, n, L, &r);
   } else {
-    status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh);
+    if (o.scene.fixed_volume) {
+      if (o.profile) {
+        fprintf(stderr, "softdrop: --profile is not written with --fixed-volume yet\n");
+        return EXIT_INPUT;
+      }
+      status = sd_solve_fixed_volume(&o.scene, &r);
+    } else {
+      status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh);
+    }
   }
   if (status != SD_SUCCESS && status != SD_ETOL) {
     fprintf(stderr, "softdrop: solve failed: %s\n", sd_strerror(status));

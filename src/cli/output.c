@@ -16,72 +16,100 @@ static const char *method_name(sd_method m) { return m == SD_METHOD_FFT ? "fft" 
 
 /* the keys of one solve (INTERFACE.md) in one place: JSON objects, sweep
  * tables and their header all read this list */
-#define NFIELDS 25
-static const char *field_keys[NFIELDS] = {
-  "geometry", "softness", "gamma_ratio", "width", "tol", "method", "assembly",
-  "theta", "theta_sl", "theta_sv", "theta_s", "epsilon", "h0", "h1", "F_el",
-  "F_S", "F_gamma", "area", "unknowns", "seconds", "error_estimate", "rcond",
-  "seconds_assembly", "seconds_factor", "status"};
+#define MAXF 32
+struct fields { int n; const char *key[MAXF]; char val[MAXF][40]; int text[MAXF]; };
 
-static void field_values(const cli_options *o, const sd_result *r, const char *status,
-                         char v[NFIELDS][40], int *is_text)
+static void add_text(struct fields *f, const char *k, const char *v)
+{
+  f->key[f->n] = k;
+  snprintf(f->val[f->n], 40, "%s", v);
+  f->text[f->n++] = 1;
+}
+
+static void add_num(struct fields *f, const char *k, const char *fmt, double v)
+{
+  f->key[f->n] = k;
+  snprintf(f->val[f->n], 40, fmt, v);
+  f->text[f->n++] = 0;
+}
+
+/* status NULL: no status key (solve) */
+static void collect(const cli_options *o, const sd_result *r, const char *status,
+                    struct fields *f)
 {
   const sd_scene *s = &o->scene;
   const char *asm_used = s->method == SD_METHOD_FFT ? "none" :
                          (s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "dense");
-  const char *text[] = {geometry_name(s->geometry), method_name(s->method), asm_used, status};
-  int ti[] = {0, 5, 6, 24};
-  double num[NFIELDS] = {0, s->softness, s->gamma_ratio, s->width, s->tol, 0, 0,
-    r->theta * DEG, r->theta_sl * DEG, r->theta_sv * DEG, r->theta_s * DEG,
-    r->epsilon * DEG, r->h0, r->h1, r->F_el, r->F_S, r->F_gamma, r->area,
-    (double)r->unknowns, r->seconds, r->error_estimate, r->rcond,
-    r->seconds_assembly, r->seconds_factor, 0};
-  for (int i = 0; i < NFIELDS; i++)
-    is_text[i] = 0;
-  for (int t = 0; t < 4; t++) {
-    is_text[ti[t]] = 1;
-    snprintf(v[ti[t]], 40, "%s", text[t]);
+  const char *g = "%.17g", *e = "%.3g";
+  f->n = 0;
+  add_text(f, "geometry", geometry_name(s->geometry));
+  add_num(f, "softness", g, s->softness);
+  add_num(f, "gamma_ratio", g, s->gamma_ratio);
+  add_num(f, "width", g, s->width);
+  add_num(f, "tol", g, s->tol);
+  add_text(f, "method", method_name(s->method));
+  add_text(f, "assembly", asm_used);
+  f->key[f->n] = NULL; /* the inputs end here */
+  add_num(f, "theta", g, r->theta * DEG);
+  add_num(f, "theta_sl", g, r->theta_sl * DEG);
+  add_num(f, "theta_sv", g, r->theta_sv * DEG);
+  add_num(f, "theta_s", g, r->theta_s * DEG);
+  add_num(f, "epsilon", g, r->epsilon * DEG);
+  add_num(f, "h0", g, r->h0);
+  add_num(f, "h1", g, r->h1);
+  add_num(f, "F_el", g, r->F_el);
+  add_num(f, "F_S", g, r->F_S);
+  add_num(f, "F_gamma", g, r->F_gamma);
+  add_num(f, "area", g, r->area);
+  add_num(f, "unknowns", "%.0f", (double)r->unknowns);
+  add_num(f, "seconds", e, r->seconds);
+  add_num(f, "error_estimate", e, r->error_estimate);
+  add_num(f, "rcond", e, r->rcond);
+  add_num(f, "seconds_assembly", e, r->seconds_assembly);
+  add_num(f, "seconds_factor", e, r->seconds_factor);
+  if (s->fixed_volume) {
+    add_num(f, "R_over_R0", g, r->R_over_R0);
+    add_num(f, "dF_el", g, r->dF_el);
+    add_num(f, "dF_S", g, r->dF_S);
+    add_num(f, "dF_gamma", g, r->dF_gamma);
+    add_num(f, "dF_total", g, r->dF_total);
   }
-  for (int i = 0; i < NFIELDS; i++) {
-    if (is_text[i])
-      continue;
-    if (i == 18)
-      snprintf(v[i], 40, "%zu", r->unknowns);
-    else if (i == 19 || i >= 20)
-      snprintf(v[i], 40, "%.3g", num[i]);
-    else
-      snprintf(v[i], 40, "%.17g", num[i]);
-  }
+  if (status)
+    add_text(f, "status", status);
 }
 
-void cli_print_header(FILE *out, int table)
+void cli_print_header(FILE *out, const cli_options *o, int table)
 {
   if (table == TABLE_JSONL)
     return;
-  for (int i = 0; i < NFIELDS; i++)
-    fprintf(out, "%s%s", i ? (table == TABLE_CSV ? "," : "\t") : "", field_keys[i]);
+  struct fields f;
+  sd_result r;
+  memset(&r, 0, sizeof r);
+  collect(o, &r, "", &f);
+  for (int i = 0; i < f.n; i++)
+    fprintf(out, "%s%s", i ? (table == TABLE_CSV ? "," : "\t") : "", f.key[i]);
   fprintf(out, "\n");
 }
 
-/* one row; status NULL for solve (no status key), else ok, tol or failed;
- * a failed row carries the inputs only, never a NaN */
+/* one row; a failed row carries the inputs and status only, never a NaN */
 void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int table,
                    const char *status)
 {
-  char v[NFIELDS][40];
-  int is_text[NFIELDS];
-  field_values(o, r, status ? status : "", v, is_text);
-  int n = status ? NFIELDS : NFIELDS - 1, failed = status && !strcmp(status, "failed");
+  struct fields f;
+  collect(o, r, status, &f);
+  int failed = status && !strcmp(status, "failed");
   if (table == TABLE_JSONL)
     fprintf(out, "{");
-  for (int i = 0; i < n; i++) {
-    int empty = failed && i >= 7 && i < NFIELDS - 1;
+  int first = 1;
+  for (int i = 0; i < f.n; i++) {
+    int empty = failed && i >= 7 && strcmp(f.key[i], "status");
     if (table == TABLE_JSONL) {
       if (empty) continue;
-      fprintf(out, "%s\"%s\": ", i ? ", " : "", field_keys[i]);
-      fprintf(out, is_text[i] ? "\"%s\"" : "%s", v[i]);
+      fprintf(out, "%s\"%s\": ", first ? "" : ", ", f.key[i]);
+      fprintf(out, f.text[i] ? "\"%s\"" : "%s", f.val[i]);
+      first = 0;
     } else {
-      fprintf(out, "%s%s", i ? (table == TABLE_CSV ? "," : "\t") : "", empty ? "" : v[i]);
+      fprintf(out, "%s%s", i ? (table == TABLE_CSV ? "," : "\t") : "", empty ? "" : f.val[i]);
     }
   }
   fprintf(out, table == TABLE_JSONL ? "}\n" : "\n");
@@ -115,6 +143,13 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   fprintf(out, "seconds         %.4f\n", r->seconds);
   fprintf(out, "error_estimate  %.2e\n", r->error_estimate);
   fprintf(out, "rcond           %.2e\n", r->rcond);
+  if (s->fixed_volume) {
+    fprintf(out, "R_over_R0       %.12f       half-width over that of the rigid drop of equal area\n", r->R_over_R0);
+    fprintf(out, "dF_el           %.12e     energies in units gamma R0, relative to the rigid drop\n", r->dF_el);
+    fprintf(out, "dF_S            %.12e\n", r->dF_S);
+    fprintf(out, "dF_gamma        %.12e\n", r->dF_gamma);
+    fprintf(out, "dF_total        %.12e\n", r->dF_total);
+  }
 }
 
 int cli_write_profile(const char *path, const cli_options *o, const sd_result *r,

@@ -142,7 +142,7 @@ int cli_sweep(int argc, char **argv, int first)
       return EXIT_INPUT;
     }
   }
-  cli_print_header(out, table);
+  cli_print_header(out, &o, table);
   fflush(out);
   int progress = isatty(2), ntol = 0, nfail = 0;
   int parallel = o.scene.method == SD_METHOD_BIE; /* the FFT planner is not thread-safe */
@@ -157,6 +157,8 @@ int cli_sweep(int argc, char **argv, int first)
       char msg[1024];
       cli_fft_grid(&sc[i], &n, &L, msg, sizeof msg);
       st = sd_fft_solve_scene(&sc[i].scene, strcmp(sc[i].fft_far_field, "none") != 0, n, L, &r);
+    } else if (sc[i].scene.fixed_volume) {
+      st = sd_solve_fixed_volume(&sc[i].scene, &r);
     } else {
       st = sd_solve_scene(&sc[i].scene, &r);
     }

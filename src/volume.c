@@ -1,0 +1,82 @@
+/* volume.c: the drop at fixed volume (MODEL.md, Energies, fixed volume).
+ *
+ * The scene's softness and width are then S0 = gamma/(E R0) and a/R0,
+ * with R0 the half-width of the drop of the same area on a rigid solid
+ * (V = pi R0^2 / 2).  The half-width R follows from
+ *     (R/R0)^2 area(S0 R0/R, c, A0 R0/R) = pi / 2,
+ * solved by Brent's method on rho = R/R0 (each evaluation a full solve);
+ * the energies in units gamma R0 are rho times those in units gamma R,
+ * reported relative to the rigid drop (F_gamma = pi, the others 0).
+ */
+#include <math.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include "softdrop.h"
+
+struct vol { const sd_scene *s0; sd_result r; int status; };
+
+static sd_scene scaled(const sd_scene *s0, double rho)
+{
+  sd_scene s = *s0;
+  s.softness = s0->softness / rho;
+  s.width = s0->width / rho;
+  s.fixed_volume = 0;
+  return s;
+}
+
+static double volume_residual(double rho, void *vp)
+{
+  struct vol *v = vp;
+  sd_scene s = scaled(v->s0, rho);
+  int st = sd_solve_scene(&s, &v->r);
+  if (st != SD_SUCCESS && st != SD_ETOL)
+    v->status = st;
+  return rho * rho * v->r.area - 0.5 * M_PI;
+}
+
+int sd_solve_fixed_volume(const sd_scene *scene, sd_result *res)
+{
+  struct vol v;
+  memset(&v, 0, sizeof v);
+  v.s0 = scene;
+  v.status = SD_SUCCESS;
+  gsl_function F = {volume_residual, &v};
+  double lo = 0.5, hi = 1.5;
+  double flo = volume_residual(lo, &v), fhi = volume_residual(hi, &v);
+  if (v.status)
+    return v.status;
+  if (!(flo < 0.0 && fhi > 0.0))
+    return SD_EMAXITER;
+  gsl_set_error_handler_off();
+  gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!rs)
+    return SD_ENOMEM;
+  gsl_root_fsolver_set(rs, &F, lo, hi);
+  int status = SD_EMAXITER;
+  double rho = 1.0;
+  for (int it = 0; it < 100; it++) {
+    gsl_root_fsolver_iterate(rs);
+    rho = gsl_root_fsolver_root(rs);
+    double a = gsl_root_fsolver_x_lower(rs), b = gsl_root_fsolver_x_upper(rs);
+    if (v.status)
+      break;
+    if (gsl_root_test_interval(a, b, 0.0, 0.1 * scene->tol) == GSL_SUCCESS) {
+      status = SD_SUCCESS;
+      break;
+    }
+  }
+  gsl_root_fsolver_free(rs);
+  if (v.status)
+    return v.status;
+  if (status)
+    return status;
+  sd_scene s = scaled(scene, rho);
+  status = sd_solve_scene(&s, res);
+  res->R_over_R0 = rho;
+  res->dF_el = rho * res->F_el;
+  res->dF_S = rho * res->F_S;
+  res->dF_gamma = rho * res->F_gamma - M_PI;
+  res->dF_total = res->dF_el + res->dF_S + res->dF_gamma;
+  return status;
+}
