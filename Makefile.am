@@ -10,13 +10,13 @@ src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/profile.c src/singular.c src/spectral.c src/volume.c src/internal.h src/lapack.h
 
 bin_PROGRAMS = src/softdrop
-src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c src/cli/sweep.c \
+src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c src/cli/sweep.c src/cli/usage.c src/cli/profile_file.c \
 	src/cli/cli.h
 src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
-check_PROGRAMS = tests/test_closed_form tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy
+check_PROGRAMS = tests/test_closed_form tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress
 tests_test_closed_form_SOURCES = tests/test_closed_form.c tests/reference.c tests/reference.h tests/check.h
 tests_test_closed_form_CPPFLAGS = -I$(srcdir)/src
 tests_test_closed_form_LDADD = $(SD_LIBS)
@@ -32,10 +32,13 @@ tests_test_spectral_LDADD = $(SD_LIBS)
 tests_test_energy_SOURCES = tests/test_energy.c tests/reference.c tests/reference.h tests/check.h
 tests_test_energy_CPPFLAGS = -I$(srcdir)/src
 tests_test_energy_LDADD = $(SD_LIBS)
+tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usage.c src/cli/profile_file.c src/cli/cli.h
+tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
+tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_cli.sh
-TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh data/.keep m4/.keep .ci/run bench/accuracy.c bench/speed.c bench/speed.gp
+TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_fuzz_corpus.sh tests/test_cli.sh
+TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS;
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/.keep m4/.keep .ci/run bench/accuracy.c bench/speed.c bench/speed.gp
 
 # speed against error (README): make bench writes bench/accuracy.tsv
 EXTRA_PROGRAMS = bench/accuracy bench/speed

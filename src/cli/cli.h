@@ -43,6 +43,12 @@ int cli_not_yet(const cli_options *o, char *err, size_t len);
 /* the FFT grid for the scene, refused (EXIT_INPUT, message) when it does
  * not fit in memory */
 int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t len);
+/* a user's profile (validate --against) */
+typedef struct { size_t n; int has_slope; double *x, *h, *dh; } cli_profile;
+int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_t len);
+void cli_profile_free(cli_profile *p);
+/* scene files: from a path, or from an open stream named name */
+int cli_read_scene_stream(cli_options *opts, FILE *f, const char *name);
 int cli_validate(int argc, char **argv, int first);
 int cli_bench(int argc, char **argv, int first);
 int cli_sweep(int argc, char **argv, int first);

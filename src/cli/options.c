@@ -128,6 +128,13 @@ int cli_read_scene_file(cli_options *o, const char *path)
   FILE *f = fopen(path, "r");
   if (!f)
     BAD("--scene: cannot open '%s': %s", path, strerror(errno));
+  int rc = cli_read_scene_stream(o, f, path);
+  fclose(f);
+  return rc;
+}
+
+int cli_read_scene_stream(cli_options *o, FILE *f, const char *path)
+{
   char line[1024], where[512];
   char seen[32][32];
   int nseen = 0, lineno = 0, rc = 0;
@@ -170,7 +177,6 @@ int cli_read_scene_file(cli_options *o, const char *path)
     if ((rc = cli_apply(o, key, *val ? val : NULL, where)))
       break;
   }
-  fclose(f);
   return rc;
 }
 

@@ -56,64 +56,24 @@ static int against_file(const cli_options *o, const char *path)
     fprintf(stderr, "softdrop: --against: cannot open '%s': %s\n", path, strerror(errno));
     return EXIT_INPUT;
   }
-  size_t cap = 1024, n = 0;
-  double *x = malloc(cap * sizeof(double)), *h = malloc(cap * sizeof(double));
-  double *d = malloc(cap * sizeof(double));
-  int has_slope = -1, lineno = 0;
-  char line[4096];
-  while (fgets(line, sizeof line, f)) {
-    lineno++;
-    line[strcspn(line, "\r\n")] = '\0';
-    char *hash = strchr(line, '#');
-    if (hash) *hash = '\0';
-    char *p = line, *end;
-    double v[3];
-    int nv = 0;
-    while (nv < 4) {
-      while (*p == ' ' || *p == '\t' || *p == ',' || *p == '\r' || *p == '\n') p++;
-      if (!*p) break;
-      if (nv == 3) { nv = 4; break; }
-      errno = 0;
-      v[nv] = strtod(p, &end);
-      if (end == p || !isfinite(v[nv]) || errno == ERANGE) {
-        fprintf(stderr, "softdrop: --against %s:%d: expected numbers 'x h [h']', got '%.40s'\n", path, lineno, p);
-        fclose(f); free(x); free(h); free(d);
-        return EXIT_INPUT;
-      }
-      nv++;
-      p = end;
-    }
-    if (nv == 0) continue;
-    if (nv < 2 || nv > 3 || (has_slope >= 0 && (nv == 3) != has_slope)) {
-      fprintf(stderr, "softdrop: --against %s:%d: expected %s columns (x h%s), got %d\n", path, lineno,
-              has_slope == 1 ? "3" : (has_slope == 0 ? "2" : "2 or 3"), has_slope == 1 ? " h'" : "", nv);
-      fclose(f); free(x); free(h); free(d);
-      return EXIT_INPUT;
-    }
-    has_slope = nv == 3;
-    if (v[0] < 0) v[0] = -v[0]; /* the profile is even */
-    if (n == cap) {
-      cap *= 2;
-      x = realloc(x, cap * sizeof(double));
-      h = realloc(h, cap * sizeof(double));
-      d = realloc(d, cap * sizeof(double));
-    }
-    x[n] = v[0]; h[n] = v[1]; d[n] = nv == 3 ? v[2] : 0.0;
-    n++;
-  }
+  cli_profile prof;
+  char err[1024];
+  int rc = cli_read_profile(f, path, &prof, err, sizeof err);
   fclose(f);
-  if (n == 0) {
-    fprintf(stderr, "softdrop: --against %s: no data lines (expected columns x h [h'])\n", path);
-    free(x); free(h); free(d);
-    return EXIT_INPUT;
+  if (rc) {
+    fprintf(stderr, "softdrop: %s\n", err);
+    return rc;
   }
+  size_t n = prof.n;
+  double *x = prof.x, *h = prof.h, *d = prof.dh;
+  int has_slope = prof.has_slope;
   sd_result r;
   sd_solution *sol;
   sd_mesh *mesh;
   int st = sd_solve_scene_keep(&o->scene, &r, &sol, &mesh);
   if ((st != SD_SUCCESS && st != SD_ETOL) || !sol) {
     fprintf(stderr, "softdrop: solve failed: %s\n", sd_strerror(st));
-    free(x); free(h); free(d);
+    cli_profile_free(&prof);
     sd_solution_free(sol); sd_mesh_free(mesh);
     return EXIT_TOL;
   }
@@ -145,7 +105,7 @@ static int against_file(const cli_options *o, const char *path)
   sd_kernel_workspace_free(ws);
   sd_solution_free(sol);
   sd_mesh_free(mesh);
-  free(x); free(h); free(d);
+  cli_profile_free(&prof);
   return EXIT_OK;
 }
 

@@ -1,0 +1,97 @@
+/* profile_file.c: reading a user's profile table (validate --against):
+ * columns x h [h'], '#' comments, blank lines, any spacing or commas; the
+ * same number of columns on every data line.  A malformed line is refused
+ * with its number and what was expected. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+
+void cli_profile_free(cli_profile *p)
+{
+  free(p->x);
+  free(p->h);
+  free(p->dh);
+  p->x = p->h = p->dh = NULL;
+  p->n = 0;
+}
+
+int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_t len)
+{
+  size_t cap = 256;
+  p->n = 0;
+  p->has_slope = -1;
+  p->x = malloc(cap * sizeof(double));
+  p->h = malloc(cap * sizeof(double));
+  p->dh = malloc(cap * sizeof(double));
+  if (!p->x || !p->h || !p->dh) {
+    snprintf(err, len, "--against: out of memory");
+    cli_profile_free(p);
+    return EXIT_INPUT;
+  }
+  char line[4096];
+  int lineno = 0;
+  while (fgets(line, sizeof line, f)) {
+    lineno++;
+    if (!strchr(line, '\n') && !feof(f)) {
+      snprintf(err, len, "--against %s:%d: line longer than %zu characters", name, lineno, sizeof line - 2);
+      cli_profile_free(p);
+      return EXIT_INPUT;
+    }
+    line[strcspn(line, "\r\n")] = '\0';
+    char *hash = strchr(line, '#');
+    if (hash) *hash = '\0';
+    char *q = line, *end;
+    double v[3];
+    int nv = 0;
+    for (;;) {
+      while (*q == ' ' || *q == '\t' || *q == ',') q++;
+      if (!*q) break;
+      if (nv == 3) { nv = 4; break; }
+      errno = 0;
+      v[nv] = strtod(q, &end);
+      if (end == q || !isfinite(v[nv]) || errno == ERANGE) {
+        snprintf(err, len, "--against %s:%d: expected numbers 'x h [h']', got '%.40s'", name, lineno, q);
+        cli_profile_free(p);
+        return EXIT_INPUT;
+      }
+      nv++;
+      q = end;
+    }
+    if (nv == 0)
+      continue;
+    if (nv < 2 || nv > 3 || (p->has_slope >= 0 && (nv == 3) != p->has_slope)) {
+      snprintf(err, len, "--against %s:%d: expected %s columns (x h%s), got %d", name, lineno,
+               p->has_slope == 1 ? "3" : (p->has_slope == 0 ? "2" : "2 or 3"),
+               p->has_slope == 1 ? " h'" : "", nv > 3 ? 4 : nv);
+      cli_profile_free(p);
+      return EXIT_INPUT;
+    }
+    p->has_slope = nv == 3;
+    if (p->n == cap) {
+      cap *= 2;
+      double *nx = realloc(p->x, cap * sizeof(double));
+      if (nx) p->x = nx;
+      double *nh = realloc(p->h, cap * sizeof(double));
+      if (nh) p->h = nh;
+      double *nd = realloc(p->dh, cap * sizeof(double));
+      if (nd) p->dh = nd;
+      if (!nx || !nh || !nd) {
+        snprintf(err, len, "--against: out of memory");
+        cli_profile_free(p);
+        return EXIT_INPUT;
+      }
+    }
+    p->x[p->n] = fabs(v[0]); /* the profile is even */
+    p->h[p->n] = v[1];
+    p->dh[p->n] = nv == 3 ? v[2] : 0.0;
+    p->n++;
+  }
+  if (p->n == 0) {
+    snprintf(err, len, "--against %s: no data lines (expected columns x h [h'])", name);
+    cli_profile_free(p);
+    return EXIT_INPUT;
+  }
+  return 0;
+}

@@ -1,0 +1,116 @@
+/* usage.c: the help texts of the commands, and the options the library does
+ * not implement yet (kept apart from main so that the parsers link alone). */
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+void cli_usage(FILE *out, const char *command)
+{
+  if (command && !strcmp(command, "sweep")) {
+    fprintf(out, "usage: softdrop sweep [scene options] --vary NAME --from X --to Y --points N\n"
+            "                      [--linear] [--shard K/N] [--table tsv|csv|jsonl] [--output FILE]\n\n"
+            "Many scenes, one table: NAME is softness (default), gamma-ratio, width, tol\n"
+            "or young; log-spaced from X to Y unless --linear.  One row a scene, in order,\n"
+            "the JSON keys of solve as columns plus status (ok, tol: the estimate exceeded\n"
+            "--tol, failed: inputs only).  Rows are flushed as they finish; with --output\n"
+            "they go to FILE.partial, renamed to FILE at the end.  --shard K/N keeps the\n"
+            "scenes i with i mod N = K-1: the shards concatenated and sorted by the varied\n"
+            "column give the one-run table.  Real-space scenes run in parallel (OpenMP).\n"
+            "Exit 1 when any scene did not reach --tol or failed.\n");
+    return;
+  }
+  if (command && !strcmp(command, "bench")) {
+    fprintf(out, "usage: softdrop bench [scene options]\n\n"
+            "Speed against error for one scene: the real-space solve at --tol 1e-4 ..\n"
+            "1e-10 and the Fourier method (far field subtracted) over grid sizes, against\n"
+            "the real-space solve at --tol 1e-12.  One TSV table on stdout.  The full\n"
+            "study against closed-form references is make bench.\n");
+    return;
+  }
+  if (command && !strcmp(command, "validate")) {
+    fprintf(out,
+      "usage: softdrop validate [solve options] [--against FILE]\n"
+      "\n"
+      "Solve the scene by the real-space method, by the Fourier method on a\n"
+      "periodic grid, and by oscillatory quadrature of the inverse transform\n"
+      "(h(0), h(1), and for A = 0 the one-sided slopes), and print them side by\n"
+      "side with their differences.  Exit 0 when they agree within the combined\n"
+      "error estimates, 1 when not (the quantity is named on stderr).\n"
+      "\n"
+      "  --against FILE   compare the real-space profile with your own: columns\n"
+      "                   x h [h'], # comments, any spacing; prints the largest\n"
+      "                   differences and where, and the angles when slopes are given\n");
+    return;
+  }
+  if (!command) {
+    fprintf(out,
+      "usage: softdrop COMMAND [options]\n"
+      "\n"
+      "A liquid drop on a thick incompressible elastic solid: solid deflection\n"
+      "and contact angles (Lubbers et al., J. Fluid Mech. 2014).\n"
+      "\n"
+      "commands:\n"
+      "  solve      one scene, solved and summarised (the default command)\n"
+      "  sweep      many scenes, one table (one option varied, rows in order)\n"
+      "  validate   real-space against Fourier and quadrature, or --against FILE\n"
+      "  bench      speed against error for one scene (the full study: make bench)\n"
+      "\n"
+      "softdrop COMMAND --help describes the options of a command.\n");
+    return;
+  }
+  fprintf(out,
+    "usage: softdrop solve [options]\n"
+    "\n"
+    "Solve one scene by the real-space boundary-integral method: the traction\n"
+    "on a mesh graded from the scene's own length scales and --tol, one LU\n"
+    "factorization, then theta from the horizontal Neumann condition.\n"
+    "\n"
+    "scene options (units: R the drop half-width; gamma the liquid tension):\n"
+    "  --geometry 2d|axi     2D drop or axisymmetric drop (only 2d yet)   [2d]\n"
+    "  --softness S          gamma/(E R): 0 (rigid) or 1e-12 .. 1e8        [1]\n"
+    "  --gamma-ratio C       gamma/gamma_s in [1e-3, 1]                    [0.1]\n"
+    "  --width A             a/R: 0 (Dirac line forces) or 1e-12 .. 0.1    [1e-5]\n"
+    "  --tol T               target relative accuracy, 1e-12 .. 1e-2       [1e-8]\n"
+    "  --method bie|fft      real space, or the Fourier reference on a periodic\n"
+    "                        grid (FFTW); with fft: --fft-far-field subtract|none\n"
+    "                        (subtract the periodic images of the algebraic far\n"
+    "                        field, or the paper's plain method), --grid N and\n"
+    "                        --period L (half-period) instead of the automatic\n"
+    "                        choice; a grid that does not fit in memory is refused.\n"
+    "                        With A = 0 the FFT takes h' at x = 1 (the mean of the\n"
+    "                        two sides) and the exact jump -c sin(theta): the grid\n"
+    "                        extrema converge to the Gibbs overshoot instead.  [bie]\n"
+    "  --assembly dense|sparse|auto   BIE system storage (dense only yet) [auto]\n"
+    "  --young DEG           Young's angle (only 90 yet)                   [90]\n"
+    "  --nonlinear           exact solid-tension curvature (not yet)\n"
+    "  --fixed-volume        hold the drop volume fixed (not yet)\n"
+    "  --scene FILE          key = value lines (keys as the long options,\n"
+    "                        # comments); the command line wins\n"
+    "\n"
+    "output options:\n"
+    "  --format text|json    human-readable lines or one JSON object      [text]\n"
+    "  --profile FILE        also write x, h, h', H (liquid arc) to FILE,\n"
+    "                        log-spaced in |x-1| to show the ridge\n"
+    "\n"
+    "Angles in degrees.  theta_sl, theta_sv are the extreme solid slopes on\n"
+    "either side of the contact line (one-sided limits when A = 0).  The\n"
+    "error_estimate compares the reported solve with one on a coarser mesh;\n"
+    "when it exceeds --tol the numbers are printed, a warning goes to stderr\n"
+    "and the exit status is 1.  Bad input: exit 2, nothing on stdout.\n");
+}
+
+int cli_not_yet(const cli_options *o, char *err, size_t len)
+{
+  const sd_scene *s = &o->scene;
+  const char *what = NULL;
+  if (s->geometry == SD_GEOMETRY_AXI) what = "--geometry axi";
+  else if (s->assembly == SD_ASSEMBLY_SPARSE) what = "--assembly sparse";
+  else if (s->young_deg != 90.0) what = "--young other than 90";
+  else if (s->nonlinear) what = "--nonlinear";
+  else if (s->fixed_volume && s->method == SD_METHOD_FFT) what = "--fixed-volume with --method fft";
+  if (!what)
+    return 0;
+  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --geometry 2d, --assembly dense|auto, --young 90)", what);
+  return 1;
+}
+
