@@ -38,7 +38,7 @@ tests_fuzz_regress_LDADD = $(SD_LIBS)
 
 TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_fuzz_corpus.sh tests/test_cli.sh
 TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/.keep m4/.keep .ci/run bench/accuracy.c bench/speed.c bench/speed.gp
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/figures.sh data/figures.gp m4/.keep .ci/run bench/accuracy.c bench/speed.c bench/speed.gp
 
 # speed against error (README): make bench writes bench/accuracy.tsv
 EXTRA_PROGRAMS = bench/accuracy bench/speed
@@ -56,6 +56,10 @@ bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT)
 	./bench/speed$(EXEEXT) | tee bench/speed.tsv
 	./bench/speed$(EXEEXT) --gibbs | tee bench/gibbs.tsv
 	if command -v gnuplot >/dev/null; then gnuplot -e "tsv='bench/speed.tsv'; out='bench/speed.png'" $(srcdir)/bench/speed.gp; else echo "gnuplot not installed: no plot"; fi
+
+figures: src/softdrop$(EXEEXT)
+	$(SHELL) $(srcdir)/data/figures.sh $(abs_top_builddir)/src/softdrop $(srcdir)/data figures
+.PHONY: figures
 
 bench-quick: bench/accuracy$(EXEEXT)
 	./bench/accuracy$(EXEEXT) --quick

@@ -1,0 +1,45 @@
+# figures.gp: draws the figures from the tables written by figures.sh
+# sweep table columns: 2 softness, 8 theta, 11 theta_s, 12 epsilon, 14 h1,
+# 26-29 dF_el dF_S dF_gamma dF_total (with --fixed-volume)
+set terminal pngcairo size 1000,700 font ",11" noenhanced
+set datafile separator "\t"
+set datafile missing "-"
+S = "0.01 0.1 1 10"
+
+set output dir."/fig2.png"
+set multiplot layout 2,1 title "Fig. 2: drop (H) and solid (h) shapes, c = 0.3, A = 0"
+set xlabel "x / R"; set ylabel "height / R"
+set xrange [0:2]
+set key top right
+plot for [s in S] sprintf("%s/fig2_S%s.prof", dir, s) using 1:2 with lines lw 2 title sprintf("solid, S = %s", s), \
+     for [s in S] sprintf("%s/fig2_S%s.prof", dir, s) using 1:($4) with lines dt 2 title sprintf("drop, S = %s", s)
+set title "zoom near the contact line, vertical scale x40"
+set xrange [0.9:1.1]; set ylabel "40 h / R"
+plot for [s in S] sprintf("%s/fig2_S%s.prof", dir, s) using 1:(40*$2) with lines lw 2 title sprintf("S = %s", s)
+unset multiplot
+unset title; set autoscale x
+
+set output dir."/fig3.png"
+set logscale x; set format x "1e%T"
+set xlabel "softness S = gamma/(E R)"; set ylabel "degrees"
+set title "Fig. 3: double transition, c = 0.1, A = 1e-5 (2D)"
+set key top left
+plot dir."/fig3.tsv" using 2:(180-$11) skip 1 with linespoints pt 7 ps 0.6 title "pi - theta_S (cusp: S ~ A)", \
+     dir."/fig3.tsv" using 2:12 skip 1 with linespoints pt 5 ps 0.6 title "epsilon (rotation: S ~ 1)", \
+     dir."/fig3.tsv" using 2:(90-$8) skip 1 with lines dt 2 title "90 - theta"
+
+set output dir."/fig4a.png"
+set logscale xy; set format y "1e%T"
+set ylabel "h(1) / R"
+set title "Fig. 4a: contact-line elevation, c = 0.1, A = 0 (2D)"
+plot dir."/fig4a.tsv" using 2:14 skip 1 with linespoints pt 7 ps 0.6 title "h(1)"
+
+set output dir."/fig4b.png"
+unset logscale y; set format y "%g"
+set xlabel "S0 = gamma/(E R0)"; set ylabel "energy / (gamma R0), relative to the rigid drop"
+set title "Fig. 4b: energies at fixed volume, c = 0.5"
+set key bottom left
+plot dir."/fig4b.tsv" using 2:26 skip 1 with linespoints pt 7 ps 0.6 title "F_el", \
+     dir."/fig4b.tsv" using 2:27 skip 1 with linespoints pt 5 ps 0.6 title "F_S", \
+     dir."/fig4b.tsv" using 2:28 skip 1 with linespoints pt 9 ps 0.6 title "F_gamma", \
+     dir."/fig4b.tsv" using 2:29 skip 1 with linespoints pt 13 ps 0.8 lw 2 title "total"
