@@ -107,6 +107,26 @@ int main(void)
       double tr = ref_theta(c, mw, md);
       check_close(r.theta, tr, 0, 1e-12, "theta against the closed form (S=%g c=%g)", S, c);
     }
+  /* the paper's laws for h(1) (2D, A = 0): S ln S for S << 1, ln(S)/S for
+   * S >> 1: the fitted exponent of h(1)/|ln S| against S */
+  {
+    double Sp[4] = {1e-7, 1e-6, 1e4, 1e5}, h[4];
+    for (int i = 0; i < 4; i++) {
+      sd_scene sc;
+      sd_scene_set_default(&sc);
+      sc.softness = Sp[i];
+      sc.width = 0.0;
+      sc.tol = 1e-6;
+      sd_result r;
+      sd_solve_scene(&sc, &r);
+      h[i] = r.h1 / fabs(log(Sp[i]));
+    }
+    double p_small = log(h[1] / h[0]) / log(Sp[1] / Sp[0]);
+    double p_large = log(h[3] / h[2]) / log(Sp[3] / Sp[2]);
+    check_close(p_small, 1.0, 0, 0.05, "h(1) ~ S ln S for S << 1: fitted exponent of h(1)/|ln S|");
+    check_close(p_large, -1.0, 0, 0.05, "h(1) ~ ln(S)/S for S >> 1: fitted exponent of h(1)/ln S");
+  }
+
   /* fixed volume, c = 0.5 (the paper's Fig. 4b): F_S rises, F_gamma falls
    * faster, the total falls monotonically; F_el rises, then returns
    * towards zero; the volume is held */
