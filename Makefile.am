@@ -16,7 +16,7 @@ src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
-check_PROGRAMS = tests/test_closed_form tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress
+check_PROGRAMS = tests/example tests/test_closed_form tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress
 tests_test_closed_form_SOURCES = tests/test_closed_form.c tests/reference.c tests/reference.h tests/check.h
 tests_test_closed_form_CPPFLAGS = -I$(srcdir)/src
 tests_test_closed_form_LDADD = $(SD_LIBS)
@@ -32,13 +32,24 @@ tests_test_spectral_LDADD = $(SD_LIBS)
 tests_test_energy_SOURCES = tests/test_energy.c tests/reference.c tests/reference.h tests/check.h
 tests_test_energy_CPPFLAGS = -I$(srcdir)/src
 tests_test_energy_LDADD = $(SD_LIBS)
+tests_example_SOURCES = tests/example.c
+tests_example_CPPFLAGS = -I$(srcdir)/src
+tests_example_LDADD = $(SD_LIBS)
 tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usage.c src/cli/profile_file.c src/cli/cli.h
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_fuzz_corpus.sh tests/test_cli.sh
+TESTS = tests/example tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_fuzz_corpus.sh tests/test_cli.sh
 TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/figures.sh data/figures.gp m4/.keep .ci/run bench/accuracy.c bench/speed.c bench/speed.gp
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/speed.gp
+
+pkgconfigdir = $(libdir)/pkgconfig
+pkgconfig_DATA = softdrop.pc
+
+# the man page, generated from --help (man/gen.sh)
+man_MANS = softdrop.1
+softdrop.1: src/softdrop$(EXEEXT) $(srcdir)/man/gen.sh
+	$(SHELL) $(srcdir)/man/gen.sh ./src/softdrop$(EXEEXT) $(PACKAGE_VERSION) > $@
 
 # speed against error (README): make bench writes bench/accuracy.tsv
 EXTRA_PROGRAMS = bench/accuracy bench/speed
@@ -48,7 +59,7 @@ bench_speed_LDADD = $(SD_LIBS)
 bench_accuracy_SOURCES = bench/accuracy.c tests/reference.c tests/reference.h
 bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_accuracy_LDADD = $(SD_LIBS)
-CLEANFILES = $(EXTRA_PROGRAMS)
+CLEANFILES = $(EXTRA_PROGRAMS) softdrop.1
 
 bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT)
 	@mkdir -p bench

@@ -39,5 +39,5 @@ AC_OPENMP
 AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 
-AC_CONFIG_FILES([Makefile])
+AC_CONFIG_FILES([Makefile softdrop.pc])
 AC_OUTPUT
