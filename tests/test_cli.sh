@@ -123,6 +123,28 @@ expect_bad "--output" sweep --from 1e-3 --to 1e-2 --points 2 --output /nonexiste
 "$SOFTDROP" sweep --width 0 --from 1e-3 --to 1e-2 --points 2 --table jsonl >"$tmp/j" 2>/dev/null
 [ "$(grep -c '^{"geometry"' "$tmp/j")" -eq 2 ] && ok "sweep --table jsonl: one object a line" || bad "jsonl rows"
 
+# faults: a full disk, and a sweep interrupted by SIGINT
+"$SOFTDROP" solve --width 0 >/dev/full 2>"$tmp/fe"
+rc=$?
+[ $rc -eq 2 ] && grep -q "standard output" "$tmp/fe" && ok "solve >/dev/full: exit 2 with a message" || bad "solve >/dev/full: rc=$rc"
+"$SOFTDROP" sweep --width 0 --from 1e-3 --to 1 --points 3 >/dev/full 2>"$tmp/fe"
+rc=$?
+[ $rc -eq 2 ] && grep -q "cannot write" "$tmp/fe" && ok "sweep >/dev/full: exit 2 with a message" || bad "sweep >/dev/full: rc=$rc $(cat "$tmp/fe")"
+"$SOFTDROP" sweep --width 1e-9 --tol 1e-10 --from 1e-3 --to 1e3 --points 400 --output "$tmp/int.tsv" 2>"$tmp/ie" &
+pid=$!
+for i in $(seq 1 300); do
+  [ "$(wc -l <"$tmp/int.tsv.partial" 2>/dev/null || echo 0)" -ge 2 ] && break
+  sleep 0.1
+done
+kill -INT $pid
+wait $pid
+rc=$?
+rows=$(tail -n +2 "$tmp/int.tsv.partial" 2>/dev/null | wc -l)
+whole=$(awk -F"\t" 'NF != 25 { bad++ } END { print bad + 0 }' "$tmp/int.tsv.partial" 2>/dev/null)
+if [ $rc -eq 130 ] && [ "$rows" -ge 1 ] && [ "$whole" = 0 ] && [ ! -e "$tmp/int.tsv" ] && grep -q interrupted "$tmp/ie"; then
+  ok "sweep interrupted by SIGINT: exit 130, $rows whole rows kept in FILE.partial"
+else bad "sweep SIGINT: rc=$rc rows=$rows badlines=$whole $(cat "$tmp/ie")"; fi
+
 # the rigid solid writes a flat profile
 "$SOFTDROP" --softness 0 --profile "$tmp/flat.prof" >/dev/null 2>&1
 rc=$?

@@ -1,6 +1,7 @@
 /* main.c: the softdrop command: dispatch to the subcommands, map library
  * status codes to exit codes (0 success, 1 tolerance not reached or solve
  * failure, 2 bad input). */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -73,7 +74,20 @@ static int cmd_solve(int argc, char **argv, int first)
   return rc;
 }
 
+static int dispatch(int argc, char **argv);
+
+/* a full disk or a closed pipe must not pass for success */
 int main(int argc, char **argv)
+{
+  int rc = dispatch(argc, argv);
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    fprintf(stderr, "softdrop: cannot write the standard output: %s\n", strerror(errno ? errno : EIO));
+    return EXIT_INPUT;
+  }
+  return rc;
+}
+
+static int dispatch(int argc, char **argv)
 {
   if (argc < 2)
     return cmd_solve(argc, argv, 1);

@@ -11,8 +11,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <unistd.h>
 #include "cli.h"
+
+/* SIGINT or SIGTERM: start no further scene; the finished rows stay */
+static volatile sig_atomic_t interrupted = 0;
+static void on_signal(int sig) { interrupted = sig; }
 
 static int numeric_key(const char *k)
 {
@@ -145,9 +150,17 @@ int cli_sweep(int argc, char **argv, int first)
   cli_print_header(out, &o, table);
   fflush(out);
   int progress = isatty(2), ntol = 0, nfail = 0;
+  long nrows = 0;
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
   int parallel = o.scene.method == SD_METHOD_BIE; /* the FFT planner is not thread-safe */
 #pragma omp parallel for ordered schedule(dynamic, 1) if (parallel)
   for (long i = 0; i < ns; i++) {
+    if (interrupted)
+      continue;
     sd_result r;
     memset(&r, 0, sizeof r);
     int st;
@@ -163,18 +176,34 @@ int cli_sweep(int argc, char **argv, int first)
       st = sd_solve_scene(&sc[i].scene, &r);
     }
 #pragma omp ordered
-    {
+    if (!interrupted) {
+      nrows++;
       const char *status = st == SD_SUCCESS ? "ok" : (st == SD_ETOL ? "tol" : "failed");
       if (st == SD_ETOL) ntol++;
       else if (st != SD_SUCCESS) nfail++;
       cli_print_row(out, &sc[i], &r, table, status);
-      fflush(out);
+      if (fflush(out) != 0 && !interrupted)
+        interrupted = -1; /* a write error: stop as for a signal */
       if (progress)
         fprintf(stderr, "\rsoftdrop sweep: %ld of %ld", i + 1, ns);
     }
   }
   if (progress)
     fprintf(stderr, "\n");
+  if (interrupted) {
+    int err = errno;
+    if (output)
+      fclose(out);
+    if (interrupted < 0)
+      fprintf(stderr, "softdrop: sweep: cannot write %s: %s (%ld of %ld rows written)\n",
+              output ? part : "the standard output", strerror(err ? err : EIO), nrows, ns);
+    else
+      fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written%s%s\n",
+              (int)interrupted, nrows, ns, output ? " to " : "", output ? part : "");
+    free(part);
+    free(sc);
+    return interrupted < 0 ? EXIT_INPUT : 128 + (int)interrupted;
+  }
   int bad = 0;
   if (output) {
     bad = ferror(out) | (fclose(out) != 0);
