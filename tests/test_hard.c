@@ -1,0 +1,60 @@
+/* test_hard.c: hard scenes (issue list of NUMERICS.md): A = 1e-12,
+ * S = 1e-12 and 1e8, c = 1e-3 and 1, S/A from 1e-3 to 1e9, and colliding
+ * scales (A = 3SG/2).  Each must give finite numbers and either meet --tol
+ * (checked against the closed form or the Gaussian convolution where those
+ * keep their digits) or say SD_ETOL with an estimate above --tol. */
+#include <stdlib.h>
+#include "softdrop.h"
+#include "reference.h"
+#include "check.h"
+
+static void hard(double S, double c, double A, double tol)
+{
+  sd_scene sc;
+  sd_scene_set_default(&sc);
+  sc.softness = S;
+  sc.gamma_ratio = c;
+  sc.width = A;
+  sc.tol = tol;
+  sd_result r;
+  int st = sd_solve_scene(&sc, &r);
+  double v[] = {r.theta, r.theta_sl, r.theta_sv, r.h0, r.h1, r.F_el, r.F_S, r.area, r.error_estimate};
+  int finite = 1;
+  for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+    finite &= isfinite(v[i]);
+  int honest = st == SD_SUCCESS ? r.error_estimate <= tol : (st == SD_ETOL && r.error_estimate > tol);
+  check_true(finite && honest, "S=%g c=%g A=%g tol=%g: status %d, estimate %.2e, N %zu, finite %d",
+             S, c, A, tol, st, r.error_estimate, r.unknowns, finite);
+  double k = 1.5 * S / c;
+  if (st != SD_SUCCESS || k > 1e3 || S * 1e4 < 1e-12)
+    return; /* the references lose digits there (or h is below 1e-12 anyway) */
+  double mw, md, h1;
+  if (A == 0.0) {
+    mw = ref_dirac_slope(S, c, 1.0, -1);
+    md = ref_dirac_slope(S, c, 1.0, 1);
+    h1 = ref_dirac_height(S, c, 1.0);
+  } else {
+    ref_gauss_extrema(S, c, A, &mw, &md);
+    h1 = ref_gauss_height(S, c, A, 0.0);
+  }
+  double th = ref_theta(c, mw, md), s = sin(th);
+  check_close(r.theta_sl, atan(s * mw), 0, 10 * tol + 1e-14, "  theta_SL against the reference");
+  check_close(r.h1, s * h1, 10 * tol, 1e-14, "  h(1) against the reference");
+}
+
+int main(void)
+{
+  hard(1.0, 0.1, 1e-12, 1e-8);     /* the smallest force width */
+  hard(1e-12, 0.1, 1e-5, 1e-8);    /* the stiffest solid, S/A = 1e-7 */
+  hard(1e-12, 0.1, 0.0, 1e-8);
+  hard(1e8, 0.1, 1e-5, 1e-8);      /* the softest */
+  hard(1e8, 1e-3, 0.0, 1e-8);      /* k = 1.5e11 */
+  hard(1e-3, 1e-3, 1e-5, 1e-8);    /* stiff solid tension: G = 1000 */
+  hard(1.0, 1.0, 1e-5, 1e-8);      /* large slopes of the linear model */
+  hard(1e-9, 0.1, 1e-6, 1e-8);     /* S/A = 1e-3 */
+  hard(1e-3, 0.1, 1e-12, 1e-8);    /* S/A = 1e9 */
+  hard(1e-6, 0.1, 1.5e-5, 1e-8);   /* A = 3SG/2: the scales collide */
+  hard(1e-2, 1.0, 1.5e-2, 1e-8);   /* again, with c = 1 */
+  hard(1e-12, 1e-3, 1e-12, 1e-6);  /* both tiny */
+  return check_summary();
+}
