@@ -22,6 +22,7 @@ double sd_clock(void)
 
 static void rigid_result(sd_result *r)
 {
+  r->stage = NULL;
   r->theta = 0.5 * M_PI;
   r->theta_sl = r->theta_sv = r->epsilon = 0.0;
   r->theta_s = M_PI;
@@ -50,15 +51,19 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   sd_solution *sol = sd_solution_alloc(mesh);
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
   int status = SD_ENOMEM;
+  res->stage = "allocation";
   if (!sol || !ws)
     goto done;
+  res->stage = "assembly and LU solve of the traction";
   status = sd_solve_linear(scene, sol, sws);
   if (status)
     goto done;
   double mw, md;
+  res->stage = "contact-line slopes";
   status = sd_contact_slopes(sol, &mw, &res->u_wet, &md, &res->u_dry);
   if (status)
     goto done;
+  res->stage = "Neumann condition for theta";
   status = sd_theta_solve(scene->gamma_ratio, mw, md, &res->theta);
   if (status)
     goto done;
@@ -69,15 +74,19 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   res->epsilon = 0.5 * (res->theta_sl - res->theta_sv);
   res->h0 = s * sd_solution_height(sol, -1.0, ws);
   res->h1 = s * sd_solution_height(sol, 0.0, ws);
+  res->stage = "energies";
   status = sd_energies(sol, res->theta, res);
   if (status)
     goto done;
+  res->stage = "heights h(0), h(1)";
   res->unknowns = mesh->n;
   res->rcond = sol->rcond;
   res->seconds_assembly = sol->seconds_assembly;
   res->seconds_factor = sol->seconds_factor;
   if (!isfinite(res->h0) || !isfinite(res->h1))
     status = SD_ENAN;
+  if (!status)
+    res->stage = NULL;
 done:
   sd_kernel_workspace_free(ws);
   if (sol_out && status == SD_SUCCESS)
@@ -175,9 +184,12 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
   if (!sws)
     goto done;
   for (int i = 0; i < 3; i++) {
+    r[i].stage = NULL;
     status = sd_solve_on_mesh(scene, mesh[i], &r[i], i == 2 ? &sol : NULL, sws);
-    if (status)
+    if (status) {
+      res->stage = r[i].stage;
       goto done;
+    }
   }
   *res = r[2];
   res->error_estimate = extrapolated_error(&r[0], &r[1], &r[2]);

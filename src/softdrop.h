@@ -174,6 +174,7 @@ typedef struct {
   /* --fixed-volume (volume.c): R/R0 and energies in units gamma R0 relative
    * to the rigid drop of the same volume */
   double R_over_R0, dF_el, dF_S, dF_gamma, dF_total;
+  const char *stage; /* on failure: the stage where it happened, else NULL */
 } sd_result;
 
 /* The full driver: mesh from tol, solve, second mesh for the error

@@ -15,6 +15,7 @@ static int cmd_solve(int argc, char **argv, int first)
     return rc0;
   char msg[1024];
   sd_result r;
+  memset(&r, 0, sizeof r);
   sd_solution *sol = NULL;
   sd_mesh *mesh = NULL;
   int status;
@@ -42,7 +43,8 @@ static int cmd_solve(int argc, char **argv, int first)
     }
   }
   if (status != SD_SUCCESS && status != SD_ETOL) {
-    fprintf(stderr, "softdrop: solve failed: %s\n", sd_strerror(status));
+    fprintf(stderr, "softdrop: solve failed: %s%s%s\n", sd_strerror(status),
+            r.stage ? ", in the " : "", r.stage ? r.stage : "");
     return EXIT_TOL;
   }
   int rc = EXIT_OK;
