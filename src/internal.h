@@ -2,28 +2,33 @@
 #ifndef SD_INTERNAL_H
 #define SD_INTERNAL_H
 #include <stddef.h>
+#include "softdrop.h"
 
-/* P_0(t) .. P_nmax(t) by the three-term recurrence */
+/* rule.c: P_0(t) .. P_nmax(t) by the three-term recurrence */
 void sd_legendre_values(size_t nmax, double t, double *P);
 
-/* Index of the panel holding offset u (clamped to the mesh). */
-
-
-#include "softdrop.h"
+/* kernel.c: Int_{ua}^{X} p over panel j, and the panel interpolant at X */
 void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
                                double *r, sd_kernel_workspace *ws);
 double sd_kernel_interpolate(const sd_mesh *mesh, size_t j, const double *pj,
                              double X, sd_kernel_workspace *ws);
+
+/* mesh.c: index of the panel holding offset u (clamped to the mesh) */
 size_t sd_mesh_find_panel(const sd_mesh *mesh, double u);
 
+/* energy.c: F_el, F_S, F_gamma and the area of one solve into res */
 int sd_energies(const sd_solution *sol, double theta, sd_result *res);
+
+/* driver.c: largest difference among h0, h1 (relative) and the angles */
 double sd_result_distance(const sd_result *a, const sd_result *b);
+double sd_clock(void); /* monotonic seconds */
+
+/* singular.c: the split-off log singularity of a Dirac contact line */
+void sd_singular_set(sd_singular *sg, double softness, double gamma_ratio,
+                     double width);
 double sd_singular_value(const sd_singular *sg, double u);
 double sd_singular_hilbert(const sd_singular *sg, double u);
 double sd_singular_running(const sd_singular *sg, double u);
 double sd_singular_total(const sd_singular *sg);
 double sd_singular_potential(const sd_singular *sg, double u);
-void sd_singular_set(sd_singular *sg, double softness, double gamma_ratio,
-                     double width);
-double sd_clock(void); /* monotonic seconds */
 #endif
