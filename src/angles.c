@@ -1,7 +1,8 @@
 /* angles.c: the macroscopic angle theta from the horizontal Neumann
  * condition (MODEL.md, Angles),
  *
- *     cos(theta) = G (cos(theta_SV) - cos(theta_SL)),
+ *     cos(theta) = G_SV cos(theta_SV) - G_SL cos(theta_SL)  (G_SV = G_SL = G
+ *     in the paper),
  *     tan(theta_SL) = sin(theta) m_wet,  tan(theta_SV) = -sin(theta) m_dry,
  *
  * where m_wet, m_dry are the extreme slopes per unit sin(theta).  The
@@ -14,7 +15,7 @@
 #include <gsl/gsl_roots.h>
 #include "softdrop.h"
 
-struct neumann { double G, mw, md; };
+struct neumann { double Gw, Gd, mw, md; };
 
 /* 1/sqrt(1+a^2) - 1/sqrt(1+b^2) without cancellation */
 static double cos_difference(double a, double b)
@@ -27,12 +28,21 @@ static double neumann_residual(double theta, void *vp)
 {
   struct neumann *q = vp;
   double s = sin(theta);
-  return cos(theta) - q->G * cos_difference(s * q->md, s * q->mw);
+  /* G_d cos(SV) - G_w cos(SL) = (G_d - G_w) cos(SV) + G_w (cos SV - cos SL) */
+  double a = s * q->md;
+  return cos(theta) - (q->Gd - q->Gw) / sqrt(1.0 + a * a) -
+         q->Gw * cos_difference(a, s * q->mw);
 }
 
 int sd_theta_solve(double gamma_ratio, double m_wet, double m_dry, double *theta)
 {
-  struct neumann q = {1.0 / gamma_ratio, m_wet, m_dry};
+  return sd_theta_solve_tensions(1.0 / gamma_ratio, 1.0 / gamma_ratio, m_wet, m_dry, theta);
+}
+
+int sd_theta_solve_tensions(double G_wet, double G_dry, double m_wet,
+                            double m_dry, double *theta)
+{
+  struct neumann q = {G_wet, G_dry, m_wet, m_dry};
   if (!isfinite(m_wet) || !isfinite(m_dry))
     return SD_ENAN;
   double mid = 0.5 * M_PI;

@@ -64,7 +64,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   if (status)
     goto done;
   res->stage = "Neumann condition for theta";
-  status = sd_theta_solve(scene->gamma_ratio, mw, md, &res->theta);
+  status = sd_theta_solve_tensions(sol->G_wet, sol->G_dry, mw, md, &res->theta);
   if (status)
     goto done;
   double s = sin(res->theta);
@@ -193,6 +193,24 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
   }
   *res = r[2];
   res->error_estimate = extrapolated_error(&r[0], &r[1], &r[2]);
+  if (scene->young_deg != 90.0 && scene->width > 0.0) {
+    /* unequal tensions: the grading depth, not the order, sets the error
+     * (it falls like depth^0.6): a solve 1000 times shallower bounds it, its
+     * difference being some 60 times the error of the reported one; a tenth
+     * of it is kept as the estimate, with a margin of six */
+    sd_mesh_params par;
+    sd_mesh_params_for_tol(scene->tol, &par);
+    par.young_inner *= 1e3;
+    sd_mesh *ms = sd_mesh_alloc(scene, &par);
+    sd_result rs;
+    status = ms ? sd_solve_on_mesh(scene, ms, &rs, NULL, NULL) : SD_ENOMEM;
+    sd_mesh_free(ms);
+    if (status)
+      goto done;
+    double e = 0.1 * sd_result_distance(&r[2], &rs);
+    if (e > res->error_estimate)
+      res->error_estimate = e;
+  }
   if (!(res->error_estimate <= scene->tol))
     status = SD_ETOL;
 done:

@@ -3,7 +3,8 @@
  * All three are written with the slope alone, which the solution has
  * exactly (h' = c (P - F)), so no height is needed on the whole line:
  *   F_el = (1/2) Int p h = -Int_0^inf P h' dx        (by parts, P(inf) = 0),
- *   F_S  = 2 G Int_0^inf (sqrt(1 + h'^2) - 1) dx     (exact root),
+ *   F_S  = 2 Int_0^inf G(x) (sqrt(1 + h'^2) - 1) dx  (exact root; G(x) the
+ *          solid tension of the side, G_SL under the drop, G_SV outside),
  *   area = (theta - sin cos)/sin^2 + 2 Int_0^1 x h' dx (by parts),
  *   F_gamma = 2 theta / sin(theta).
  */
@@ -15,7 +16,7 @@
 int sd_energies(const sd_solution *sol, double theta, sd_result *res)
 {
   const sd_mesh *m = sol->mesh;
-  double s = sin(theta), c = sol->gamma_ratio, G = 1.0 / c;
+  double s = sin(theta);
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
   double *r = malloc(m->order * sizeof(double));
   if (!ws || !r) {
@@ -34,9 +35,10 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res)
         P += r[i] * sol->p[o + i];
       if (sol->sing.alpha != 0.0)
         P += sol->sing.alpha * sd_singular_running(&sol->sing, u);
-      double dh = s * c * (P - sd_line_force_cumulative(u, sol->width));
+      double G = u < 0.0 ? sol->G_wet : sol->G_dry; /* the side's solid tension */
+      double dh = s * (P - sd_line_force_cumulative(u, sol->width)) / G;
       el -= w * s * P * dh;
-      fs += w * dh * dh / (sqrt(1.0 + dh * dh) + 1.0);
+      fs += G * w * dh * dh / (sqrt(1.0 + dh * dh) + 1.0);
       if (u < 0.0)
         ar += w * (1.0 + u) * dh;
     }
@@ -44,7 +46,7 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res)
   free(r);
   sd_kernel_workspace_free(ws);
   res->F_el = el;
-  res->F_S = 2.0 * G * fs;
+  res->F_S = 2.0 * fs;
   res->F_gamma = 2.0 * theta / s;
   res->area = (theta - s * cos(theta)) / (s * s) + 2.0 * ar;
   return isfinite(el) && isfinite(fs) && isfinite(ar) ? SD_SUCCESS : SD_ENAN;

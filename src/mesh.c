@@ -28,6 +28,13 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   p->ratio = 2.0;
   p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
   p->inner = 1e-3;
+  /* unequal tensions (A > 0): the jump of k at the contact line leaves an
+   * error that falls only like (depth)^0.6 of the grading (measured, S = 1e-4
+   * and 1, theta_Y = 60: 4.6e-5, 7e-7, 1.2e-8 at depths 1e-3, 1e-6, 1e-9 of
+   * the core panel): grade to (tol / 1e-2)^2 */
+  p->young_inner = pow(t / 1e-2, 2.0);
+  if (p->young_inner > 1e-3) p->young_inner = 1e-3;
+  if (p->young_inner < 1e-14) p->young_inner = 1e-14;
   /* per-panel orders are supported, but lowering the order of the small
    * panels near the contact line cost height digits far beyond what their
    * weight predicts (S = 1, A = 1e-9: 1e-12 -> 1e-10 with 8 points there),
@@ -178,9 +185,17 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
   if (A > 0.0) {
     core = 8.0 * A;
     size_t ncore = 3;
-    nl = graded_distances(core, ncore, par->step_panel, 0, par->ratio, 2.0,
+    double step = par->step_panel;
+    /* unequal tensions: k jumps at the contact line and p has a power-law
+     * singularity there, graded like the Dirac case */
+    if (scene->young_deg != 90.0) {
+      double deep = par->young_inner * core / ncore;
+      if (deep < step)
+        step = deep;
+    }
+    nl = graded_distances(core, ncore, step, 0, par->ratio, 2.0,
                           par->ratio, 1.0, dl);
-    nr = graded_distances(core, ncore, par->step_panel, 0, par->ratio,
+    nr = graded_distances(core, ncore, step, 0, par->ratio,
                           10.0 * big, par->far_ratio, dmax, dr);
   } else {
     double inner = k < 1.0 ? k : 1.0;

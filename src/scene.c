@@ -53,5 +53,17 @@ int sd_scene_check(const sd_scene *s, char *msg, size_t msglen)
     FAIL("--tol must be in [1e-12, 1e-2], got %g", s->tol);
   if (!isfinite(s->young_deg) || s->young_deg <= 0.0 || s->young_deg >= 180.0)
     FAIL("--young must be in (0, 180) degrees, got %g", s->young_deg);
+  double gw, gd;
+  sd_scene_tensions(s, &gw, &gd);
+  if (!(gw > 0.0) || !(gd > 0.0))
+    FAIL("--young %g with --gamma-ratio %g makes a solid tension non-positive: need |cos(young)| < 2/gamma-ratio", s->young_deg, s->gamma_ratio);
   return SD_SUCCESS;
+}
+
+void sd_scene_tensions(const sd_scene *s, double *G_wet, double *G_dry)
+{
+  double G = 1.0 / s->gamma_ratio;
+  double cy = s->young_deg == 90.0 ? 0.0 : cos(s->young_deg * M_PI / 180.0);
+  *G_wet = G - 0.5 * cy;
+  *G_dry = G + 0.5 * cy;
 }

@@ -52,6 +52,9 @@ typedef struct {
 } sd_scene;
 
 void sd_scene_set_default(sd_scene *scene);
+/* Solid tensions over gamma on the wet and dry sides: gamma_s/gamma = 1/c
+ * on average, gamma_SV - gamma_SL = gamma cos(young) (MODEL.md, Beyond). */
+void sd_scene_tensions(const sd_scene *scene, double *G_wet, double *G_dry);
 /* Checks ranges; on failure writes a one-line message naming the option
  * and its allowed range into msg and returns SD_EINVAL. */
 int sd_scene_check(const sd_scene *scene, char *msg, size_t msglen);
@@ -85,6 +88,7 @@ typedef struct {
   double inner;     /* smallest panel (A = 0), in units of the inner scale */
   double extent;    /* truncation, in units of max(1, 3 S G / 2) */
   double step_panel; /* smallest core panel at the pressure step (A > 0) */
+  double young_inner; /* grading depth at the contact line, unequal tensions */
 } sd_mesh_params;
 
 #define SD_MAX_ORDER 40
@@ -124,6 +128,7 @@ typedef struct { double alpha, b; } sd_singular;
 typedef struct {
   const sd_mesh *mesh; /* not owned */
   double softness, gamma_ratio, width;
+  double G_wet, G_dry;  /* solid tensions over gamma under the drop and outside */
   sd_singular sing;    /* p1 = sing.alpha sigma + (smooth part at the nodes) */
   double *p;           /* smooth part of p1 at the nodes */
   double *P;           /* running integral of the smooth part at panel starts */
@@ -159,6 +164,9 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
 /* ---- angles: the horizontal Neumann condition for theta */
 int sd_theta_solve(double gamma_ratio, double m_wet, double m_dry,
                    double *theta);
+/* the same with unequal tensions: cos theta = G_dry cos theta_SV - G_wet cos theta_SL */
+int sd_theta_solve_tensions(double G_wet, double G_dry, double m_wet,
+                            double m_dry, double *theta);
 
 /* ---- result of one scene */
 typedef struct {

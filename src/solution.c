@@ -60,7 +60,7 @@ double sd_solution_slope(const sd_solution *sol, double u)
   double v = NAN;
   if (ws && r) {
     size_t j = sd_mesh_find_panel(m, u);
-    v = sol->gamma_ratio *
+    v = (u < 0.0 ? 1.0 / sol->G_wet : 1.0 / sol->G_dry) *
         (running_integral(sol, j, u, ws, r) - sd_line_force_cumulative(u, sol->width));
   }
   free(r);
@@ -107,7 +107,8 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
                          double *ubest, sd_kernel_workspace *ws, double *r)
 {
   const sd_mesh *m = sol->mesh;
-  double c = sol->gamma_ratio, A = sol->width;
+  double A = sol->width;
+  double c = wet ? 1.0 / sol->G_wet : 1.0 / sol->G_dry; /* h1' = (P - F) / G */
   double sign = wet ? 1.0 : -1.0;
   *best = -INFINITY;
   *ubest = 0.0;
@@ -165,15 +166,14 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
                       double *m_dry, double *u_dry)
 {
   const sd_mesh *m = sol->mesh;
-  double c = sol->gamma_ratio;
   if (sol->width == 0.0) {
     /* one-sided limits at the contact line: F(1-) = -1, F(1+) = 0 */
     size_t j = 0; /* the last wet panel ends at the contact line */
     while (j + 1 < m->npanels && m->ub[j] < 0.0)
       j++;
     double P1 = sol->P[j + 1] + sol->sing.alpha * sd_singular_running(&sol->sing, 0.0);
-    *m_wet = c * (P1 + 1.0);
-    *m_dry = c * P1;
+    *m_wet = (P1 + 1.0) / sol->G_wet;
+    *m_dry = P1 / sol->G_dry;
     *u_wet = *u_dry = 0.0;
     return isfinite(P1) ? SD_SUCCESS : SD_ENAN;
   }

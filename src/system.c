@@ -50,7 +50,7 @@ void sd_solution_free(sd_solution *s)
 /* Row i of the collocation matrix is stored contiguously: Amat[i*M + col],
  * i.e. the transpose in LAPACK's column-major order (solved with trans T).
  * Panel pairs far from both the target and its image take a fused loop. */
-static int assemble(const sd_mesh *mesh, double k, double width,
+static int assemble(const sd_mesh *mesh, double k_wet, double k_dry, double width,
                     const sd_singular *sg, double *Amat, double *b, int M,
                     sd_kernel_workspace *ws)
 {
@@ -61,10 +61,11 @@ static int assemble(const sd_mesh *mesh, double k, double width,
     free(c); free(r);
     return SD_ENOMEM;
   }
-  double kp = k / M_PI;
   size_t pi = 0;
   for (size_t i = 0; i < N; i++) {
     double X = mesh->u[i], Ximg = -2.0 - X;
+    /* the solid tension, and so k = 3 S G / 2, of the side the node is on */
+    double k = X < 0.0 ? k_wet : k_dry, kp = k / M_PI;
     while (i >= mesh->start[pi + 1])
       pi++;
     double *row = Amat + (size_t)M * i;
@@ -146,8 +147,8 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
   int M = (int)N, info = 0, one = 1;
-  double S = scene->softness, G = 1.0 / scene->gamma_ratio;
-  double k = 1.5 * S * G;
+  double S = scene->softness;
+  sd_scene_tensions(scene, &sol->G_wet, &sol->G_dry);
   sol->softness = S;
   sol->gamma_ratio = scene->gamma_ratio;
   sol->width = scene->width;
@@ -164,7 +165,8 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   int *ipiv = sws->ipiv, *iwork = sws->iwork;
   sd_singular_set(&sol->sing, S, scene->gamma_ratio, scene->width);
   double t0 = sd_clock();
-  status = assemble(mesh, k, scene->width, &sol->sing, Amat, b, M, ws);
+  status = assemble(mesh, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
+                    &sol->sing, Amat, b, M, ws);
   sol->seconds_assembly = sd_clock() - t0;
   t0 = sd_clock();
   if (status)

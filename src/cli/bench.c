@@ -48,6 +48,10 @@ int cli_bench(int argc, char **argv, int first)
            8e-6 * r.unknowns * r.unknowns, distance(&r, &ref));
     fflush(stdout);
   }
+  if (sc.young_deg != 90.0) {
+    printf("# no Fourier rows: the transform needs equal solid tensions (--young 90)\n");
+    return EXIT_OK;
+  }
   size_t nmax, n;
   double L, Lx;
   sc.tol = 1e-10;

@@ -81,7 +81,8 @@ void cli_usage(FILE *out, const char *command)
     "                        two sides) and the exact jump -c sin(theta): the grid\n"
     "                        extrema converge to the Gibbs overshoot instead.  [bie]\n"
     "  --assembly dense|sparse|auto   BIE system storage (dense only yet) [auto]\n"
-    "  --young DEG           Young's angle (only 90 yet)                   [90]\n"
+    "  --young DEG           Young's angle: gamma_SV - gamma_SL = gamma cos(DEG),\n"
+    "                        gamma_s their mean; A > 0 and --method bie only  [90]\n"
     "  --nonlinear           exact solid-tension curvature (not yet)\n"
     "  --fixed-volume        hold the drop volume fixed (not yet)\n"
     "  --scene FILE          key = value lines (keys as the long options,\n"
@@ -105,12 +106,15 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
   const char *what = NULL;
   if (s->geometry == SD_GEOMETRY_AXI) what = "--geometry axi";
   else if (s->assembly == SD_ASSEMBLY_SPARSE) what = "--assembly sparse";
-  else if (s->young_deg != 90.0) what = "--young other than 90";
+  else if (s->young_deg != 90.0 && s->width == 0.0)
+    what = "--young other than 90 with --width 0 (a Dirac contact line between unequal tensions)";
+  else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)
+    what = "--young other than 90 with --method fft (the Fourier method needs equal solid tensions)";
   else if (s->nonlinear) what = "--nonlinear";
   else if (s->fixed_volume && s->method == SD_METHOD_FFT) what = "--fixed-volume with --method fft";
   if (!what)
     return 0;
-  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --geometry 2d, --assembly dense|auto, --young 90)", what);
+  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --geometry 2d, --assembly dense|auto, --young with --width > 0 and --method bie)", what);
   return 1;
 }
 

@@ -135,6 +135,17 @@ int cli_validate(int argc, char **argv, int first)
   char msg[1024];
   if (against)
     return against_file(&o, against);
+  if (o.scene.young_deg != 90.0) {
+    /* the transform needs one solid tension on the whole surface */
+    sd_result b;
+    int sb = sd_solve_scene(&o.scene, &b);
+    printf("# softdrop validate: the Fourier reference does not apply with --young %g\n"
+           "# (gamma_SV != gamma_SL: the solid tension jumps at the contact line); the\n"
+           "# real-space result, whose limits make check tests (Young's law for S/A -> 0,\n"
+           "# the floating lens for S -> infinity):\n", o.scene.young_deg);
+    cli_print_result(stdout, &o, &b);
+    return sb == SD_SUCCESS ? EXIT_OK : EXIT_TOL;
+  }
   size_t n;
   double L;
   int fft_ok = cli_fft_grid(&o, &n, &L, msg, sizeof msg) == 0;

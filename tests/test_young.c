@@ -1,0 +1,82 @@
+/* test_young.c: unequal solid tensions (gamma_SV - gamma_SL = gamma
+ * cos(theta_Y)), A > 0, against the limits of MODEL.md (Beyond the paper):
+ *  - theta_Y -> 90 joins the symmetric solution continuously;
+ *  - S/A -> 0: Young's law, cos(theta) = cos(theta_Y);
+ *  - S -> infinity: the floating-lens Neumann triangle of the linear model,
+ *    theta_SV -> 0, tan(theta_SL) = sin(theta)/G_SL, cos(theta) = G_SV - G_SL cos(theta_SL);
+ *  - S << 1 << S/A: the vertical Neumann balance G_SL tan(theta_SL) +
+ *    G_SV tan(theta_SV) = sin(theta), and the mirror symmetry of the local
+ *    problem: theta_Y -> 180 - theta_Y inverts theta_SL / theta_SV.
+ * MODEL.md also states Limat's theta_SL / theta_SV = gamma_SV / gamma_SL for
+ * that regime; this model gives about the square root of it instead (see
+ * the notes of issue 7), so that is not asserted here. */
+#include <stdlib.h>
+#include "softdrop.h"
+#include "check.h"
+
+#define DEG (180.0 / M_PI)
+
+static sd_result solve(double S, double c, double A, double young, double tol, int *st)
+{
+  sd_scene sc;
+  sd_scene_set_default(&sc);
+  sc.softness = S;
+  sc.gamma_ratio = c;
+  sc.width = A;
+  sc.young_deg = young;
+  sc.tol = tol;
+  sd_result r;
+  *st = sd_solve_scene(&sc, &r);
+  return r;
+}
+
+int main(void)
+{
+  int st;
+  /* continuity at 90 degrees */
+  sd_result a = solve(1e-2, 0.1, 1e-3, 90.0, 1e-10, &st);
+  sd_result b = solve(1e-2, 0.1, 1e-3, 90.0 + 1e-9, 1e-10, &st);
+  check_true(st == SD_SUCCESS, "theta_Y = 90 + 1e-9: status %d, estimate %.2e, N %zu", st, b.error_estimate, b.unknowns);
+  check_close(b.theta, a.theta, 0, 1e-10, "theta_Y -> 90: theta joins the symmetric one");
+  check_close(b.h1, a.h1, 1e-9, 0, "theta_Y -> 90: h(1) joins the symmetric one");
+  /* Young's law for S/A -> 0 */
+  double ys[] = {60.0, 120.0};
+  for (int i = 0; i < 2; i++) {
+    sd_result r = solve(1e-9, 0.1, 1e-3, ys[i], 1e-8, &st);
+    check_true(st == SD_SUCCESS, "S/A = 1e-6, theta_Y = %g: status %d, estimate %.2e", ys[i], st, r.error_estimate);
+    check_close(r.theta * DEG, ys[i], 0, 1e-5, "S/A = 1e-6: Young's law, theta = theta_Y = %g", ys[i]);
+  }
+  /* the floating lens, S -> infinity (c = 0.3, theta_Y = 70) */
+  {
+    double c = 0.3, y = 70.0, G = 1.0 / c, cy = cos(y / DEG);
+    double Gw = G - 0.5 * cy, Gd = G + 0.5 * cy, lo = 1e-6, hi = M_PI - 1e-6;
+    for (int it = 0; it < 200; it++) {
+      double t = 0.5 * (lo + hi), sl = atan(sin(t) / Gw);
+      if (cos(t) - (Gd - Gw * cos(sl)) > 0) lo = t; else hi = t;
+    }
+    double lens = 0.5 * (lo + hi), dev[2];
+    double Ss[2] = {1e3, 1e6};
+    for (int j = 0; j < 2; j++) {
+      sd_result r = solve(Ss[j], c, 1e-7, y, 1e-8, &st); /* A small: the force zone shifts the extremum by O(A) */
+      dev[j] = fmax(fabs(r.theta - lens), fabs(r.theta_sv));
+      check_true(st == SD_SUCCESS || st == SD_ETOL, "lens S=%g: status %d", Ss[j], st);
+      check_close(r.theta * DEG, lens * DEG, 0, j ? 1e-4 : 0.05, "S=%g: the lens triangle, theta", Ss[j]);
+    }
+    check_true(dev[1] < dev[0] / 100, "lens: deviation %.2e at S=1e3, %.2e at S=1e6", dev[0], dev[1]);
+  }
+  /* S << 1 << S/A: vertical balance and mirror symmetry */
+  {
+    double c = 1.0, r[2];
+    double yy[2] = {30.0, 150.0};
+    for (int j = 0; j < 2; j++) {
+      sd_result q = solve(1e-6, c, 1e-12, yy[j], 1e-8, &st);
+      double cy = cos(yy[j] / DEG), Gw = 1.0 / c - 0.5 * cy, Gd = 1.0 / c + 0.5 * cy;
+      check_true(st == SD_SUCCESS || st == SD_ETOL, "S = 1e-6, A = 1e-12, theta_Y = %g: status %d", yy[j], st);
+      check_close(Gw * tan(q.theta_sl) + Gd * tan(q.theta_sv), sin(q.theta), 1e-4, 0,
+                  "theta_Y = %g: G_SL tan SL + G_SV tan SV = sin theta", yy[j]);
+      r[j] = q.theta_sl / q.theta_sv;
+    }
+    check_close(r[0] * r[1], 1.0, 1e-3, 0, "theta_Y 30 <-> 150 inverts theta_SL/theta_SV (%.5f, %.5f)", r[0], r[1]);
+  }
+  return check_summary();
+}
