@@ -36,22 +36,9 @@ int main(int argc, char **argv)
         double c = cs[ic], S = Ss[is], A = As[ia];
         if (quick && (ic != 1 || (is != 2 && is != 3)))
           continue;
-        /* reference */
-        double mw, md, h0, h1;
-        if (A == 0.0) {
-          mw = ref_dirac_slope(S, c, 1.0, -1);
-          md = ref_dirac_slope(S, c, 1.0, 1);
-          h0 = ref_dirac_height(S, c, 0.0);
-          h1 = ref_dirac_height(S, c, 1.0);
-        } else {
-          ref_gauss_extrema(S, c, A, &mw, &md);
-          h0 = ref_gauss_height(S, c, A, -1.0);
-          h1 = ref_gauss_height(S, c, A, 0.0);
-        }
-        double th = ref_theta(c, mw, md), s = sin(th);
-        h0 *= s;
-        h1 *= s;
-        double tsl = atan(s * mw), tsv = -atan(s * md);
+        struct ref_values rv;
+        ref_scene(S, c, A, &rv);
+        double th = rv.theta, h0 = rv.h0, h1 = rv.h1, tsl = rv.theta_sl, tsv = rv.theta_sv;
         for (size_t it = 0; it < 3; it++) {
           sd_scene sc;
           sd_scene_set_default(&sc);

@@ -86,18 +86,10 @@ int main(int argc, char **argv)
       if (quick && (is != 0 || ia > 2))
         continue;
       struct ref f;
-      double mw, md, h1;
-      if (A == 0.0) {
-        mw = ref_dirac_slope(S, c, 1.0, -1);
-        md = ref_dirac_slope(S, c, 1.0, 1);
-        h1 = ref_dirac_height(S, c, 1.0);
-      } else {
-        ref_gauss_extrema(S, c, A, &mw, &md);
-        h1 = ref_gauss_height(S, c, A, 0.0);
-      }
-      double th = ref_theta(c, mw, md), s = sin(th);
-      f.h1 = s * h1;
-      f.tsl = atan(s * mw);
+      struct ref_values rv;
+      ref_scene(S, c, A, &rv);
+      f.h1 = rv.h1;
+      f.tsl = rv.theta_sl;
       sd_scene sc;
       sd_scene_set_default(&sc);
       sc.softness = S;

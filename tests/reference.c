@@ -220,3 +220,24 @@ double ref_gauss_height_unc(double S, double c, double A, double u)
   double t2 = fabs(intK(2.0 + u, k)) + fabs(intK(u, k));
   return S * (2e-13 * t1 + 8.0 * 2.2e-16 * (t1 + t2));
 }
+
+void ref_scene(double S, double c, double A, struct ref_values *v)
+{
+  double mw, md, h0, h1;
+  if (A == 0.0) {
+    mw = ref_dirac_slope(S, c, 1.0, -1);
+    md = ref_dirac_slope(S, c, 1.0, 1);
+    h0 = ref_dirac_height(S, c, 0.0);
+    h1 = ref_dirac_height(S, c, 1.0);
+  } else {
+    ref_gauss_extrema(S, c, A, &mw, &md);
+    h0 = ref_gauss_height(S, c, A, -1.0);
+    h1 = ref_gauss_height(S, c, A, 0.0);
+  }
+  v->theta = ref_theta(c, mw, md);
+  double s = sin(v->theta);
+  v->theta_sl = atan(s * mw);
+  v->theta_sv = -atan(s * md);
+  v->h0 = s * h0;
+  v->h1 = s * h1;
+}

@@ -15,6 +15,10 @@ void ref_gauss_extrema(double S, double c, double A, double *mwet, double *mdry)
 /* horizontal Neumann condition, solved by plain bisection */
 double ref_theta(double c, double mwet, double mdry);
 
+/* the numbers of one scene by the references above: theta and the solid
+ * angles (radians), h(0) and h(1) (units of R, with the sin theta factor) */
+struct ref_values { double theta, theta_sl, theta_sv, h0, h1; };
+void ref_scene(double S, double c, double A, struct ref_values *v);
 /* rounding bounds of the two height references (absolute) */
 double ref_dirac_height_unc(double S, double c, double x);
 double ref_gauss_height_unc(double S, double c, double A, double u);

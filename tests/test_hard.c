@@ -28,18 +28,10 @@ static void hard(double S, double c, double A, double tol)
   double k = 1.5 * S / c;
   if (st != SD_SUCCESS || k > 1e3 || S * 1e4 < 1e-12)
     return; /* the references lose digits there (or h is below 1e-12 anyway) */
-  double mw, md, h1;
-  if (A == 0.0) {
-    mw = ref_dirac_slope(S, c, 1.0, -1);
-    md = ref_dirac_slope(S, c, 1.0, 1);
-    h1 = ref_dirac_height(S, c, 1.0);
-  } else {
-    ref_gauss_extrema(S, c, A, &mw, &md);
-    h1 = ref_gauss_height(S, c, A, 0.0);
-  }
-  double th = ref_theta(c, mw, md), s = sin(th);
-  check_close(r.theta_sl, atan(s * mw), 0, 10 * tol + 1e-14, "  theta_SL against the reference");
-  check_close(r.h1, s * h1, 10 * tol, 1e-14, "  h(1) against the reference");
+  struct ref_values f;
+  ref_scene(S, c, A, &f);
+  check_close(r.theta_sl, f.theta_sl, 0, 10 * tol + 1e-14, "  theta_SL against the reference");
+  check_close(r.h1, f.h1, 10 * tol, 1e-14, "  h(1) against the reference");
 }
 
 int main(void)
