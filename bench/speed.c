@@ -2,7 +2,7 @@
  *
  * Scenes: c = 0.1; A = 0, 1e-3, 1e-5, 1e-7, 1e-9; S = 1e-3, 1, 1e2.  For
  * each method over a range of resolutions: the real-space solve (full
- * solve with its three orders) at --tol 1e-4 .. 1e-10; the FFT with the
+ * solve with its two orders) at --tol 1e-4 .. 1e-10; the FFT with the
  * far-field correction over grid sizes at the automatic period; the plain
  * FFT (the paper's) over periods at the corrected method's finest spacing.
  * Columns: wall time (median of 3 for runs under a second), memory (the

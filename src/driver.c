@@ -130,29 +130,15 @@ double sd_result_distance(const sd_result *a, const sd_result *b)
   return e;
 }
 
-/* Error of the finest of three solves of orders n-4, n-2, n on the same
- * breakpoints: the last difference d2, an estimate of the error of order
- * n-2 and so a bound for order n.  Geometric extrapolation (d2^2/d1) was
- * tried and found optimistic: at low orders the convergence is erratic
- * (S = 1e-3, A = 1e-2: errors 1.8e-5, 7.9e-8, 4.8e-8, 5e-11 at orders 8 to
- * 14).  d1 still guards against differences that grow. */
-static double extrapolated_error(const sd_result *r0, const sd_result *r1,
-                                 const sd_result *r2)
+/* Error of a solve of order n: its difference from the solve of order n-2
+ * on the same breakpoints, an estimate of the error of order n-2 and so a
+ * bound for order n.  Geometric extrapolation from a third order was tried
+ * and found optimistic: at low orders the convergence is erratic (S = 1e-3,
+ * A = 1e-2: errors 1.8e-5, 7.9e-8, 4.8e-8, 5e-11 at orders 8 to 14). */
+static double order_difference(const sd_result *coarse, const sd_result *fine)
 {
-  double q0[NQ], q1[NQ], q2[NQ], e = 0.0;
-  quantities(r0, q0);
-  quantities(r1, q1);
-  quantities(r2, q2);
-  for (int i = 0; i < NQ; i++) {
-    double d1 = qdiff(q0, q1, i), d2 = qdiff(q1, q2, i), est;
-    if (isnan(d1) || isnan(d2))
-      return NAN;
-    est = d2 < d1 ? d2 : fmax(d1, d2);
-    if (est > e)
-      e = est;
-  }
   /* rounding: a few ulps of the O(1) running force, amplified by ln L */
-  return fmax(e, 1e-15);
+  return fmax(sd_result_distance(coarse, fine), 1e-15);
 }
 
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
@@ -166,33 +152,33 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     res->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }
-  sd_mesh *mesh[3] = {NULL, NULL, NULL};
-  sd_result r[3];
+  sd_mesh *mesh[2] = {NULL, NULL};
+  sd_result r[2];
   sd_solution *sol = NULL;
   sd_system_workspace *sws = NULL;
   int status = SD_ENOMEM;
-  for (int i = 0; i < 3; i++) {
+  for (int i = 0; i < 2; i++) {
     sd_mesh_params par;
     sd_mesh_params_for_tol(scene->tol, &par);
-    par.order -= 2 * (2 - i);
-    par.min_order -= 2 * (2 - i);
+    par.order -= 2 * (1 - i);
+    par.min_order -= 2 * (1 - i);
     mesh[i] = sd_mesh_alloc(scene, &par);
     if (!mesh[i])
       goto done;
   }
-  sws = sd_system_workspace_alloc(mesh[2]->n);
+  sws = sd_system_workspace_alloc(mesh[1]->n);
   if (!sws)
     goto done;
-  for (int i = 0; i < 3; i++) {
+  for (int i = 0; i < 2; i++) {
     r[i].stage = NULL;
-    status = sd_solve_on_mesh(scene, mesh[i], &r[i], i == 2 ? &sol : NULL, sws);
+    status = sd_solve_on_mesh(scene, mesh[i], &r[i], i == 1 ? &sol : NULL, sws);
     if (status) {
       res->stage = r[i].stage;
       goto done;
     }
   }
-  *res = r[2];
-  res->error_estimate = extrapolated_error(&r[0], &r[1], &r[2]);
+  *res = r[1];
+  res->error_estimate = order_difference(&r[0], &r[1]);
   if (scene->young_deg != 90.0 && scene->width > 0.0) {
     /* unequal tensions: the grading depth, not the order, sets the error
      * (it falls like depth^0.6): a solve 1000 times shallower bounds it, its
@@ -207,7 +193,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     sd_mesh_free(ms);
     if (status)
       goto done;
-    double e = 0.1 * sd_result_distance(&r[2], &rs);
+    double e = 0.1 * sd_result_distance(&r[1], &rs);
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
@@ -216,12 +202,11 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
 done:
   sd_system_workspace_free(sws);
   sd_mesh_free(mesh[0]);
-  sd_mesh_free(mesh[1]);
   if (sol) {
     *sol_out = sol;
-    *mesh_out = mesh[2];
+    *mesh_out = mesh[1];
   } else {
-    sd_mesh_free(mesh[2]);
+    sd_mesh_free(mesh[1]);
   }
   res->seconds = sd_clock() - t0;
   return status;
