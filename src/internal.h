@@ -19,8 +19,7 @@ size_t sd_mesh_find_panel(const sd_mesh *mesh, double u);
 /* energy.c: F_el, F_S, F_gamma and the area of one solve into res */
 int sd_energies(const sd_solution *sol, double theta, sd_result *res);
 
-/* driver.c: largest difference among h0, h1 (relative) and the angles */
-double sd_result_distance(const sd_result *a, const sd_result *b);
+/* driver.c */
 double sd_clock(void); /* monotonic seconds */
 
 /* singular.c: the split-off log singularity of a Dirac contact line */

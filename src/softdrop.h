@@ -192,6 +192,11 @@ int sd_solve_scene(const sd_scene *scene, sd_result *result);
  * gamma/(E R0) and a/R0; the result is the scene at the R found (2D). */
 int sd_solve_fixed_volume(const sd_scene *scene, sd_result *result);
 
+/* largest difference between two results among h0, h1 (relative) and the
+ * angles theta, theta_SL, theta_SV, epsilon (absolute, radians): the measure
+ * of error_estimate (INTERFACE.md) */
+double sd_result_distance(const sd_result *a, const sd_result *b);
+
 /* The same, keeping the reported solution, its mesh and rule for profiles
  * (the caller frees both; NULL for a rigid solid). */
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,

@@ -36,9 +36,9 @@
 /* F(q) per unit sin(theta), q > 0 */
 static double transform(double q, double S, double k, double A)
 {
-  double fh = 2.0 * (exp(-0.5 * A * A * q * q) * cos(q) - (q < 1e-4 ? 1.0 - q * q / 6.0 : sin(q) / q));
-  if (q < 1e-4) /* the series: fhat = -(A^2 + 2/3) q^2 + O(q^4) */
-    fh = -(A * A + 2.0 / 3.0) * q * q;
+  /* below 1e-4 the series fhat = -(A^2 + 2/3) q^2 + O(q^4), which keeps its digits */
+  double fh = q < 1e-4 ? -(A * A + 2.0 / 3.0) * q * q
+                       : 2.0 * (exp(-0.5 * A * A * q * q) * cos(q) - sin(q) / q);
   return 1.5 * S * fh / (q * (1.0 + k * q));
 }
 

@@ -9,15 +9,6 @@
 #include <string.h>
 #include "cli.h"
 
-static double distance(const sd_result *a, const sd_result *b)
-{
-  double e = fabs(a->h1 - b->h1) / fmax(fabs(b->h1), 1e-300);
-  e = fmax(e, fabs(a->h0 - b->h0) / fmax(fabs(b->h0), 1e-300));
-  e = fmax(e, fabs(a->theta_sl - b->theta_sl));
-  e = fmax(e, fabs(a->theta_sv - b->theta_sv));
-  return fmax(e, fabs(a->theta - b->theta));
-}
-
 int cli_bench(int argc, char **argv, int first)
 {
   cli_options o;
@@ -45,7 +36,7 @@ int cli_bench(int argc, char **argv, int first)
     sc.tol = tols[i];
     sd_solve_scene(&sc, &r);
     printf("bie\ttol %g, N %zu\t%.4f\t%.1f\t%.2e\n", tols[i], r.unknowns, r.seconds,
-           8e-6 * r.unknowns * r.unknowns, distance(&r, &ref));
+           8e-6 * r.unknowns * r.unknowns, sd_result_distance(&r, &ref));
     fflush(stdout);
   }
   if (sc.young_deg != 90.0) {
@@ -65,7 +56,7 @@ int cli_bench(int argc, char **argv, int first)
     sd_result r;
     sd_fft_solve_grid(&sc, n, Lx, 1, &r);
     printf("fft\tN 2^%.0f, L %g\t%.4f\t%.1f\t%.2e\n", log2((double)n), Lx, r.seconds,
-           (sd_fft_memory(n) + 16.0 * n) / 1e6, distance(&r, &ref));
+           (sd_fft_memory(n) + 16.0 * n) / 1e6, sd_result_distance(&r, &ref));
     fflush(stdout);
   }
   return EXIT_OK;
