@@ -7,7 +7,8 @@ lib_LIBRARIES = src/libsoftdrop.a
 include_HEADERS = src/softdrop.h
 src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
-	src/profile.c src/singular.c src/spectral.c src/volume.c src/internal.h src/lapack.h
+	src/profile.c src/singular.c src/spectral.c src/volume.c src/ring.c \
+	src/internal.h src/lapack.h
 
 bin_PROGRAMS = src/softdrop
 src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c src/cli/sweep.c src/cli/usage.c src/cli/profile_file.c \

@@ -20,16 +20,19 @@ double sd_clock(void)
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-static void rigid_result(sd_result *r)
+static void rigid_result(const sd_scene *scene, sd_result *r)
 {
+  int axi = scene->geometry == SD_GEOMETRY_AXI;
   r->stage = NULL;
   r->theta = 0.5 * M_PI;
   r->theta_sl = r->theta_sv = r->epsilon = 0.0;
   r->theta_s = M_PI;
   r->h0 = r->h1 = 0.0;
   r->F_el = r->F_S = 0.0;
-  r->F_gamma = M_PI;
-  r->area = 0.5 * M_PI;
+  /* the half-disc, or the hemisphere */
+  r->F_gamma = axi ? 2.0 * M_PI : M_PI;
+  r->area = axi ? NAN : 0.5 * M_PI;
+  r->volume = axi ? 2.0 * M_PI / 3.0 : NAN;
   r->unknowns = 0;
   r->error_estimate = 0.0;
   r->rcond = 1.0;
@@ -44,7 +47,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   if (sol_out)
     *sol_out = NULL;
   if (scene->softness == 0.0) {
-    rigid_result(res);
+    rigid_result(scene, res);
     res->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }
@@ -148,7 +151,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
   *sol_out = NULL;
   *mesh_out = NULL;
   if (scene->softness == 0.0) {
-    rigid_result(res);
+    rigid_result(scene, res);
     res->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }

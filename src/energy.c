@@ -7,6 +7,11 @@
  *          solid tension of the side, G_SL under the drop, G_SV outside),
  *   area = (theta - sin cos)/sin^2 + 2 Int_0^1 x h' dx (by parts),
  *   F_gamma = 2 theta / sin(theta).
+ * Axisymmetric (units gamma R^2), with Q = Int_0^r p s ds:
+ *   F_el = pi Int p h r dr = -pi Int_0^inf Q h' dr,
+ *   F_S  = 2 pi Int_0^inf G(r) (sqrt(1 + h'^2) - 1) r dr,
+ *   volume = pi (1 - cos)^2 (2 + cos) / (3 sin^3) + pi Int_0^1 r^2 h' dr,
+ *   F_gamma = 2 pi (1 - cos theta) / sin^2(theta).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -25,29 +30,40 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res)
     return SD_ENOMEM;
   }
   double el = 0.0, fs = 0.0, ar = 0.0;
+  int axi = sol->geometry == SD_GEOMETRY_AXI;
   for (size_t j = 0; j < m->npanels; j++) {
     size_t n = m->prule[j]->order, o = m->start[j];
     for (size_t q = 0; q < n; q++) {
       double u = m->u[o + q], w = m->w[o + q];
       sd_kernel_running_weights(m, j, u, r, ws);
-      double P = sol->P[j];
+      double P = sol->P[j], x = 1.0 + u;
       for (size_t i = 0; i < n; i++)
-        P += r[i] * sol->p[o + i];
+        P += r[i] * sol->p[o + i] * (axi ? 1.0 + m->u[o + i] : 1.0);
       if (sol->sing.alpha != 0.0)
         P += sol->sing.alpha * sd_singular_running(&sol->sing, u);
       double G = u < 0.0 ? sol->G_wet : sol->G_dry; /* the side's solid tension */
-      double dh = s * (P - sd_line_force_cumulative(u, sol->width)) / G;
+      double dh = s * (P - sd_solution_forcing(sol, u)) / (G * (axi ? x : 1.0));
       el -= w * s * P * dh;
-      fs += G * w * dh * dh / (sqrt(1.0 + dh * dh) + 1.0);
+      fs += G * w * dh * dh / (sqrt(1.0 + dh * dh) + 1.0) * (axi ? x : 1.0);
       if (u < 0.0)
-        ar += w * (1.0 + u) * dh;
+        ar += w * x * (axi ? x : 1.0) * dh;
     }
   }
   free(r);
   sd_kernel_workspace_free(ws);
-  res->F_el = el;
-  res->F_S = 2.0 * fs;
-  res->F_gamma = 2.0 * theta / s;
-  res->area = (theta - s * cos(theta)) / (s * s) + 2.0 * ar;
+  if (axi) {
+    double c = cos(theta), omc = 2.0 * sin(0.5 * theta) * sin(0.5 * theta); /* 1 - cos */
+    res->F_el = M_PI * el;
+    res->F_S = 2.0 * M_PI * fs;
+    res->F_gamma = 2.0 * M_PI * omc / (s * s);
+    res->volume = M_PI * omc * omc * (2.0 + c) / (3.0 * s * s * s) + M_PI * ar;
+    res->area = NAN;
+  } else {
+    res->F_el = el;
+    res->F_S = 2.0 * fs;
+    res->F_gamma = 2.0 * theta / s;
+    res->area = (theta - s * cos(theta)) / (s * s) + 2.0 * ar;
+    res->volume = NAN;
+  }
   return isfinite(el) && isfinite(fs) && isfinite(ar) ? SD_SUCCESS : SD_ENAN;
 }

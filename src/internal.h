@@ -12,12 +12,19 @@ void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
                                double *r, sd_kernel_workspace *ws);
 double sd_kernel_interpolate(const sd_mesh *mesh, size_t j, const double *pj,
                              double X, sd_kernel_workspace *ws);
+/* weights of sd_kernel_panel_weights on any interval carrying the nodes of rule */
+void sd_kernel_interval_weights(const sd_rule *rule, double ua, double ub,
+                                double X, double *c, double *l,
+                                sd_kernel_workspace *ws);
 
 /* mesh.c: index of the panel holding offset u (clamped to the mesh) */
 size_t sd_mesh_find_panel(const sd_mesh *mesh, double u);
 
 /* energy.c: F_el, F_S, F_gamma and the area of one solve into res */
 int sd_energies(const sd_solution *sol, double theta, sd_result *res);
+
+/* solution.c: F(x) = Int_0^x f (2D) or Int_0^r f s ds (axisymmetric) */
+double sd_solution_forcing(const sd_solution *sol, double u);
 
 /* driver.c */
 double sd_clock(void); /* monotonic seconds */

@@ -137,7 +137,6 @@ void sd_kernel_panel_weights(const sd_mesh *mesh, size_t j, double X,
   const sd_rule *rule = mesh->prule[j];
   size_t n = rule->order;
   double ua = mesh->ua[j], ub = mesh->ub[j];
-  double half = 0.5 * (ub - ua), mid = 0.5 * (ua + ub);
   double dist = X > ub ? X - ub : (X < ua ? ua - X : 0.0);
   const double *u = mesh->u + mesh->start[j], *w = mesh->w + mesh->start[j];
   if (dist >= FAR_RATIO * (ub - ua)) {
@@ -145,6 +144,26 @@ void sd_kernel_panel_weights(const sd_mesh *mesh, size_t j, double X,
       double d = X - u[m];
       if (c) c[m] = w[m] / d;
       if (l) l[m] = w[m] * log(fabs(d));
+    }
+    return;
+  }
+  sd_kernel_interval_weights(rule, ua, ub, X, c, l, ws);
+}
+
+/* the same on any interval [ua, ub] that carries the nodes of rule (the
+ * axisymmetric kernel integrates on pieces of a panel) */
+void sd_kernel_interval_weights(const sd_rule *rule, double ua, double ub,
+                                double X, double *c, double *l,
+                                sd_kernel_workspace *ws)
+{
+  size_t n = rule->order;
+  double half = 0.5 * (ub - ua), mid = 0.5 * (ua + ub);
+  double dist = X > ub ? X - ub : (X < ua ? ua - X : 0.0);
+  if (dist >= FAR_RATIO * (ub - ua)) {
+    for (size_t m = 0; m < n; m++) {
+      double d = X - (mid + half * rule->t[m]), w = half * rule->w[m];
+      if (c) c[m] = w / d;
+      if (l) l[m] = w * log(fabs(d));
     }
     return;
   }

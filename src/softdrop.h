@@ -120,6 +120,14 @@ void sd_kernel_workspace_free(sd_kernel_workspace *ws);
 void sd_kernel_panel_weights(const sd_mesh *mesh, size_t panel, double X,
                              double *c, double *l, sd_kernel_workspace *ws);
 
+/* ---- ring: the axisymmetric ring-load kernel (ring.c).  G(r, s) and
+ * dG/dr per unit S, with d = r - s given (from offsets) to keep its digits */
+void sd_ring_kernel(double r, double s, double d, double *G, double *dG);
+/* weights with Integral_panel dG/dr(r, y) p(y) dy = sum dg[m] p[m] and
+ * Integral_panel G(r, y) p(y) dy = sum g[m] p[m] at r = 1 + X; either may be NULL */
+void sd_ring_panel_weights(const sd_mesh *mesh, size_t panel, double X,
+                           double *dg, double *g, sd_kernel_workspace *ws);
+
 /* split-off log singularity of a Dirac contact line (singular.c) */
 typedef struct { double alpha, b; } sd_singular;
 
@@ -127,6 +135,7 @@ typedef struct { double alpha, b; } sd_singular;
  * and what is read from it. */
 typedef struct {
   const sd_mesh *mesh; /* not owned */
+  sd_geometry geometry; /* axisymmetric: P holds Q = Int_0^r p s ds */
   double softness, gamma_ratio, width;
   double G_wet, G_dry;  /* solid tensions over gamma under the drop and outside */
   sd_singular sing;    /* p1 = sing.alpha sigma + (smooth part at the nodes) */
@@ -152,6 +161,9 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
 
 double sd_line_force_cumulative(double u, double width); /* F(x), x = 1 + u */
 double sd_line_force(double u, double width);            /* f(x) */
+/* axisymmetric: f(r) = g(r-1) - 2 1{r<1} and Int_0^r f s ds at r = 1 + u */
+double sd_line_force_axi(double u, double width);
+double sd_line_force_cumulative_axi(double u, double width);
 /* h1'(x) and h1(x) = h(x)/sin(theta) at x = 1 + u */
 double sd_solution_slope(const sd_solution *sol, double u);
 double sd_solution_height(const sd_solution *sol, double u,
@@ -172,7 +184,8 @@ int sd_theta_solve_tensions(double G_wet, double G_dry, double m_wet,
 typedef struct {
   double theta, theta_sl, theta_sv, theta_s, epsilon; /* radians */
   double h0, h1;
-  double F_el, F_S, F_gamma, area;
+  double F_el, F_S, F_gamma, area; /* area: 2D */
+  double volume;                   /* axisymmetric */
   size_t unknowns;
   double seconds;
   double error_estimate;

@@ -38,6 +38,37 @@ double sd_line_force_cumulative(double u, double A)
   return -0.5 * (e1 + e2);
 }
 
+/* axisymmetric: f(r) = g(r-1) - 2 1{r<1} at r = 1 + u (A > 0 only) */
+double sd_line_force_axi(double u, double A)
+{
+  double v = exp(-0.5 * (u / A) * (u / A)) / (sqrt(2.0 * M_PI) * A);
+  return v - (u < 0.0 ? 2.0 : 0.0);
+}
+
+/* Int_0^r f s ds = Int_{-1}^u (1 + v) g(v) dv - min(r, 1)^2
+ *   = Phi(u/A) - Phi(-1/A) + A^2 (g(-1) - g(u)) - min(r, 1)^2,
+ * with erfc for the normal distribution Phi on either side */
+double sd_line_force_cumulative_axi(double u, double A)
+{
+  if (A == 0.0)
+    return u < 0.0 ? -(1.0 + u) * (1.0 + u) : 0.0;
+  double r = 1.0 / (M_SQRT2 * A), c = A / sqrt(2.0 * M_PI);
+  double e1 = fabs(u) * r > 27.0 ? 0.0 : erfc(fabs(u) * r);
+  double e2 = r > 27.0 ? 0.0 : erfc(r);
+  double g1 = r > 27.0 ? 0.0 : c * exp(-r * r); /* A^2 g(-1) */
+  double gu = fabs(u) * r > 27.0 ? 0.0 : c * exp(-(u * r) * (u * r));
+  if (u < 0.0)
+    return 0.5 * e1 - 0.5 * e2 + g1 - gu - (1.0 + u) * (1.0 + u);
+  return -0.5 * e1 - 0.5 * e2 + g1 - gu;
+}
+
+double sd_solution_forcing(const sd_solution *sol, double u)
+{
+  return sol->geometry == SD_GEOMETRY_AXI ? sd_line_force_cumulative_axi(u, sol->width)
+                                          : sd_line_force_cumulative(u, sol->width);
+}
+
+/* P(x) = Int_0^x p (2D) or Q(r) = Int_0^r p s ds (axisymmetric) */
 static double running_integral(const sd_solution *sol, size_t j, double u,
                                sd_kernel_workspace *ws, double *r)
 {
@@ -45,8 +76,9 @@ static double running_integral(const sd_solution *sol, size_t j, double u,
   sd_kernel_running_weights(m, j, u, r, ws);
   double s = sol->P[j];
   size_t n = m->prule[j]->order;
+  int axi = sol->geometry == SD_GEOMETRY_AXI;
   for (size_t q = 0; q < n; q++)
-    s += r[q] * sol->p[m->start[j] + q];
+    s += r[q] * sol->p[m->start[j] + q] * (axi ? 1.0 + m->u[m->start[j] + q] : 1.0);
   if (sol->sing.alpha != 0.0)
     s += sol->sing.alpha * sd_singular_running(&sol->sing, u);
   return s;
@@ -60,8 +92,12 @@ double sd_solution_slope(const sd_solution *sol, double u)
   double v = NAN;
   if (ws && r) {
     size_t j = sd_mesh_find_panel(m, u);
+    /* G h1' = P - F, or G r h1' = Q - F axisymmetric (h1' = 0 on the axis) */
+    double den = sol->geometry == SD_GEOMETRY_AXI ? 1.0 + u : 1.0;
     v = (u < 0.0 ? 1.0 / sol->G_wet : 1.0 / sol->G_dry) *
-        (running_integral(sol, j, u, ws, r) - sd_line_force_cumulative(u, sol->width));
+        (running_integral(sol, j, u, ws, r) - sd_solution_forcing(sol, u)) / den;
+    if (den == 0.0)
+      v = 0.0;
   }
   free(r);
   sd_kernel_workspace_free(ws);
@@ -74,6 +110,14 @@ double sd_solution_height(const sd_solution *sol, double u,
   const sd_mesh *m = sol->mesh;
   double l[SD_MAX_ORDER], limg[SD_MAX_ORDER];
   double s = 0.0, Ximg = -2.0 - u;
+  if (sol->geometry == SD_GEOMETRY_AXI) {
+    for (size_t j = 0; j < m->npanels; j++) {
+      sd_ring_panel_weights(m, j, u, NULL, l, ws);
+      for (size_t q = 0; q < m->prule[j]->order; q++)
+        s += l[q] * sol->p[m->start[j] + q];
+    }
+    return sol->softness * s;
+  }
   for (size_t j = 0; j < m->npanels; j++) {
     sd_kernel_panel_weights(m, j, u, NULL, l, ws);
     sd_kernel_panel_weights(m, j, Ximg, NULL, limg, ws);
@@ -86,20 +130,27 @@ double sd_solution_height(const sd_solution *sol, double u,
   return sol->softness * 1.5 / M_PI * s;
 }
 
-/* h1''/c = p1 - f, whose zeros are the slope extrema */
+/* G h1'' = p1 - f in 2D, G h1'' = p1 - f - (Q - F)/r^2 axisymmetric:
+ * the zeros are the slope extrema */
 struct curv_params {
   const sd_solution *sol;
   size_t panel;
   sd_kernel_workspace *ws;
+  double *r;
 };
 
 static double curvature(double u, void *vp)
 {
   struct curv_params *cp = vp;
-  const sd_mesh *m = cp->sol->mesh;
-  return sd_kernel_interpolate(m, cp->panel, cp->sol->p + m->start[cp->panel],
-                               u, cp->ws) -
-         sd_line_force(u, cp->sol->width);
+  const sd_solution *sol = cp->sol;
+  const sd_mesh *m = sol->mesh;
+  double p = sd_kernel_interpolate(m, cp->panel, sol->p + m->start[cp->panel], u, cp->ws);
+  if (sol->geometry != SD_GEOMETRY_AXI)
+    return p - sd_line_force(u, sol->width);
+  double x = 1.0 + u;
+  return p - sd_line_force_axi(u, sol->width) -
+         (running_integral(sol, cp->panel, u, cp->ws, cp->r) - sd_solution_forcing(sol, u)) /
+             (x * x);
 }
 
 /* search one side for the extreme slope: sign = +1 for the maximum */
@@ -107,7 +158,7 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
                          double *ubest, sd_kernel_workspace *ws, double *r)
 {
   const sd_mesh *m = sol->mesh;
-  double A = sol->width;
+  int axi = sol->geometry == SD_GEOMETRY_AXI;
   double c = wet ? 1.0 / sol->G_wet : 1.0 / sol->G_dry; /* h1' = (P - F) / G */
   double sign = wet ? 1.0 : -1.0;
   *best = -INFINITY;
@@ -115,7 +166,7 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs)
     return SD_ENOMEM;
-  struct curv_params cp = {sol, 0, ws};
+  struct curv_params cp = {sol, 0, ws, r};
   gsl_function F = {curvature, &cp};
   const int ns = 4 * (int)m->order;
   for (size_t j = 0; j < m->npanels; j++) {
@@ -127,7 +178,7 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
     for (int s = 0; s <= ns; s++) {
       double us = s == ns ? b : a + (b - a) * s / ns;
       double val = sign * c * (running_integral(sol, j, us, ws, r) -
-                               sd_line_force_cumulative(us, A));
+                               sd_solution_forcing(sol, us)) / (axi ? 1.0 + us : 1.0);
       if (val > *best) {
         *best = val;
         *ubest = us;
@@ -147,7 +198,7 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
             break;
         }
         double v = sign * c * (running_integral(sol, j, root, ws, r) -
-                               sd_line_force_cumulative(root, A));
+                               sd_solution_forcing(sol, root)) / (axi ? 1.0 + root : 1.0);
         if (v > *best) {
           *best = v;
           *ubest = root;

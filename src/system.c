@@ -50,7 +50,42 @@ void sd_solution_free(sd_solution *s)
 /* Row i of the collocation matrix is stored contiguously: Amat[i*M + col],
  * i.e. the transpose in LAPACK's column-major order (solved with trans T).
  * Panel pairs far from both the target and its image take a fused loop. */
-static int assemble(const sd_mesh *mesh, double k_wet, double k_dry, double width,
+/* Axisymmetric rows: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
+ * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
+static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
+                        double width, double *Amat, double *b, int M,
+                        sd_kernel_workspace *ws)
+{
+  size_t N = mesh->n, np = mesh->npanels, pi = 0;
+  double dg[SD_MAX_ORDER], r[SD_MAX_ORDER];
+  for (size_t i = 0; i < N; i++) {
+    double X = mesh->u[i], x = 1.0 + X;
+    double gs = (X < 0.0 ? k_wet : k_dry) / 1.5;
+    while (i >= mesh->start[pi + 1])
+      pi++;
+    double *row = Amat + (size_t)M * i;
+    for (size_t j = 0; j < np; j++) {
+      size_t n = mesh->prule[j]->order, o = mesh->start[j];
+      double *a = row + o;
+      const double *u = mesh->u + o, *w = mesh->w + o;
+      sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
+      for (size_t m = 0; m < n; m++)
+        a[m] = -gs * x * dg[m];
+      if (j < pi) {
+        for (size_t m = 0; m < n; m++)
+          a[m] += w[m] * (1.0 + u[m]);
+      } else if (j == pi) {
+        sd_kernel_running_weights(mesh, j, X, r, ws);
+        for (size_t m = 0; m < n; m++)
+          a[m] += r[m] * (1.0 + u[m]);
+      }
+    }
+    b[i] = sd_line_force_cumulative_axi(X, width);
+  }
+  return SD_SUCCESS;
+}
+
+static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
                     const sd_singular *sg, double *Amat, double *b, int M,
                     sd_kernel_workspace *ws)
 {
@@ -62,6 +97,11 @@ static int assemble(const sd_mesh *mesh, double k_wet, double k_dry, double widt
     return SD_ENOMEM;
   }
   size_t pi = 0;
+  if (axi) {
+    free(c);
+    free(r);
+    return assemble_axi(mesh, k_wet, k_dry, width, Amat, b, M, ws);
+  }
   for (size_t i = 0; i < N; i++) {
     double X = mesh->u[i], Ximg = -2.0 - X;
     /* the solid tension, and so k = 3 S G / 2, of the side the node is on */
@@ -150,6 +190,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   double S = scene->softness;
   sd_scene_tensions(scene, &sol->G_wet, &sol->G_dry);
   sol->softness = S;
+  sol->geometry = scene->geometry;
   sol->gamma_ratio = scene->gamma_ratio;
   sol->width = scene->width;
   sd_system_workspace *own = NULL;
@@ -164,8 +205,10 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   double *Amat = sws->Amat, *b = sws->b, *rs = sws->rs, *cs = sws->cs, *work = sws->work;
   int *ipiv = sws->ipiv, *iwork = sws->iwork;
   sd_singular_set(&sol->sing, S, scene->gamma_ratio, scene->width);
+  if (scene->geometry == SD_GEOMETRY_AXI)
+    sol->sing.alpha = 0.0; /* no split-off singularity (yet) */
   double t0 = sd_clock();
-  status = assemble(mesh, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
+  status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
                     &sol->sing, Amat, b, M, ws);
   sol->seconds_assembly = sd_clock() - t0;
   t0 = sd_clock();
@@ -205,7 +248,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   for (size_t j = 0; j < mesh->npanels; j++) {
     double s = 0.0;
     for (size_t m = mesh->start[j]; m < mesh->start[j + 1]; m++)
-      s += mesh->w[m] * sol->p[m];
+      s += mesh->w[m] * sol->p[m] * (sol->geometry == SD_GEOMETRY_AXI ? 1.0 + mesh->u[m] : 1.0);
     sol->P[j + 1] = sol->P[j] + s;
   }
 done:

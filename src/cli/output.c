@@ -60,7 +60,10 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
   add_num(f, "F_el", g, r->F_el);
   add_num(f, "F_S", g, r->F_S);
   add_num(f, "F_gamma", g, r->F_gamma);
-  add_num(f, "area", g, r->area);
+  if (s->geometry == SD_GEOMETRY_AXI)
+    add_num(f, "volume", g, r->volume);
+  else
+    add_num(f, "area", g, r->area);
   add_num(f, "unknowns", "%.0f", (double)r->unknowns);
   add_num(f, "seconds", e, r->seconds);
   add_num(f, "error_estimate", e, r->error_estimate);
@@ -135,10 +138,14 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   fprintf(out, "epsilon         %.12f deg   rotation of the contact-line geometry\n", r->epsilon * DEG);
   fprintf(out, "h0              %.12e     central deflection h(0), units of R\n", r->h0);
   fprintf(out, "h1              %.12e     contact-line elevation h(1), units of R\n", r->h1);
-  fprintf(out, "F_el            %.12e     elastic energy, units of gamma R\n", r->F_el);
+  int axi = s->geometry == SD_GEOMETRY_AXI;
+  fprintf(out, "F_el            %.12e     elastic energy, units of gamma %s\n", r->F_el, axi ? "R^2" : "R");
   fprintf(out, "F_S             %.12e     solid surface energy (excess)\n", r->F_S);
-  fprintf(out, "F_gamma         %.12e     liquid arc length energy\n", r->F_gamma);
-  fprintf(out, "area            %.12e     drop area, units of R^2\n", r->area);
+  fprintf(out, "F_gamma         %.12e     liquid %s energy\n", r->F_gamma, axi ? "cap area" : "arc length");
+  if (axi)
+    fprintf(out, "volume          %.12e     drop volume, units of R^3\n", r->volume);
+  else
+    fprintf(out, "area            %.12e     drop area, units of R^2\n", r->area);
   fprintf(out, "unknowns        %zu\n", r->unknowns);
   fprintf(out, "seconds         %.4f\n", r->seconds);
   fprintf(out, "error_estimate  %.2e\n", r->error_estimate);

@@ -66,7 +66,7 @@ void cli_usage(FILE *out, const char *command)
     "factorization, then theta from the horizontal Neumann condition.\n"
     "\n"
     "scene options (units: R the drop half-width; gamma the liquid tension):\n"
-    "  --geometry 2d|axi     2D drop or axisymmetric drop (only 2d yet)   [2d]\n"
+    "  --geometry 2d|axi     2D drop or axisymmetric drop               [2d]\n"
     "  --softness S          gamma/(E R): 0 (rigid) or 1e-12 .. 1e8        [1]\n"
     "  --gamma-ratio C       gamma/gamma_s in [1e-3, 1]                    [0.1]\n"
     "  --width A             a/R: 0 (Dirac line forces) or 1e-12 .. 0.1    [1e-5]\n"
@@ -104,7 +104,10 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
 {
   const sd_scene *s = &o->scene;
   const char *what = NULL;
-  if (s->geometry == SD_GEOMETRY_AXI) what = "--geometry axi";
+  if (s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT)
+    what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";
+  else if (s->geometry == SD_GEOMETRY_AXI && s->fixed_volume)
+    what = "--geometry axi with --fixed-volume";
   else if (s->assembly == SD_ASSEMBLY_SPARSE) what = "--assembly sparse";
   else if (s->young_deg != 90.0 && s->width == 0.0)
     what = "--young other than 90 with --width 0 (a Dirac contact line between unequal tensions)";
@@ -114,7 +117,7 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
   else if (s->fixed_volume && s->method == SD_METHOD_FFT) what = "--fixed-volume with --method fft";
   if (!what)
     return 0;
-  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --geometry 2d, --assembly dense|auto, --young with --width > 0 and --method bie)", what);
+  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --assembly dense|auto, --young with --width > 0 and --method bie)", what);
   return 1;
 }
 
