@@ -258,6 +258,13 @@ double sd_memory_available(void);
 int sd_fourier_point_values(const sd_scene *scene, double *h0, double *h1,
                             double *m_wet, double *m_dry);
 
+/* ---- hankel: the axisymmetric reference (hankel.c).  h1(0), h1(1) and,
+ * for A = 0, the one-sided slopes at r = 1 (per unit sin theta; for A > 0
+ * both are h1'(1)), by oscillatory quadrature of the Hankel transform;
+ * equal solid tensions only (SD_EINVAL otherwise) */
+int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
+                           double *m_wet, double *m_dry);
+
 #ifdef __cplusplus
 }
 #endif

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
+#include <gsl/gsl_sf_bessel.h>
 #include "softdrop.h"
 #include "internal.h"
 
@@ -38,28 +39,66 @@ double sd_line_force_cumulative(double u, double A)
   return -0.5 * (e1 + e2);
 }
 
-/* axisymmetric: f(r) = g(r-1) - 2 1{r<1} at r = 1 + u (A > 0 only) */
-double sd_line_force_axi(double u, double A)
+/* Axisymmetric line force: the unit ring at r = 1 smoothed by the planar
+ * Gaussian of width A, whose Hankel transform is exp(-A^2 k^2/2) J0(k)
+ * (MODEL.md's transform; its real-space g(r-1) agrees with it only to
+ * O(A^2)): ring(r) = exp(-(r-1)^2/(2A^2)) I0s(r/A^2) / A^2, with the scaled
+ * Bessel function I0s(x) = exp(-x) I0(x); ring -> g(r-1)/sqrt(r) as A -> 0.
+ * f(r) = ring(r) - 2 1{r<1} at r = 1 + u. */
+static double ring_force(double u, double A)
 {
-  double v = exp(-0.5 * (u / A) * (u / A)) / (sqrt(2.0 * M_PI) * A);
-  return v - (u < 0.0 ? 2.0 : 0.0);
+  double z = u / A;
+  return exp(-0.5 * z * z) * gsl_sf_bessel_I0_scaled((1.0 + u) / (A * A)) / (A * A);
 }
 
-/* Int_0^r f s ds = Int_{-1}^u (1 + v) g(v) dv - min(r, 1)^2
- *   = Phi(u/A) - Phi(-1/A) + A^2 (g(-1) - g(u)) - min(r, 1)^2,
- * with erfc for the normal distribution Phi on either side */
+double sd_line_force_axi(double u, double A)
+{
+  return ring_force(u, A) - (u < 0.0 ? 2.0 : 0.0);
+}
+
+/* Int of ring(1+v) (1+v) dv over [a, b] by 20-point Gauss-Legendre on
+ * pieces of width A (the Gaussian is resolved to rounding) */
+#define RING_REACH 12.0
+static double ring_moment(double a, double b, double A)
+{
+  static const double t[10] = {0.0765265211334973, 0.2277858511416451, 0.3737060887154195,
+                               0.5108670019508271, 0.6360536807265150, 0.7463319064601508,
+                               0.8391169718222188, 0.9122344282513259, 0.9639719272779138,
+                               0.9931285991850949};
+  static const double w[10] = {0.1527533871307258, 0.1491729864726037, 0.1420961093183820,
+                               0.1316886384491766, 0.1181945319615184, 0.1019301198172404,
+                               0.0832767415767048, 0.0626720483341091, 0.0406014298003869,
+                               0.0176140071391521};
+  double s = 0.0;
+  int n = (int)ceil((b - a) / A);
+  if (n < 1) n = 1;
+  double h = (b - a) / n;
+  for (int i = 0; i < n; i++) {
+    double mid = a + (i + 0.5) * h, half = 0.5 * h;
+    for (int q = 0; q < 10; q++)
+      for (int sg = -1; sg <= 1; sg += 2) {
+        double v = mid + sg * half * t[q];
+        s += half * w[q] * ring_force(v, A) * (1.0 + v);
+      }
+  }
+  return s;
+}
+
+/* F(r) = Int_0^r f s ds: below the ring ring-mass - r^2, above it minus the
+ * ring mass still outside r (the ring carries exactly 1), so that neither
+ * side loses digits */
 double sd_line_force_cumulative_axi(double u, double A)
 {
   if (A == 0.0)
     return u < 0.0 ? -(1.0 + u) * (1.0 + u) : 0.0;
-  double r = 1.0 / (M_SQRT2 * A), c = A / sqrt(2.0 * M_PI);
-  double e1 = fabs(u) * r > 27.0 ? 0.0 : erfc(fabs(u) * r);
-  double e2 = r > 27.0 ? 0.0 : erfc(r);
-  double g1 = r > 27.0 ? 0.0 : c * exp(-r * r); /* A^2 g(-1) */
-  double gu = fabs(u) * r > 27.0 ? 0.0 : c * exp(-(u * r) * (u * r));
+  double reach = RING_REACH * A, lo = -reach > -1.0 ? -reach : -1.0;
+  if (u >= reach)
+    return 0.0;
+  if (u <= lo)
+    return -(1.0 + u) * (1.0 + u);
   if (u < 0.0)
-    return 0.5 * e1 - 0.5 * e2 + g1 - gu - (1.0 + u) * (1.0 + u);
-  return -0.5 * e1 - 0.5 * e2 + g1 - gu;
+    return ring_moment(lo, u, A) - (1.0 + u) * (1.0 + u);
+  return -ring_moment(u, reach, A);
 }
 
 double sd_solution_forcing(const sd_solution *sol, double u)

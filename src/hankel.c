@@ -1,0 +1,180 @@
+/* hankel.c: the Hankel-transform solution of the axisymmetric drop
+ * (MODEL.md, Axisymmetric drop), the reference the real-space solver is
+ * checked against, by oscillatory quadrature of the Bessel integrals:
+ *
+ *   h1(r)  = S Int_0^inf (e J0(k) - 2 J1(k)/k) 3 J0(k r) / (2 + 3 S G k) dk,
+ *   h1'(r) = -S Int_0^inf (e J0(k) - 2 J1(k)/k) 3 k J1(k r) / (2 + 3 S G k) dk,
+ *
+ * e = exp(-A^2 k^2 / 2), at r = 0 and r = 1.  On [0, K0] the integrand is
+ * summed with GSL's adaptive Gauss-Kronrod rule period by period; beyond K0
+ * every Bessel function takes its Hankel asymptotic form
+ * J_n(x) = sqrt(2/(pi x)) Re[(P_n + i Q_n) e^{i (x - (n/2 + 1/4) pi)}]
+ * (Abramowitz & Stegun 9.2.5, 9.2.9-10, six terms, below 1e-17 for
+ * x >= K0 = 200 pi), so that the tail splits into a non-oscillatory part
+ * (QAGIU) and cos / sin parts of frequency 1 or 2 (QAWF).  At r = 1 the
+ * Fourier integral of h1' gives the mean of the two one-sided slopes when
+ * A = 0; the jump is -1/G exactly (G r h1' = Q - F, F jumps by 1).
+ */
+#include <complex.h>
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_bessel.h>
+#include "softdrop.h"
+
+#define K0 (200.0 * M_PI)
+
+/* a term c a(k) J_n1(k) J_n2(k) with n2 = -1 for a single Bessel function;
+ * a(k) = 3 S / (2 + 3 S G k) times e (gauss) times k^power */
+typedef struct { double c; int gauss, power, n1, n2; } term;
+
+typedef struct {
+  double S, G, A;
+  const term *t;
+  int nt;
+  int part; /* tail: 0 non-oscillatory, 1 cosine, 2 sine */
+} hk;
+
+static double amplitude(const hk *h, const term *t, double k)
+{
+  double a = t->c * 3.0 * h->S / (2.0 + 3.0 * h->S * h->G * k);
+  if (t->gauss)
+    a *= exp(-0.5 * h->A * h->A * k * k);
+  if (t->power == 1) a *= k;
+  if (t->power == -1) a /= k;
+  return a;
+}
+
+static double bessel_j(int n, double k)
+{
+  return n == 0 ? gsl_sf_bessel_J0(k) : gsl_sf_bessel_J1(k);
+}
+
+static double head(double k, void *vp)
+{
+  const hk *h = vp;
+  double s = 0.0;
+  for (int i = 0; i < h->nt; i++) {
+    const term *t = &h->t[i];
+    double b = bessel_j(t->n1, k);
+    if (t->n2 >= 0)
+      b *= bessel_j(t->n2, k);
+    s += amplitude(h, t, k) * b;
+  }
+  return s;
+}
+
+/* P_n + i Q_n of the Hankel expansion, six terms */
+static double complex pq(int n, double x)
+{
+  double mu = 4.0 * n * n, z = 8.0 * x;
+  double P = 0.0, Q = 0.0, term_ = 1.0;
+  for (int j = 0; j < 12; j++) {
+    /* term_j = prod_{i<j} (mu - (2i+1)^2) / (j! z^j) */
+    if (j % 2 == 0)
+      P += ((j / 2) % 2 ? -1.0 : 1.0) * term_;
+    else
+      Q += (((j - 1) / 2) % 2 ? -1.0 : 1.0) * term_;
+    term_ *= (mu - (2.0 * j + 1.0) * (2.0 * j + 1.0)) / ((j + 1.0) * z);
+  }
+  return P + I * Q;
+}
+
+static double tail(double k, void *vp)
+{
+  const hk *h = vp;
+  double s = 0.0;
+  for (int i = 0; i < h->nt; i++) {
+    const term *t = &h->t[i];
+    double a = amplitude(h, t, k);
+    double complex c1 = pq(t->n1, k);
+    double ph1 = (0.5 * t->n1 + 0.25) * M_PI;
+    double complex osc; /* coefficient of e^{i w k} */
+    double steady = 0.0;
+    if (t->n2 < 0) {
+      a *= sqrt(2.0 / (M_PI * k));
+      osc = c1 * cexp(-I * ph1);
+    } else {
+      double complex c2 = pq(t->n2, k);
+      double ph2 = (0.5 * t->n2 + 0.25) * M_PI;
+      a *= 1.0 / (M_PI * k);
+      steady = creal(c1 * conj(c2) * cexp(-I * (ph1 - ph2)));
+      osc = c1 * c2 * cexp(-I * (ph1 + ph2));
+    }
+    /* Re[osc e^{i w k}] = Re(osc) cos(w k) - Im(osc) sin(w k) */
+    if (h->part == 0) s += a * steady;
+    else if (h->part == 1) s += a * creal(osc);
+    else s -= a * cimag(osc);
+  }
+  return s;
+}
+
+static int integrate(hk *h, int omega, double *value)
+{
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+  gsl_integration_workspace *cw = gsl_integration_workspace_alloc(1000);
+  gsl_integration_qawo_table *tc = gsl_integration_qawo_table_alloc(omega, 1.0, GSL_INTEG_COSINE, 50);
+  gsl_integration_qawo_table *ts = gsl_integration_qawo_table_alloc(omega, 1.0, GSL_INTEG_SINE, 50);
+  int status = SD_ENOMEM;
+  if (!w || !cw || !tc || !ts)
+    goto done;
+  double eps = 1e-16 * h->S, sum = 0.0, r, e;
+  gsl_function F = {head, h};
+  status = SD_SUCCESS;
+  for (int n = 0; n < 200; n++) {
+    if (gsl_integration_qag(&F, n * M_PI, (n + 1) * M_PI, eps, 1e-14, 1000,
+                            GSL_INTEG_GAUSS61, w, &r, &e) && e > 1e-12 * h->S)
+      status = SD_ETOL;
+    sum += r;
+  }
+  gsl_function T = {tail, h};
+  h->part = 0;
+  if (gsl_integration_qagiu(&T, K0, eps, 1e-13, 1000, w, &r, &e) && e > 1e-12 * h->S)
+    status = SD_ETOL;
+  sum += r;
+  h->part = 1;
+  if (gsl_integration_qawf(&T, K0, eps, 1000, w, cw, tc, &r, &e) && e > 1e-12 * h->S)
+    status = SD_ETOL;
+  sum += r;
+  h->part = 2;
+  if (gsl_integration_qawf(&T, K0, eps, 1000, w, cw, ts, &r, &e) && e > 1e-12 * h->S)
+    status = SD_ETOL;
+  sum += r;
+  *value = sum;
+done:
+  gsl_integration_workspace_free(w);
+  gsl_integration_workspace_free(cw);
+  if (tc) gsl_integration_qawo_table_free(tc);
+  if (ts) gsl_integration_qawo_table_free(ts);
+  return status;
+}
+
+int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
+                           double *m_wet, double *m_dry)
+{
+  double G_wet, G_dry;
+  sd_scene_tensions(scene, &G_wet, &G_dry);
+  if (G_wet != G_dry || scene->softness <= 0.0)
+    return SD_EINVAL;
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  hk h = {scene->softness, G_wet, scene->width, NULL, 0, 0};
+  int gauss = scene->width > 0.0;
+  /* the traction transform e J0(k) - 2 J1(k)/k times the response */
+  const term t0[] = {{1.0, gauss, 0, 0, -1}, {-2.0, 0, -1, 1, -1}};
+  const term t1[] = {{1.0, gauss, 0, 0, 0}, {-2.0, 0, -1, 1, 0}};
+  const term t2[] = {{-1.0, gauss, 1, 0, 1}, {2.0, 0, 0, 1, 1}};
+  int status = SD_SUCCESS, st;
+  h.t = t0; h.nt = 2;
+  if ((st = integrate(&h, 1, h0))) status = st;
+  h.t = t1;
+  if ((st = integrate(&h, 2, h1))) status = st;
+  double mean = 0.0;
+  h.t = t2;
+  if ((st = integrate(&h, 2, &mean))) status = st;
+  /* one-sided slopes (A = 0) or the slope at r = 1 itself (A > 0) */
+  double half_jump = scene->width > 0.0 ? 0.0 : 0.5 / G_wet;
+  *m_wet = mean + half_jump;
+  *m_dry = mean - half_jump;
+  gsl_set_error_handler(old);
+  return status;
+}
