@@ -39,8 +39,7 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res)
       double P = sol->P[j], x = 1.0 + u;
       for (size_t i = 0; i < n; i++)
         P += r[i] * sol->p[o + i] * (axi ? 1.0 + m->u[o + i] : 1.0);
-      if (sol->sing.alpha != 0.0)
-        P += sol->sing.alpha * sd_singular_running(&sol->sing, u);
+      P += sd_solution_singular_running(sol, u);
       double G = u < 0.0 ? sol->G_wet : sol->G_dry; /* the side's solid tension */
       double dh = s * (P - sd_solution_forcing(sol, u)) / (G * (axi ? x : 1.0));
       el -= w * s * P * dh;

@@ -25,6 +25,8 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res);
 
 /* solution.c: F(x) = Int_0^x f (2D) or Int_0^r f s ds (axisymmetric) */
 double sd_solution_forcing(const sd_solution *sol, double u);
+/* alpha times the running integral of the split-off singular traction */
+double sd_solution_singular_running(const sd_solution *sol, double u);
 
 /* driver.c */
 double sd_clock(void); /* monotonic seconds */
@@ -37,4 +39,9 @@ double sd_singular_hilbert(const sd_singular *sg, double u);
 double sd_singular_running(const sd_singular *sg, double u);
 double sd_singular_total(const sd_singular *sg);
 double sd_singular_potential(const sd_singular *sg, double u);
+/* axisymmetric: Int_0^r s(s'-1) s' ds' in closed form, and the ring-kernel
+ * transforms Int G(r,s) s(s-1) ds, PV Int dG/dr s(s-1) ds (either may be NULL) */
+double sd_singular_running_axi(const sd_singular *sg, double u);
+int sd_singular_transforms_axi(const sd_singular *sg, double u, double *G,
+                               double *D, void *gsl_workspace);
 #endif

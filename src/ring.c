@@ -70,19 +70,20 @@ void sd_ring_kernel(double r, double s, double d, double *G, double *dG)
 
 /* the split kernel for m1 <= 1/9: Gs, Gl (G = Gs + Gl ln|d|) and
  * Ds, Dl, Dc (dG/dr = Ds + Dl ln|d| + Dc/d) at r = s + d */
-typedef struct { double Gs, Gl, Ds, Dl, Dc; } split_kernel;
+typedef struct { double Gs, Gl, Ds, Dl, Dc, B, b1; } split_kernel; /* b1 = (B - 1/2)/m1 */
 
 static split_kernel ring_split(double r, double s, double d)
 {
   double rs = r + s, q = d / rs, m1 = q * q;
   /* A = sum a_n m1^n (ln 4 - d_n), B = (1/2) sum a_n m1^n, and derivatives */
   double an = 1.0, dn = 0.0, pw = 1.0, ln4 = 2.0 * M_LN2;
-  double A = ln4, B = 0.5, A1 = 0.0, B1 = 0.0;
+  double A = ln4, B = 0.5, A1 = 0.0, B1 = 0.0, b1 = 0.0;
   for (int n = 1; n < 80; n++) {
     double f = (2.0 * n - 1.0) / (2.0 * n);
     an *= f * f;
     dn += 2.0 / ((2.0 * n - 1.0) * (2.0 * n));
     double dpw = n * pw; /* n m1^(n-1) */
+    b1 += 0.5 * an * pw;
     pw *= m1;
     A += an * pw * (ln4 - dn);
     B += 0.5 * an * pw;
@@ -100,6 +101,8 @@ static split_kernel ring_split(double r, double s, double d)
   k.Dl = -2.0 * k3 * (wr * B + w * B1 * m1r);
   k.Ds = k3 * (wr * (A + 2.0 * B * lrs) + w * (A1 + 2.0 * B1 * lrs) * m1r +
                2.0 * w * B / rs);
+  k.B = B;
+  k.b1 = b1;
   return k;
 }
 
@@ -220,4 +223,28 @@ void sd_ring_panel_weights(const sd_mesh *mesh, size_t j, double X,
       add_piece(mesh, j, a, b, X, 0, dg, g, ws);
     e = X - 2.0 * (X - e);
   }
+}
+
+/* The ring kernel less the 2D line kernel at the same point,
+ *     Gd = G + (3/(2 pi)) ln|d|,   Dd = dG/dr + (3/(2 pi)) / d,
+ * log singular at most (the Cauchy parts cancel without loss: with the
+ * split kernel, (Dc + 3/(2 pi)) / d = (6/pi) (B/(2 (r+s)) - (d/(2 (r+s)^2)) b1)) */
+void sd_ring_less_line(double r, double s, double d, double *Gd, double *Dd)
+{
+  double rs = r + s, q = d / rs, c0 = 1.5 / M_PI, ld = log(fabs(d));
+  if (q * q <= 1.0 / 9.0) {
+    split_kernel k = ring_split(r, s, d);
+    double w = s / rs;
+    /* Gl + 3/(2 pi) = -(6/pi) (w B - 1/4), w - 1/2 = -d / (2 rs) */
+    double glc = -(6.0 / M_PI) * (-d / (2.0 * rs) * k.B + 0.5 * (k.B - 0.5));
+    *Gd = k.Gs + (d == 0.0 ? 0.0 : glc * ld);
+    *Dd = k.Ds + k.Dl * ld +
+          (6.0 / M_PI) * (k.B / (2.0 * rs) - 0.25 * (d / (rs * rs)) * 2.0 * k.b1);
+    (void)w;
+    return;
+  }
+  double G, dG;
+  sd_ring_kernel(r, s, d, &G, &dG);
+  *Gd = G + c0 * ld;
+  *Dd = dG + c0 / d;
 }

@@ -127,6 +127,9 @@ void sd_ring_kernel(double r, double s, double d, double *G, double *dG);
  * Integral_panel G(r, y) p(y) dy = sum g[m] p[m] at r = 1 + X; either may be NULL */
 void sd_ring_panel_weights(const sd_mesh *mesh, size_t panel, double X,
                            double *dg, double *g, sd_kernel_workspace *ws);
+/* the ring kernel less the 2D line kernel: G + (3/2pi) ln|d| and
+ * dG/dr + (3/2pi)/d, log singular at most */
+void sd_ring_less_line(double r, double s, double d, double *Gd, double *Dd);
 
 /* split-off log singularity of a Dirac contact line (singular.c) */
 typedef struct { double alpha, b; } sd_singular;

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
+#include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_bessel.h>
 #include "softdrop.h"
 #include "internal.h"
@@ -118,9 +119,17 @@ static double running_integral(const sd_solution *sol, size_t j, double u,
   int axi = sol->geometry == SD_GEOMETRY_AXI;
   for (size_t q = 0; q < n; q++)
     s += r[q] * sol->p[m->start[j] + q] * (axi ? 1.0 + m->u[m->start[j] + q] : 1.0);
-  if (sol->sing.alpha != 0.0)
-    s += sol->sing.alpha * sd_singular_running(&sol->sing, u);
-  return s;
+  return s + sd_solution_singular_running(sol, u);
+}
+
+/* alpha times the running integral of the split-off singular traction */
+double sd_solution_singular_running(const sd_solution *sol, double u)
+{
+  if (sol->sing.alpha == 0.0)
+    return 0.0;
+  return sol->sing.alpha * (sol->geometry == SD_GEOMETRY_AXI
+                                ? sd_singular_running_axi(&sol->sing, u)
+                                : sd_singular_running(&sol->sing, u));
 }
 
 double sd_solution_slope(const sd_solution *sol, double u)
@@ -154,6 +163,14 @@ double sd_solution_height(const sd_solution *sol, double u,
       sd_ring_panel_weights(m, j, u, NULL, l, ws);
       for (size_t q = 0; q < m->prule[j]->order; q++)
         s += l[q] * sol->p[m->start[j] + q];
+    }
+    if (sol->sing.alpha != 0.0) {
+      double G = NAN;
+      gsl_integration_workspace *qw = gsl_integration_workspace_alloc(1000);
+      if (qw)
+        sd_singular_transforms_axi(&sol->sing, u, &G, NULL, qw);
+      gsl_integration_workspace_free(qw);
+      s += sol->sing.alpha * G;
     }
     return sol->softness * s;
   }
@@ -261,7 +278,7 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
     size_t j = 0; /* the last wet panel ends at the contact line */
     while (j + 1 < m->npanels && m->ub[j] < 0.0)
       j++;
-    double P1 = sol->P[j + 1] + sol->sing.alpha * sd_singular_running(&sol->sing, 0.0);
+    double P1 = sol->P[j + 1] + sd_solution_singular_running(sol, 0.0);
     *m_wet = (P1 + 1.0) / sol->G_wet;
     *m_dry = P1 / sol->G_dry;
     *u_wet = *u_dry = 0.0;

@@ -22,6 +22,7 @@
 #include "softdrop.h"
 #include "internal.h"
 #include "lapack.h"
+#include <gsl/gsl_integration.h>
 
 sd_solution *sd_solution_alloc(const sd_mesh *mesh)
 {
@@ -53,10 +54,14 @@ void sd_solution_free(sd_solution *s)
 /* Axisymmetric rows: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
  * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
 static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
-                        double width, double *Amat, double *b, int M,
-                        sd_kernel_workspace *ws)
+                        double width, const sd_singular *sg, double *Amat,
+                        double *b, int M, sd_kernel_workspace *ws)
 {
   size_t N = mesh->n, np = mesh->npanels, pi = 0;
+  gsl_integration_workspace *qw = NULL;
+  if (sg->alpha != 0.0 && !(qw = gsl_integration_workspace_alloc(1000)))
+    return SD_ENOMEM;
+  int status = SD_SUCCESS;
   double dg[SD_MAX_ORDER], r[SD_MAX_ORDER];
   for (size_t i = 0; i < N; i++) {
     double X = mesh->u[i], x = 1.0 + X;
@@ -81,8 +86,19 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
       }
     }
     b[i] = sd_line_force_cumulative_axi(X, width);
+    if (sg->alpha != 0.0) {
+      /* the split-off singular traction alpha s(r - 1) moves to the right */
+      double D = 0.0;
+      /* a quadrature that misses its tolerance fails the solve: the
+       * right-hand side would be wrong, not just less accurate */
+      if (sd_singular_transforms_axi(sg, X, NULL, &D, qw))
+        status = SD_EMAXITER;
+      b[i] -= sg->alpha * (sd_singular_running_axi(sg, X) - gs * x * D);
+    }
   }
-  return SD_SUCCESS;
+  if (qw)
+    gsl_integration_workspace_free(qw);
+  return status;
 }
 
 static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
@@ -100,7 +116,7 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
   if (axi) {
     free(c);
     free(r);
-    return assemble_axi(mesh, k_wet, k_dry, width, Amat, b, M, ws);
+    return assemble_axi(mesh, k_wet, k_dry, width, sg, Amat, b, M, ws);
   }
   for (size_t i = 0; i < N; i++) {
     double X = mesh->u[i], Ximg = -2.0 - X;
@@ -205,8 +221,6 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   double *Amat = sws->Amat, *b = sws->b, *rs = sws->rs, *cs = sws->cs, *work = sws->work;
   int *ipiv = sws->ipiv, *iwork = sws->iwork;
   sd_singular_set(&sol->sing, S, scene->gamma_ratio, scene->width);
-  if (scene->geometry == SD_GEOMETRY_AXI)
-    sol->sing.alpha = 0.0; /* no split-off singularity (yet) */
   double t0 = sd_clock();
   status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
                     &sol->sing, Amat, b, M, ws);
