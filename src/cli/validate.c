@@ -148,7 +148,12 @@ int cli_validate(int argc, char **argv, int first)
   }
   size_t n;
   double L;
-  int fft_ok = cli_fft_grid(&o, &n, &L, msg, sizeof msg) == 0;
+  int axi = o.scene.geometry == SD_GEOMETRY_AXI;
+  int fft_ok = 0;
+  if (axi)
+    snprintf(msg, sizeof msg, "2D only; the axisymmetric reference is the Hankel transform, in the quadrature column");
+  else
+    fft_ok = cli_fft_grid(&o, &n, &L, msg, sizeof msg) == 0;
   sd_result b, f;
   int sb = sd_solve_scene(&o.scene, &b);
   if (sb != SD_SUCCESS && sb != SD_ETOL) {
@@ -160,15 +165,19 @@ int cli_validate(int argc, char **argv, int first)
     sf = sd_fft_solve_scene(&o.scene, strcmp(o.fft_far_field, "none") != 0, n, L, &f);
   double q0, q1, qw, qd;
   sd_scene sc = o.scene;
-  int sq = sc.softness > 0 ? sd_fourier_point_values(&sc, &q0, &q1, &qw, &qd) : -1;
-  double s = sin(b.theta), qest = o.scene.width > 0 ? 1e-8 : 1e-11;
-  printf("# softdrop validate: S = %g, c = %g, A = %g, tol = %g\n", sc.softness, sc.gamma_ratio, sc.width, sc.tol);
+  int sq = sc.softness <= 0 ? -1 : axi ? sd_hankel_point_values(&sc, &q0, &q1, &qw, &qd)
+                                      : sd_fourier_point_values(&sc, &q0, &q1, &qw, &qd);
+  /* the quadrature's own accuracy: QAWF on the 2D transform loses digits to
+   * the Gaussian cut-off for A > 0; the Hankel tail is taken analytically */
+  double s = sin(b.theta), qest = axi ? 1e-12 : (o.scene.width > 0 ? 1e-8 : 1e-11);
+  printf("# softdrop validate: %s, S = %g, c = %g, A = %g, tol = %g\n", axi ? "axisymmetric" : "2D",
+         sc.softness, sc.gamma_ratio, sc.width, sc.tol);
   if (fft_ok && (sf == SD_SUCCESS || sf == SD_ETOL))
     printf("# bie: %zu unknowns, %.3f s, estimate %.2e | fft: N = 2^%.0f, L = %g, far field %s, %.3f s, estimate %.2e | quadrature (QAWF), estimate %.0e\n",
            b.unknowns, b.seconds, b.error_estimate, log2((double)n), L, o.fft_far_field, f.seconds, f.error_estimate, qest);
   else
-    printf("# bie: %zu unknowns, %.3f s, estimate %.2e | fft: not run (%s)\n", b.unknowns, b.seconds,
-           b.error_estimate, fft_ok ? "failed" : msg);
+    printf("# bie: %zu unknowns, %.3f s, estimate %.2e | fft: not run (%s) | quadrature (%s), estimate %.0e\n",
+           b.unknowns, b.seconds, b.error_estimate, fft_ok ? "failed" : msg, axi ? "Hankel" : "QAWF", qest);
   printf("%-10s %22s %22s %22s %10s %10s\n", "quantity", "bie", "fft", "quadrature", "bie-fft", "bie-quad");
   struct { const char *name; double vb, vf, vq; int angle, hasq; } rows[] = {
     {"theta", b.theta, f.theta, NAN, 1, 0},
