@@ -174,5 +174,13 @@ maxd=$(awk '/^max \|h - h_bie\|  / { print $5 }' "$tmp/va")
 [ $rc -eq 0 ] && awk -v d="$maxd" 'BEGIN { exit !(d + 0 < 1e-12) }' &&
   ok "validate --against its own profile: max difference $maxd" || bad "validate --against: rc=$rc $(cat "$tmp/va")"
 
+# the axisymmetric drop reports volume, not area; validate compares with Hankel
+"$SOFTDROP" solve --geometry axi --tol 1e-6 --format json >"$tmp/axi" 2>"$tmp/err"; rc=$?
+[ $rc -eq 0 ] && grep -q '"volume"' "$tmp/axi" && ! grep -q '"area"' "$tmp/axi" &&
+  ok "solve --geometry axi: exit 0, key volume and no area" || bad "solve --geometry axi: rc=$rc $(cat "$tmp/err")"
+"$SOFTDROP" validate --geometry axi --width 1e-3 --softness 0.1 --tol 1e-8 >"$tmp/va" 2>&1; rc=$?
+[ $rc -eq 0 ] && grep -q "Hankel" "$tmp/va" && ok "validate --geometry axi agrees with the Hankel transform" ||
+  bad "validate --geometry axi: rc=$rc $(cat "$tmp/va")"
+expect_bad "--geometry axi with --method fft" solve --geometry axi --method fft
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
