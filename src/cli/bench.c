@@ -8,6 +8,14 @@
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
+#include <time.h>
+
+static double now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 int cli_bench(int argc, char **argv, int first)
 {
@@ -41,6 +49,17 @@ int cli_bench(int argc, char **argv, int first)
   }
   if (sc.young_deg != 90.0) {
     printf("# no Fourier rows: the transform needs equal solid tensions (--young 90)\n");
+    return EXIT_OK;
+  }
+  if (sc.geometry == SD_GEOMETRY_AXI) {
+    /* the FFT grid is 2D; the axisymmetric reference is point values */
+    double h0, h1, mw, md, s = sin(ref.theta), t0 = now();
+    int st = sd_hankel_point_values(&sc, &h0, &h1, &mw, &md);
+    double t = now() - t0;
+    if (st == SD_SUCCESS)
+      printf("hankel	quadrature (h0, h1)	%.4f	-	%.2e\n", t,
+             fmax(fabs(s * h0 - ref.h0) / fabs(ref.h0), fabs(s * h1 - ref.h1) / fabs(ref.h1)));
+    printf("# axisymmetric: no FFT rows (the grid method is 2D); the Hankel row gives h0 and h1 only\n");
     return EXIT_OK;
   }
   size_t nmax, n;
