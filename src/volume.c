@@ -7,6 +7,9 @@
  * solved by Brent's method on rho = R/R0 (each evaluation a full solve);
  * the energies in units gamma R0 are rho times those in units gamma R,
  * reported relative to the rigid drop (F_gamma = pi, the others 0).
+ * Axisymmetric: R0 is the radius of the hemisphere of the same volume,
+ * (R/R0)^3 volume = 2 pi / 3, energies in units gamma R0^2 are rho^2 times
+ * those in gamma R^2, and the rigid drop has F_gamma = 2 pi.
  */
 #include <math.h>
 #include <string.h>
@@ -32,6 +35,8 @@ static double volume_residual(double rho, void *vp)
   int st = sd_solve_scene(&s, &v->r);
   if (st != SD_SUCCESS && st != SD_ETOL)
     v->status = st;
+  if (v->s0->geometry == SD_GEOMETRY_AXI)
+    return rho * rho * rho * v->r.volume - 2.0 * M_PI / 3.0;
   return rho * rho * v->r.area - 0.5 * M_PI;
 }
 
@@ -73,10 +78,12 @@ int sd_solve_fixed_volume(const sd_scene *scene, sd_result *res)
     return status;
   sd_scene s = scaled(scene, rho);
   status = sd_solve_scene(&s, res);
+  int axi = scene->geometry == SD_GEOMETRY_AXI;
+  double scale = axi ? rho * rho : rho;
   res->R_over_R0 = rho;
-  res->dF_el = rho * res->F_el;
-  res->dF_S = rho * res->F_S;
-  res->dF_gamma = rho * res->F_gamma - M_PI;
+  res->dF_el = scale * res->F_el;
+  res->dF_S = scale * res->F_S;
+  res->dF_gamma = scale * res->F_gamma - (axi ? 2.0 * M_PI : M_PI);
   res->dF_total = res->dF_el + res->dF_S + res->dF_gamma;
   return status;
 }

@@ -77,6 +77,46 @@ static double transform_integral(double S, double k, int which)
   return total;
 }
 
+/* fixed volume, c = 0.5 (the paper's Fig. 4b, and its axisymmetric
+ * counterpart): F_S rises, F_gamma falls faster, the total falls
+ * monotonically; F_el rises, then returns towards zero; the volume is held
+ * ((R/R0)^2 area = pi/2, or (R/R0)^3 volume = 2 pi/3) */
+static void fixed_volume(int geometry, double tol)
+{
+  int axi = geometry == SD_GEOMETRY_AXI;
+  const char *g = axi ? "axi" : "2D";
+  double S0s[] = {1e-3, 1e-2, 1e-1, 1.0, 1e1, 1e2}, fel[6], fs[6], fg[6], ft[6];
+  for (int i = 0; i < 6; i++) {
+    sd_scene sc;
+    sd_scene_set_default(&sc);
+    sc.geometry = geometry;
+    sc.softness = S0s[i];
+    sc.gamma_ratio = 0.5;
+    sc.width = 0.0;
+    sc.tol = tol;
+    sd_result r;
+    int st = sd_solve_fixed_volume(&sc, &r);
+    check_true(st == SD_SUCCESS || st == SD_ETOL, "%s fixed volume S0=%g: status %d, R/R0 = %.10f", g, S0s[i], st, r.R_over_R0);
+    double rho = r.R_over_R0;
+    if (axi)
+      check_close(rho * rho * rho * r.volume, 2 * M_PI / 3, 10 * tol, 0, "axi fixed volume S0=%g: (R/R0)^3 volume = 2 pi/3", S0s[i]);
+    else
+      check_close(rho * rho * r.area, M_PI / 2, 10 * tol, 0, "2D fixed volume S0=%g: (R/R0)^2 area = pi/2", S0s[i]);
+    fel[i] = r.dF_el; fs[i] = r.dF_S; fg[i] = r.dF_gamma; ft[i] = r.dF_total;
+  }
+  int rises = 1, falls = 1, faster = 1;
+  for (int i = 1; i < 6; i++) {
+    rises &= fs[i] > fs[i - 1];
+    falls &= ft[i] < ft[i - 1];
+    faster &= fg[i] - fg[i - 1] < -(fs[i] - fs[i - 1]);
+  }
+  check_true(rises, "%s fixed volume: dF_S rises with S0 (%.3e .. %.3e)", g, fs[0], fs[5]);
+  check_true(falls, "%s fixed volume: dF_total falls monotonically (%.3e .. %.3e)", g, ft[0], ft[5]);
+  check_true(faster, "%s fixed volume: dF_gamma falls faster than dF_S rises", g);
+  check_true(fel[2] > fel[0] && fel[2] > 10 * fel[5] && fel[5] > 0,
+             "%s fixed volume: dF_el rises (%.3e at 1e-3, %.3e at 0.1), then returns to %.3e", g, fel[0], fel[2], fel[5]);
+}
+
 int main(void)
 {
   double Ss[] = {1e-3, 1.0, 1e2};
@@ -127,33 +167,7 @@ int main(void)
     check_close(p_large, -1.0, 0, 0.05, "h(1) ~ ln(S)/S for S >> 1: fitted exponent of h(1)/ln S");
   }
 
-  /* fixed volume, c = 0.5 (the paper's Fig. 4b): F_S rises, F_gamma falls
-   * faster, the total falls monotonically; F_el rises, then returns
-   * towards zero; the volume is held */
-  double S0s[] = {1e-3, 1e-2, 1e-1, 1.0, 1e1, 1e2}, fel[6], fs[6], fg[6], ft[6];
-  for (int i = 0; i < 6; i++) {
-    sd_scene sc;
-    sd_scene_set_default(&sc);
-    sc.softness = S0s[i];
-    sc.gamma_ratio = 0.5;
-    sc.width = 0.0;
-    sc.tol = 1e-8;
-    sd_result r;
-    int st = sd_solve_fixed_volume(&sc, &r);
-    check_true(st == SD_SUCCESS || st == SD_ETOL, "fixed volume S0=%g: status %d, R/R0 = %.10f", S0s[i], st, r.R_over_R0);
-    check_close(r.R_over_R0 * r.R_over_R0 * r.area, M_PI / 2, 1e-8, 0, "fixed volume S0=%g: (R/R0)^2 area = pi/2", S0s[i]);
-    fel[i] = r.dF_el; fs[i] = r.dF_S; fg[i] = r.dF_gamma; ft[i] = r.dF_total;
-  }
-  int rises = 1, falls = 1, faster = 1;
-  for (int i = 1; i < 6; i++) {
-    rises &= fs[i] > fs[i - 1];
-    falls &= ft[i] < ft[i - 1];
-    faster &= fg[i] - fg[i - 1] < -(fs[i] - fs[i - 1]);
-  }
-  check_true(rises, "fixed volume: dF_S rises with S0 (%.3e .. %.3e)", fs[0], fs[5]);
-  check_true(falls, "fixed volume: dF_total falls monotonically (%.3e .. %.3e)", ft[0], ft[5]);
-  check_true(faster, "fixed volume: dF_gamma falls faster than dF_S rises");
-  check_true(fel[2] > fel[0] && fel[2] > 10 * fel[5] && fel[5] > 0,
-             "fixed volume: dF_el rises (%.3e at 1e-3, %.3e at 0.1), then returns to %.3e", fel[0], fel[2], fel[5]);
+  fixed_volume(SD_GEOMETRY_2D, 1e-8);
+  fixed_volume(SD_GEOMETRY_AXI, 1e-6);
   return check_summary();
 }

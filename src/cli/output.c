@@ -151,8 +151,10 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   fprintf(out, "error_estimate  %.2e\n", r->error_estimate);
   fprintf(out, "rcond           %.2e\n", r->rcond);
   if (s->fixed_volume) {
-    fprintf(out, "R_over_R0       %.12f       half-width over that of the rigid drop of equal area\n", r->R_over_R0);
-    fprintf(out, "dF_el           %.12e     energies in units gamma R0, relative to the rigid drop\n", r->dF_el);
+    fprintf(out, "R_over_R0       %.12f       %s\n", r->R_over_R0,
+            s->geometry == SD_GEOMETRY_AXI ? "radius over that of the hemisphere of equal volume"
+                                           : "half-width over that of the rigid drop of equal area");
+    fprintf(out, "dF_el           %.12e     energies in units gamma R0 (R0^2 axi), relative to the rigid drop\n", r->dF_el);
     fprintf(out, "dF_S            %.12e\n", r->dF_S);
     fprintf(out, "dF_gamma        %.12e\n", r->dF_gamma);
     fprintf(out, "dF_total        %.12e\n", r->dF_total);
