@@ -22,17 +22,21 @@ unset title; set autoscale x
 set output dir."/fig3.png"
 set logscale x; set format x "1e%T"
 set xlabel "softness S = gamma/(E R)"; set ylabel "degrees"
-set title "Fig. 3: double transition, c = 0.1, A = 1e-5 (2D)"
+set title "Fig. 3: double transition, c = 0.1, A = 1e-5 (points 2D, lines axisymmetric)"
 set key top left
-plot dir."/fig3.tsv" using 2:(180-$11) skip 1 with linespoints pt 7 ps 0.6 title "pi - theta_S (cusp: S ~ A)", \
-     dir."/fig3.tsv" using 2:12 skip 1 with linespoints pt 5 ps 0.6 title "epsilon (rotation: S ~ 1)", \
-     dir."/fig3.tsv" using 2:(90-$8) skip 1 with lines dt 2 title "90 - theta"
+plot dir."/fig3.tsv" using 2:(180-$11) skip 1 with points pt 7 ps 0.7 lc 1 title "pi - theta_S, 2D (cusp: S ~ A)", \
+     dir."/fig3.tsv" using 2:12 skip 1 with points pt 5 ps 0.7 lc 2 title "epsilon, 2D (rotation: S ~ 1)", \
+     dir."/fig3.tsv" using 2:(90-$8) skip 1 with points pt 9 ps 0.7 lc 3 title "90 - theta, 2D", \
+     dir."/fig3_axi.tsv" using 2:(180-$11) skip 1 with lines lw 2 lc 1 title "pi - theta_S, axisymmetric", \
+     dir."/fig3_axi.tsv" using 2:12 skip 1 with lines lw 2 lc 2 title "epsilon, axisymmetric", \
+     dir."/fig3_axi.tsv" using 2:(90-$8) skip 1 with lines lw 2 lc 3 title "90 - theta, axisymmetric"
 
 set output dir."/fig4a.png"
 set logscale xy; set format y "1e%T"
 set ylabel "h(1) / R"
-set title "Fig. 4a: contact-line elevation, c = 0.1, A = 0 (2D)"
-plot dir."/fig4a.tsv" using 2:14 skip 1 with linespoints pt 7 ps 0.6 title "h(1)"
+set title "Fig. 4a: contact-line elevation, c = 0.1, A = 0"
+plot dir."/fig4a.tsv" using 2:14 skip 1 with linespoints pt 7 ps 0.6 title "h(1), 2D", \
+     dir."/fig4a_axi.tsv" using 2:14 skip 1 with linespoints pt 5 ps 0.6 title "h(1), axisymmetric"
 
 set output dir."/fig4b.png"
 unset logscale y; set format y "%g"

@@ -12,7 +12,9 @@ for S in 0.01 0.1 1 10; do
   "$sd" solve --scene "$src/fig2.scene" --softness $S --profile "$out/fig2_S$S.prof" >/dev/null
 done
 "$sd" sweep --scene "$src/fig3.scene" --from 1e-8 --to 1e4 --points 49 --output "$out/fig3.tsv" || true
+"$sd" sweep --scene "$src/fig3.scene" --geometry axi --from 1e-8 --to 1e4 --points 49 --output "$out/fig3_axi.tsv" || true
 "$sd" sweep --scene "$src/fig4a.scene" --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a.tsv" || true
+"$sd" sweep --scene "$src/fig4a.scene" --geometry axi --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a_axi.tsv" || true
 "$sd" sweep --scene "$src/fig4b.scene" --from 1e-3 --to 1e2 --points 21 --output "$out/fig4b.tsv" || true
 gnuplot -e "dir='$out'" "$src/figures.gp"
 echo "make figures: wrote $out/fig2.png fig3.png fig4a.png fig4b.png"

@@ -165,6 +165,21 @@ int main(void)
     double p_large = log(h[3] / h[2]) / log(Sp[3] / Sp[2]);
     check_close(p_small, 1.0, 0, 0.05, "h(1) ~ S ln S for S << 1: fitted exponent of h(1)/|ln S|");
     check_close(p_large, -1.0, 0, 0.05, "h(1) ~ ln(S)/S for S >> 1: fitted exponent of h(1)/ln S");
+    /* axisymmetric: h(1) ~ 1/S for S >> 1, no logarithm */
+    double ha[2];
+    for (int i = 0; i < 2; i++) {
+      sd_scene sc;
+      sd_scene_set_default(&sc);
+      sc.geometry = SD_GEOMETRY_AXI;
+      sc.softness = Sp[2 + i];
+      sc.width = 0.0;
+      sc.tol = 1e-6;
+      sd_result r;
+      sd_solve_scene(&sc, &r);
+      ha[i] = r.h1;
+    }
+    double p_axi = log(ha[1] / ha[0]) / log(Sp[3] / Sp[2]);
+    check_close(p_axi, -1.0, 0, 0.02, "axisymmetric h(1) ~ 1/S for S >> 1: fitted exponent of h(1)");
   }
 
   fixed_volume(SD_GEOMETRY_2D, 1e-8);
