@@ -25,23 +25,28 @@
 #define K0 (200.0 * M_PI)
 
 /* a term c a(k) J_n1(k) J_n2(k) with n2 = -1 for a single Bessel function;
- * a(k) = 3 S / (2 + 3 S G k) times e (gauss) times k^power */
+ * a(k) = 3 S / (2 + 3 S G k) (squared when the scene asks for the energy)
+ * times e (gauss: 1, or 2 for e^2) times k^power */
 typedef struct { double c; int gauss, power, n1, n2; } term;
 
 typedef struct {
   double S, G, A;
   const term *t;
   int nt;
-  int part; /* tail: 0 non-oscillatory, 1 cosine, 2 sine */
+  int part;    /* tail: 0 non-oscillatory, 1 cosine, 2 sine */
+  int squared; /* the response squared (elastic energy) */
 } hk;
 
 static double amplitude(const hk *h, const term *t, double k)
 {
   double a = t->c * 3.0 * h->S / (2.0 + 3.0 * h->S * h->G * k);
+  if (h->squared)
+    a *= 2.0 / (2.0 + 3.0 * h->S * h->G * k);
   if (t->gauss)
-    a *= exp(-0.5 * h->A * h->A * k * k);
+    a *= exp(-0.5 * t->gauss * h->A * h->A * k * k);
   if (t->power == 1) a *= k;
   if (t->power == -1) a /= k;
+  if (t->power == -2) a /= k * k;
   return a;
 }
 
@@ -157,7 +162,7 @@ int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
   if (G_wet != G_dry || scene->softness <= 0.0)
     return SD_EINVAL;
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  hk h = {scene->softness, G_wet, scene->width, NULL, 0, 0};
+  hk h = {scene->softness, G_wet, scene->width, NULL, 0, 0, 0};
   int gauss = scene->width > 0.0;
   /* the traction transform e J0(k) - 2 J1(k)/k times the response */
   const term t0[] = {{1.0, gauss, 0, 0, -1}, {-2.0, 0, -1, 1, -1}};
@@ -175,6 +180,27 @@ int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
   double half_jump = scene->width > 0.0 ? 0.0 : 0.5 / G_wet;
   *m_wet = mean + half_jump;
   *m_dry = mean - half_jump;
+  gsl_set_error_handler(old);
+  return status;
+}
+
+/* F_el / sin^2(theta) by Parseval: F_el = pi Int p h r dr
+ *   = pi sin^2 Int 6 S ft^2 / (2 + 3 S G k)^2 dk,  ft = e J0(k) - 2 J1(k)/k */
+int sd_hankel_elastic_energy(const sd_scene *scene, double *F1)
+{
+  double G_wet, G_dry;
+  sd_scene_tensions(scene, &G_wet, &G_dry);
+  if (G_wet != G_dry || scene->softness <= 0.0)
+    return SD_EINVAL;
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  hk h = {scene->softness, G_wet, scene->width, NULL, 3, 0, 1};
+  int g = scene->width > 0.0;
+  /* ft^2 = e^2 J0^2 - 4 e J0 J1 / k + 4 J1^2 / k^2, times 3 S 2/(2+3SGk)^2 */
+  const term t[] = {{1.0, 2 * g, 0, 0, 0}, {-4.0, g, -1, 0, 1}, {4.0, 0, -2, 1, 1}};
+  h.t = t;
+  double v = 0.0;
+  int status = integrate(&h, 2, &v);
+  *F1 = M_PI * v;
   gsl_set_error_handler(old);
   return status;
 }
