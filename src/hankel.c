@@ -184,9 +184,11 @@ int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
   return status;
 }
 
-/* F_el / sin^2(theta) by Parseval: F_el = pi Int p h r dr
- *   = pi sin^2 Int 6 S ft^2 / (2 + 3 S G k)^2 dk,  ft = e J0(k) - 2 J1(k)/k */
-int sd_hankel_elastic_energy(const sd_scene *scene, double *F1)
+/* Per unit sin^2(theta), by Parseval's relation of the Hankel transform:
+ *   F_el = pi Int p h r dr = pi Int 6 S ft^2 / (2 + 3 S G k)^2 dk,
+ *   F_S (quadratic) = pi G Int |h'|^2 r dr = pi G (3 S / 2) Int k 6 S ft^2 / (2 + 3 S G k)^2 dk,
+ * ft = e J0(k) - 2 J1(k)/k */
+int sd_hankel_energies(const sd_scene *scene, double *F_el1, double *F_S1)
 {
   double G_wet, G_dry;
   sd_scene_tensions(scene, &G_wet, &G_dry);
@@ -195,12 +197,17 @@ int sd_hankel_elastic_energy(const sd_scene *scene, double *F1)
   gsl_error_handler_t *old = gsl_set_error_handler_off();
   hk h = {scene->softness, G_wet, scene->width, NULL, 3, 0, 1};
   int g = scene->width > 0.0;
-  /* ft^2 = e^2 J0^2 - 4 e J0 J1 / k + 4 J1^2 / k^2, times 3 S 2/(2+3SGk)^2 */
-  const term t[] = {{1.0, 2 * g, 0, 0, 0}, {-4.0, g, -1, 0, 1}, {4.0, 0, -2, 1, 1}};
-  h.t = t;
-  double v = 0.0;
-  int status = integrate(&h, 2, &v);
-  *F1 = M_PI * v;
+  /* ft^2 = e^2 J0^2 - 4 e J0 J1 / k + 4 J1^2 / k^2, and k ft^2 */
+  const term te[] = {{1.0, 2 * g, 0, 0, 0}, {-4.0, g, -1, 0, 1}, {4.0, 0, -2, 1, 1}};
+  const term ts[] = {{1.0, 2 * g, 1, 0, 0}, {-4.0, g, 0, 0, 1}, {4.0, 0, -1, 1, 1}};
+  double ve = 0.0, vs = 0.0;
+  h.t = te;
+  int status = integrate(&h, 2, &ve), st;
+  h.t = ts;
+  if ((st = integrate(&h, 2, &vs)))
+    status = st;
+  *F_el1 = M_PI * ve;
+  *F_S1 = M_PI * G_wet * 1.5 * scene->softness * vs;
   gsl_set_error_handler(old);
   return status;
 }

@@ -267,9 +267,9 @@ int sd_fourier_point_values(const sd_scene *scene, double *h0, double *h1,
  * equal solid tensions only (SD_EINVAL otherwise) */
 int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
                            double *m_wet, double *m_dry);
-/* F_el / sin^2(theta) of the axisymmetric drop by Parseval's relation of the
- * Hankel transform */
-int sd_hankel_elastic_energy(const sd_scene *scene, double *F1);
+/* F_el and the quadratic (small-slope) F_S of the axisymmetric drop per unit
+ * sin^2(theta), by Parseval's relation of the Hankel transform */
+int sd_hankel_energies(const sd_scene *scene, double *F_el1, double *F_S1);
 
 #ifdef __cplusplus
 }

@@ -9,7 +9,8 @@
  *    (3/pi) p r [E(a^2/r^2) - (1 - a^2/r^2) K(a^2/r^2)];
  *  - the full solve against the Hankel transform by oscillatory quadrature
  *    (hankel.c): h(0), h(1) and, for A = 0, the one-sided slopes and theta;
- *    F_el against Parseval's relation of the transform; F_gamma's closed form;
+ *    F_el and the quadratic F_S against Parseval's relation of the
+ *    transform; F_gamma's closed form;
  *  - S -> 0: the ridge is much narrower than R, the slopes approach the 2D ones;
  *  - the rigid limit: hemisphere volume 2 pi / 3 and F_gamma = 2 pi. */
 #include <stdlib.h>
@@ -190,11 +191,17 @@ static void against_hankel(void)
     check_true(sh == SD_SUCCESS, "Hankel quadrature converged (S = %g, c = %g, A = %g)", S, c, A);
     check_close(r.h0, s * h0, 1e-10, 1e-12, "axi h(0) against the Hankel transform, S = %g c = %g A = %g", S, c, A);
     check_close(r.h1, s * h1, 1e-10, 1e-12, "axi h(1) against the Hankel transform, S = %g c = %g A = %g", S, c, A);
-    double F1;
-    if (sd_hankel_elastic_energy(&sc, &F1) == SD_SUCCESS)
+    double F1, FS1;
+    if (sd_hankel_energies(&sc, &F1, &FS1) == SD_SUCCESS) {
       check_close(r.F_el, s * s * F1, 1e-10, 0.0, "axi F_el against Parseval of the Hankel transform, S = %g c = %g A = %g", S, c, A);
-    else
+      /* sqrt(1 + m^2) - 1 lies between m^2/2 (1 - m^2/4) and m^2/2 */
+      double quad = s * s * FS1, m = tan(r.theta_sl);
+      check_true(r.F_S < quad && r.F_S > quad * (1.0 - 0.25 * m * m * 1.01),
+                 "axi F_S = %.12e below its quadratic form %.12e (Parseval) by at most max(h')^2/4 = %.2e",
+                 r.F_S, quad, 0.25 * m * m);
+    } else {
       check_true(0, "Hankel Parseval quadrature converged (S = %g, c = %g, A = %g)", S, c, A);
+    }
     double omc = 1.0 - cos(r.theta);
     check_close(r.F_gamma, 2.0 * M_PI * omc / (s * s), 1e-14, 0.0, "axi F_gamma = 2 pi (1 - cos theta) / sin^2 theta");
     if (A == 0.0) {
