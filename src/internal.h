@@ -28,6 +28,14 @@ double sd_solution_forcing(const sd_solution *sol, double u);
 /* alpha times the running integral of the split-off singular traction */
 double sd_solution_singular_running(const sd_solution *sol, double u);
 
+/* system.c: dense equilibrated LU solve of a row-stored matrix (in place),
+ * running integrals at the panel ends, the rows in two parts */
+int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
+                   double *rcond);
+void sd_solution_running_ends(sd_solution *sol);
+int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
+                      double *K, double *F);
+
 /* driver.c */
 double sd_clock(void); /* monotonic seconds */
 

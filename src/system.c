@@ -51,11 +51,23 @@ void sd_solution_free(sd_solution *s)
 /* Row i of the collocation matrix is stored contiguously: Amat[i*M + col],
  * i.e. the transpose in LAPACK's column-major order (solved with trans T).
  * Panel pairs far from both the target and its image take a fused loop. */
+/* with Kmat, the kernel part of the row goes there and Amat keeps the
+ * running integral alone (the nonlinear model needs the two apart) */
+static void split_kernel_part(double *Kmat, size_t at, double *a, size_t n)
+{
+  if (!Kmat)
+    return;
+  for (size_t m = 0; m < n; m++) {
+    Kmat[at + m] = a[m];
+    a[m] = 0.0;
+  }
+}
+
 /* Axisymmetric rows: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
  * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
 static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
                         double width, const sd_singular *sg, double *Amat,
-                        double *b, int M, sd_kernel_workspace *ws)
+                        double *Kmat, double *b, int M, sd_kernel_workspace *ws)
 {
   size_t N = mesh->n, np = mesh->npanels, pi = 0;
   gsl_integration_workspace *qw = NULL;
@@ -76,6 +88,7 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
       sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
       for (size_t m = 0; m < n; m++)
         a[m] = -gs * x * dg[m];
+      split_kernel_part(Kmat, (size_t)M * i + o, a, n);
       if (j < pi) {
         for (size_t m = 0; m < n; m++)
           a[m] += w[m] * (1.0 + u[m]);
@@ -102,8 +115,8 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
 }
 
 static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
-                    const sd_singular *sg, double *Amat, double *b, int M,
-                    sd_kernel_workspace *ws)
+                    const sd_singular *sg, double *Amat, double *Kmat, double *b,
+                    int M, sd_kernel_workspace *ws)
 {
   size_t N = mesh->n, np = mesh->npanels;
   double *c = malloc(mesh->order * sizeof(double));
@@ -116,7 +129,7 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
   if (axi) {
     free(c);
     free(r);
-    return assemble_axi(mesh, k_wet, k_dry, width, sg, Amat, b, M, ws);
+    return assemble_axi(mesh, k_wet, k_dry, width, sg, Amat, Kmat, b, M, ws);
   }
   for (size_t i = 0; i < N; i++) {
     double X = mesh->u[i], Ximg = -2.0 - X;
@@ -144,6 +157,7 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
         for (size_t m = 0; m < n; m++)
           a[m] -= kp * c[m];
       }
+      split_kernel_part(Kmat, (size_t)M * i + o, a, n);
       if (j < pi) {
         for (size_t m = 0; m < n; m++)
           a[m] += w[m];
@@ -197,18 +211,87 @@ void sd_system_workspace_free(sd_system_workspace *w)
   free(w);
 }
 
+/* Solve A x = b in place (x in b), A stored by rows (so B = A^T in
+ * LAPACK's order, solved with trans T): row and column equilibration
+ * (dgeequ), LU (dgetrf), reciprocal condition estimate of the equilibrated
+ * matrix (dgecon).  A is overwritten; sws gives the scratch. */
+int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
+                   double *rcond)
+{
+  int info = 0, one = 1;
+  double *rs = sws->rs, *cs = sws->cs, *work = sws->work;
+  int *ipiv = sws->ipiv, *iwork = sws->iwork;
+  double rowcnd, colcnd, amax;
+  dgeequ_(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
+  if (info != 0)
+    return SD_ESING;
+  /* rs scales the rows of B (columns of A), cs its columns (rows of A);
+   * A x = b becomes B~^T y = cs b, x = rs y */
+  for (int i = 0; i < M; i++)
+    for (int j = 0; j < M; j++)
+      Amat[(size_t)M * i + j] *= rs[j] * cs[i];
+  for (int i = 0; i < M; i++)
+    b[i] *= cs[i];
+  double anorm = dlange_("1", &M, &M, Amat, &M, work, 1);
+  dgetrf_(&M, &M, Amat, &M, ipiv, &info);
+  if (info != 0)
+    return SD_ESING;
+  dgecon_("1", &M, Amat, &M, &anorm, rcond, work, iwork, &info, 1);
+  dgetrs_("T", &M, &one, Amat, &M, ipiv, b, &M, &info, 1);
+  for (int j = 0; j < M; j++)
+    b[j] *= rs[j];
+  return SD_SUCCESS;
+}
+
+/* the running integral of the smooth part at the panel ends */
+void sd_solution_running_ends(sd_solution *sol)
+{
+  const sd_mesh *mesh = sol->mesh;
+  sol->P[0] = 0.0;
+  for (size_t j = 0; j < mesh->npanels; j++) {
+    double s = 0.0;
+    for (size_t m = mesh->start[j]; m < mesh->start[j + 1]; m++)
+      s += mesh->w[m] * sol->p[m] * (sol->geometry == SD_GEOMETRY_AXI ? 1.0 + mesh->u[m] : 1.0);
+    sol->P[j + 1] = sol->P[j] + s;
+  }
+}
+
+static void solution_scene(const sd_scene *scene, sd_solution *sol)
+{
+  sd_scene_tensions(scene, &sol->G_wet, &sol->G_dry);
+  sol->softness = scene->softness;
+  sol->geometry = scene->geometry;
+  sol->gamma_ratio = scene->gamma_ratio;
+  sol->width = scene->width;
+  sd_singular_set(&sol->sing, scene->softness, scene->gamma_ratio, scene->width);
+}
+
+/* The two parts of the rows apart (R: running integral, K: kernel) and the
+ * forcing F, so that the linear system is (R + K) p1 = F (A > 0 only) */
+int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
+                      double *K, double *F)
+{
+  const sd_mesh *mesh = sol->mesh;
+  solution_scene(scene, sol);
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+  if (!ws)
+    return SD_ENOMEM;
+  double S = scene->softness;
+  int status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
+                        1.5 * S * sol->G_dry, scene->width, &sol->sing, R, K, F,
+                        (int)mesh->n, ws);
+  sd_kernel_workspace_free(ws);
+  return status;
+}
+
 int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
                     sd_system_workspace *sws)
 {
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
-  int M = (int)N, info = 0, one = 1;
+  int M = (int)N;
   double S = scene->softness;
-  sd_scene_tensions(scene, &sol->G_wet, &sol->G_dry);
-  sol->softness = S;
-  sol->geometry = scene->geometry;
-  sol->gamma_ratio = scene->gamma_ratio;
-  sol->width = scene->width;
+  solution_scene(scene, sol);
   sd_system_workspace *own = NULL;
   if (!sws || sws->nmax < N)
     sws = own = sd_system_workspace_alloc(N);
@@ -218,53 +301,27 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     status = SD_ENOMEM;
     goto done;
   }
-  double *Amat = sws->Amat, *b = sws->b, *rs = sws->rs, *cs = sws->cs, *work = sws->work;
-  int *ipiv = sws->ipiv, *iwork = sws->iwork;
-  sd_singular_set(&sol->sing, S, scene->gamma_ratio, scene->width);
+  double *Amat = sws->Amat, *b = sws->b;
   double t0 = sd_clock();
   status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
-                    &sol->sing, Amat, b, M, ws);
+                    &sol->sing, Amat, NULL, b, M, ws);
   sol->seconds_assembly = sd_clock() - t0;
   t0 = sd_clock();
   if (status)
     goto done;
-  double rowcnd, colcnd, amax;
-  dgeequ_(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
-  if (info != 0) {
-    status = SD_ESING;
-    goto done;
-  }
-  /* Amat holds B = A^T: rs scales the rows of B (columns of A), cs its
-   * columns (rows of A); A x = b becomes B~^T y = cs b, x = rs y */
-  for (int i = 0; i < M; i++)
-    for (int j = 0; j < M; j++)
-      Amat[(size_t)M * i + j] *= rs[j] * cs[i];
-  for (int i = 0; i < M; i++)
-    b[i] *= cs[i];
-  double anorm = dlange_("1", &M, &M, Amat, &M, work, 1);
-  dgetrf_(&M, &M, Amat, &M, ipiv, &info);
-  if (info != 0) {
-    status = SD_ESING;
-    goto done;
-  }
-  dgecon_("1", &M, Amat, &M, &anorm, &sol->rcond, work, iwork, &info, 1);
-  dgetrs_("T", &M, &one, Amat, &M, ipiv, b, &M, &info, 1);
+  status = sd_dense_solve(Amat, b, M, sws, &sol->rcond);
   sol->seconds_factor = sd_clock() - t0;
+  if (status)
+    goto done;
   for (size_t j = 0; j < N; j++) {
-    sol->p[j] = rs[j] * b[j];
+    sol->p[j] = b[j];
     if (!isfinite(sol->p[j])) {
       status = SD_ENAN;
       goto done;
     }
   }
-  /* running integral at the panel ends */
-  sol->P[0] = 0.0;
-  for (size_t j = 0; j < mesh->npanels; j++) {
-    double s = 0.0;
-    for (size_t m = mesh->start[j]; m < mesh->start[j + 1]; m++)
-      s += mesh->w[m] * sol->p[m] * (sol->geometry == SD_GEOMETRY_AXI ? 1.0 + mesh->u[m] : 1.0);
-    sol->P[j + 1] = sol->P[j] + s;
-  }
+  sd_solution_running_ends(sol);
+  goto done;
 done:
   sd_system_workspace_free(own);
   sd_kernel_workspace_free(ws);
