@@ -57,22 +57,35 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   res->stage = "allocation";
   if (!sol || !ws)
     goto done;
-  res->stage = "assembly and LU solve of the traction";
-  status = sd_solve_linear(scene, sol, sws);
-  if (status)
-    goto done;
   double mw, md;
+  if (scene->nonlinear) {
+    sd_newton_report rep;
+    res->stage = "Newton iteration of the nonlinear model inside the theta iteration";
+    status = sd_solve_nonlinear(scene, sol, sws, &res->theta, &rep);
+    if (status)
+      goto done;
+    res->newton_iterations = rep.iterations;
+    res->newton_total = rep.total;
+  } else {
+    res->stage = "assembly and LU solve of the traction";
+    status = sd_solve_linear(scene, sol, sws);
+    if (status)
+      goto done;
+  }
   res->stage = "contact-line slopes";
   status = sd_contact_slopes(sol, &mw, &res->u_wet, &md, &res->u_dry);
   if (status)
     goto done;
-  res->stage = "Neumann condition for theta";
-  status = sd_theta_solve_tensions(sol->G_wet, sol->G_dry, mw, md, &res->theta);
-  if (status)
-    goto done;
+  if (!scene->nonlinear) {
+    res->stage = "Neumann condition for theta";
+    status = sd_theta_solve_tensions(sol->G_wet, sol->G_dry, mw, md, &res->theta);
+    if (status)
+      goto done;
+  }
   double s = sin(res->theta);
-  res->theta_sl = atan(s * mw);
-  res->theta_sv = -atan(s * md);
+  /* linear: tan of the solid angle = slope; nonlinear: G sin = the tension force */
+  res->theta_sl = scene->nonlinear ? asin(s * mw) : atan(s * mw);
+  res->theta_sv = scene->nonlinear ? -asin(s * md) : -atan(s * md);
   res->theta_s = M_PI - res->theta_sl - res->theta_sv;
   res->epsilon = 0.5 * (res->theta_sl - res->theta_sv);
   res->h0 = s * sd_solution_height(sol, -1.0, ws);

@@ -41,7 +41,7 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res)
         P += r[i] * sol->p[o + i] * (axi ? 1.0 + m->u[o + i] : 1.0);
       P += sd_solution_singular_running(sol, u);
       double G = u < 0.0 ? sol->G_wet : sol->G_dry; /* the side's solid tension */
-      double dh = s * (P - sd_solution_forcing(sol, u)) / (G * (axi ? x : 1.0));
+      double dh = s * sd_solution_slope_map(sol, (P - sd_solution_forcing(sol, u)) / (G * (axi ? x : 1.0)));
       el -= w * s * P * dh;
       fs += G * w * dh * dh / (sqrt(1.0 + dh * dh) + 1.0) * (axi ? x : 1.0);
       if (u < 0.0)

@@ -27,6 +27,15 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res);
 double sd_solution_forcing(const sd_solution *sol, double u);
 /* alpha times the running integral of the split-off singular traction */
 double sd_solution_singular_running(const sd_solution *sol, double u);
+/* h'/sin(theta) from (P - F)/G per unit sin(theta) (nonlinear: exact) */
+double sd_solution_slope_map(const sd_solution *sol, double v);
+
+/* system.c: the dense system storage, shared with nonlinear.c */
+struct sd_system_workspace {
+  size_t nmax;
+  double *Amat, *b, *rs, *cs, *work;
+  int *ipiv, *iwork;
+};
 
 /* system.c: dense equilibrated LU solve of a row-stored matrix (in place),
  * running integrals at the panel ends, the rows in two parts */

@@ -146,6 +146,8 @@ typedef struct {
   double *P;           /* running integral of the smooth part at panel starts */
   double rcond;        /* reciprocal condition estimate after equilibration */
   double seconds_assembly, seconds_factor; /* where the time went */
+  int nonlinear;       /* --nonlinear: p depends on theta; p1 = p / sin_theta */
+  double sin_theta;    /* the sin(theta) of that solve */
 } sd_solution;
 
 sd_solution *sd_solution_alloc(const sd_mesh *mesh);
@@ -176,6 +178,18 @@ double sd_solution_height(const sd_solution *sol, double u,
 int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
                       double *m_dry, double *u_dry);
 
+/* ---- nonlinear: the exact solid-tension term (nonlinear.c).  Newton's
+ * method on the traction inside a secant iteration on theta; A > 0. */
+#define SD_NEWTON_HISTORY 40
+typedef struct {
+  int iterations;  /* Newton steps of the first solve (from the linear one) */
+  int total;       /* Newton steps over the whole theta iteration */
+  double history[SD_NEWTON_HISTORY]; /* residual norms of the first solve */
+} sd_newton_report;
+int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
+                       sd_system_workspace *ws, double *theta,
+                       sd_newton_report *report);
+
 /* ---- angles: the horizontal Neumann condition for theta */
 int sd_theta_solve(double gamma_ratio, double m_wet, double m_dry,
                    double *theta);
@@ -198,6 +212,8 @@ typedef struct {
   /* --fixed-volume (volume.c): R/R0 and energies in units gamma R0 relative
    * to the rigid drop of the same volume */
   double R_over_R0, dF_el, dF_S, dF_gamma, dF_total;
+  /* --nonlinear: Newton steps of the first solve and in all */
+  int newton_iterations, newton_total;
   const char *stage; /* on failure: the stage where it happened, else NULL */
 } sd_result;
 

@@ -122,6 +122,16 @@ static double running_integral(const sd_solution *sol, size_t j, double u,
   return s + sd_solution_singular_running(sol, u);
 }
 
+/* h'/sin(theta) from v = (P - F)/G (per unit sin theta): v itself in the
+ * linear model; with --nonlinear G phi(h') = sin(theta) G v, phi(h') = h'/sqrt(1+h'^2) */
+double sd_solution_slope_map(const sd_solution *sol, double v)
+{
+  if (!sol->nonlinear)
+    return v;
+  double s = sol->sin_theta, a = s * v;
+  return a / sqrt((1.0 - a) * (1.0 + a)) / s;
+}
+
 /* alpha times the running integral of the split-off singular traction */
 double sd_solution_singular_running(const sd_solution *sol, double u)
 {
@@ -146,6 +156,7 @@ double sd_solution_slope(const sd_solution *sol, double u)
         (running_integral(sol, j, u, ws, r) - sd_solution_forcing(sol, u)) / den;
     if (den == 0.0)
       v = 0.0;
+    v = sd_solution_slope_map(sol, v);
   }
   free(r);
   sd_kernel_workspace_free(ws);

@@ -30,6 +30,7 @@ sd_solution *sd_solution_alloc(const sd_mesh *mesh)
   if (!s)
     return NULL;
   s->mesh = mesh;
+  s->sin_theta = 1.0;
   s->p = calloc(mesh->n, sizeof(double));
   s->P = calloc(mesh->npanels + 1, sizeof(double));
   if (!s->p || !s->P) {
@@ -175,11 +176,6 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
   return SD_SUCCESS;
 }
 
-struct sd_system_workspace {
-  size_t nmax;
-  double *Amat, *b, *rs, *cs, *work;
-  int *ipiv, *iwork;
-};
 
 sd_system_workspace *sd_system_workspace_alloc(size_t nmax)
 {

@@ -70,6 +70,10 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
   add_num(f, "rcond", e, r->rcond);
   add_num(f, "seconds_assembly", e, r->seconds_assembly);
   add_num(f, "seconds_factor", e, r->seconds_factor);
+  if (s->nonlinear) {
+    add_num(f, "newton_iterations", "%.0f", (double)r->newton_iterations);
+    add_num(f, "newton_total", "%.0f", (double)r->newton_total);
+  }
   if (s->fixed_volume) {
     add_num(f, "R_over_R0", g, r->R_over_R0);
     add_num(f, "dF_el", g, r->dF_el);
@@ -150,6 +154,9 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   fprintf(out, "seconds         %.4f\n", r->seconds);
   fprintf(out, "error_estimate  %.2e\n", r->error_estimate);
   fprintf(out, "rcond           %.2e\n", r->rcond);
+  if (s->nonlinear)
+    fprintf(out, "newton          %d steps from the linear solution, %d over the theta iteration\n",
+            r->newton_iterations, r->newton_total);
   if (s->fixed_volume) {
     fprintf(out, "R_over_R0       %.12f       %s\n", r->R_over_R0,
             s->geometry == SD_GEOMETRY_AXI ? "radius over that of the hemisphere of equal volume"

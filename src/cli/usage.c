@@ -111,11 +111,14 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
     what = "--young other than 90 with --width 0 (a Dirac contact line between unequal tensions)";
   else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)
     what = "--young other than 90 with --method fft (the Fourier method needs equal solid tensions)";
-  else if (s->nonlinear) what = "--nonlinear";
+  else if (s->nonlinear && s->width == 0.0)
+    what = "--nonlinear with --width 0 (the split-off Dirac singularity assumes the linear jump)";
+  else if (s->nonlinear && s->method == SD_METHOD_FFT)
+    what = "--nonlinear with --method fft (the Fourier method is linear)";
   else if (s->fixed_volume && s->method == SD_METHOD_FFT) what = "--fixed-volume with --method fft";
   if (!what)
     return 0;
-  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --assembly dense|auto, --young with --width > 0 and --method bie)", what);
+  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --assembly dense|auto; --young and --nonlinear with --width > 0 and --method bie)", what);
   return 1;
 }
 

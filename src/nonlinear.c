@@ -1,0 +1,280 @@
+/* nonlinear.c: the capillary nonlinearity (MODEL.md, Beyond the paper).
+ *
+ * The solid tension term in its exact form, integrated once like the
+ * linear one (NUMERICS.md, "Unknown p"):
+ *     P(x) - sin(theta) F(x) = G(x) phi(h'(x)),   phi(v) = v / sqrt(1 + v^2),
+ * axisymmetric Q(r) - sin(theta) F(r) = G r phi(h'(r)); the elastic slope
+ * h' = -(3 S/2) Hilb[p] (or S D[p]) stays linear in p: the kernel is not
+ * made nonlinear, only the surface tension term is.  With R the running
+ * integral rows and K the kernel rows of the linear system (R + K) p1 = F,
+ *     N(p) = R p - sin(theta) F - g phi(v) = 0,   v = -K p / g,  g = G (G r),
+ * solved by Newton's method, J = R + diag(phi'(v)) K, phi'(v) = (1+v^2)^-3/2,
+ * from the linear solution.  The jump of G phi(h') across the contact line
+ * is sin(theta): the vertical Neumann condition is exact by construction,
+ * and the solid angles are exact, sin(theta_SL) = max (P - sin F)/G on the
+ * wet side, sin(theta_SV) = -min on the dry side.  h is no longer
+ * proportional to sin(theta), so theta (the exact horizontal condition
+ * G_SV cos(theta_SV) - G_SL cos(theta_SL) = cos(theta)) is bracketed by
+ * doubling steps from the linear theta and found by Brent's method, one
+ * Newton solve per evaluation, each warm-started from the last.  (A secant
+ * iteration from the linear theta overshot in the lens limit, where theta
+ * moves by 14 degrees.)  A Newton solve that does not converge, or a
+ * slope that would need |sin| >= 1, fails the scene (SD_EMAXITER).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "softdrop.h"
+#include "internal.h"
+
+typedef struct {
+  const sd_scene *scene;
+  sd_solution *sol;
+  sd_system_workspace *sws;
+  size_t N;
+  double *R, *K, *F, *g, *p, *v, *res, *J;
+  int iterations;                   /* Newton steps of the first solve */
+  int total;                        /* over the theta iteration */
+  int solves;                       /* Newton solves so far */
+  double history[SD_NEWTON_HISTORY]; /* residual norms of the first solve,
+                                       * from the scaled linear solution */
+  double sin_wet, sin_dry;          /* sin(theta_SL), sin(theta_SV) */
+} nl_work;
+
+/* Newton's method for N(p) = 0 at s = sin(theta), p warm on entry */
+static int newton(nl_work *w, double s)
+{
+  size_t N = w->N;
+  int M = (int)N, first = w->solves++ == 0;
+  double rc, prev = INFINITY;
+  for (int it = 0; it < SD_NEWTON_HISTORY; it++) {
+    /* the residual of each row relative to the size of its terms, so that
+     * the rounding floor is the same for every S */
+    double norm = 0.0;
+    for (size_t i = 0; i < N; i++) {
+      const double *Ri = w->R + N * i, *Ki = w->K + N * i;
+      double rp = 0.0, kp = 0.0, size = s * fabs(w->F[i]);
+      for (size_t j = 0; j < N; j++) {
+        rp += Ri[j] * w->p[j];
+        kp += Ki[j] * w->p[j];
+        size += fabs(Ri[j] * w->p[j]) + fabs(Ki[j] * w->p[j]);
+      }
+      double v = -kp / w->g[i];
+      w->v[i] = v;
+      w->res[i] = rp - s * w->F[i] - w->g[i] * v / sqrt(1.0 + v * v);
+      if (size > 0.0 && fabs(w->res[i]) / size > norm)
+        norm = fabs(w->res[i]) / size;
+    }
+    if (first) {
+      w->history[it] = norm;
+      w->iterations = it;
+    }
+    if (!isfinite(norm))
+      return SD_ENAN;
+    if (norm < 1e-15)
+      return SD_SUCCESS;
+    /* at the rounding floor: quadratic convergence has stopped paying */
+    if (it > 0 && norm < 1e-12 && norm > 0.1 * prev)
+      return SD_SUCCESS;
+    prev = norm;
+    for (size_t i = 0; i < N; i++) {
+      double d = 1.0 + w->v[i] * w->v[i], dphi = 1.0 / (d * sqrt(d));
+      double *Ji = w->J + N * i;
+      const double *Ri = w->R + N * i, *Ki = w->K + N * i;
+      for (size_t j = 0; j < N; j++)
+        Ji[j] = Ri[j] + dphi * Ki[j];
+      w->res[i] = -w->res[i];
+    }
+    int st = sd_dense_solve(w->J, w->res, M, w->sws, &rc);
+    if (st)
+      return st;
+    for (size_t j = 0; j < N; j++)
+      w->p[j] += w->res[j];
+    w->total++;
+  }
+  return SD_EMAXITER;
+}
+
+/* the exact horizontal Neumann residual after a Newton solve at theta */
+static int residual(nl_work *w, double theta, double *value)
+{
+  double s = sin(theta);
+  int st = newton(w, s);
+  if (st)
+    return st;
+  sd_solution *sol = w->sol;
+  for (size_t j = 0; j < w->N; j++)
+    sol->p[j] = w->p[j] / s;
+  sol->sin_theta = s;
+  sd_solution_running_ends(sol);
+  double mw, md, uw, ud;
+  st = sd_contact_slopes(sol, &mw, &uw, &md, &ud);
+  if (st)
+    return st;
+  double a = s * mw, b = -s * md; /* sin(theta_SL), sin(theta_SV) */
+  if (!(fabs(a) < 1.0 && fabs(b) < 1.0))
+    return SD_EMAXITER;
+  w->sin_wet = a;
+  w->sin_dry = b;
+  double ca = sqrt(1.0 - a * a), cb = sqrt(1.0 - b * b);
+  /* G_d cos SV - G_w cos SL = (G_d - G_w) cos SV + G_w (cos SV - cos SL) */
+  double diff = (a - b) * (a + b) / (ca + cb);
+  *value = cos(theta) - (sol->G_dry - sol->G_wet) * cb - sol->G_wet * diff;
+  return SD_SUCCESS;
+}
+
+int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
+                       sd_system_workspace *sws, double *theta,
+                       sd_newton_report *report)
+{
+  const sd_mesh *mesh = sol->mesh;
+  size_t N = mesh->n;
+  if (scene->width == 0.0)
+    return SD_ENOTIMPL; /* the split-off singularity assumes the linear jump */
+  sd_system_workspace *own = NULL;
+  if (!sws || sws->nmax < N)
+    sws = own = sd_system_workspace_alloc(N);
+  if (!sws)
+    return SD_ENOMEM;
+  nl_work w;
+  memset(&w, 0, sizeof w);
+  w.scene = scene;
+  w.sol = sol;
+  w.sws = sws;
+  w.N = N;
+  w.R = malloc(N * N * sizeof(double));
+  w.K = malloc(N * N * sizeof(double));
+  w.F = malloc(N * sizeof(double));
+  w.g = malloc(N * sizeof(double));
+  w.p = malloc(N * sizeof(double));
+  w.v = malloc(N * sizeof(double));
+  w.res = malloc(N * sizeof(double));
+  w.J = sws->Amat;
+  int status = SD_ENOMEM;
+  if (!w.R || !w.K || !w.F || !w.g || !w.p || !w.v || !w.res)
+    goto done;
+  double t0 = sd_clock();
+  status = sd_assemble_parts(scene, sol, w.R, w.K, w.F);
+  sol->seconds_assembly = sd_clock() - t0;
+  if (status)
+    goto done;
+  int axi = sol->geometry == SD_GEOMETRY_AXI;
+  for (size_t i = 0; i < N; i++) {
+    double u = mesh->u[i];
+    w.g[i] = (u < 0.0 ? sol->G_wet : sol->G_dry) * (axi ? 1.0 + u : 1.0);
+  }
+  /* the linear solve: the start of Newton and of the theta iteration */
+  t0 = sd_clock();
+  for (size_t k = 0; k < N * N; k++)
+    w.J[k] = w.R[k] + w.K[k];
+  memcpy(w.p, w.F, N * sizeof(double));
+  status = sd_dense_solve(w.J, w.p, (int)N, sws, &sol->rcond);
+  if (status)
+    goto done;
+  memcpy(sol->p, w.p, N * sizeof(double));
+  sol->sin_theta = 1.0;
+  sd_solution_running_ends(sol);
+  double mw, md, uw, ud, th0;
+  sol->nonlinear = 0; /* the slopes of the linear solve */
+  status = sd_contact_slopes(sol, &mw, &uw, &md, &ud);
+  if (!status)
+    status = sd_theta_solve_tensions(sol->G_wet, sol->G_dry, mw, md, &th0);
+  sol->nonlinear = 1;
+  if (status)
+    goto done;
+  for (size_t j = 0; j < N; j++)
+    w.p[j] *= sin(th0);
+  /* bracket theta by steps from the linear theta (g > 0: theta too small),
+   * halving a step whose Newton solve fails, then Brent's method */
+  double ta = th0, fa, tb = th0, fb, step = 2.0 * M_PI / 180.0;
+  status = residual(&w, ta, &fa);
+  if (status)
+    goto done;
+  double dir = fa > 0.0 ? 1.0 : -1.0;
+  int bracketed = fa == 0.0;
+  if (bracketed)
+    fb = fa;
+  for (int it = 0; it < 60 && !bracketed; it++) {
+    tb = ta + dir * step;
+    if (tb <= 0.0 || tb >= M_PI) {
+      step *= 0.5;
+      continue;
+    }
+    status = residual(&w, tb, &fb);
+    if (status) {
+      /* too far: back to the last good theta and its solution */
+      step *= 0.5;
+      status = residual(&w, ta, &fa);
+      if (status)
+        goto done;
+      continue;
+    }
+    if (fb * fa <= 0.0) {
+      bracketed = 1;
+      break;
+    }
+    ta = tb;
+    fa = fb;
+    step *= 2.0;
+  }
+  status = SD_EMAXITER;
+  if (!bracketed)
+    goto done;
+  if (fa == 0.0) {
+    tb = ta;
+    fb = fa;
+  }
+  /* Brent (inverse quadratic interpolation with bisection) on [ta, tb] */
+  double a = ta, b = tb, c = ta, d = 0.0, e = 0.0, fc = fa;
+  for (int it = 0; it < 100; it++) {
+    if (fb * fc > 0.0) { c = a; fc = fa; d = e = b - a; }
+    if (fabs(fc) < fabs(fb)) { a = b; b = c; c = a; fa = fb; fb = fc; fc = fa; }
+    double tol = 2e-16 * fabs(b) + 1e-16, m = 0.5 * (c - b);
+    if (fabs(m) <= tol || fb == 0.0) {
+      status = SD_SUCCESS;
+      break;
+    }
+    if (fabs(e) >= tol && fabs(fa) > fabs(fb)) {
+      double sr = fb / fa, pp, q;
+      if (a == c) {
+        pp = 2.0 * m * sr; q = 1.0 - sr;
+      } else {
+        double qq = fa / fc, rr = fb / fc;
+        pp = sr * (2.0 * m * qq * (qq - rr) - (b - a) * (rr - 1.0));
+        q = (qq - 1.0) * (rr - 1.0) * (sr - 1.0);
+      }
+      if (pp > 0.0) q = -q; else pp = -pp;
+      if (2.0 * pp < fmin(3.0 * m * q - fabs(tol * q), fabs(e * q))) {
+        e = d; d = pp / q;
+      } else {
+        d = m; e = m;
+      }
+    } else {
+      d = m; e = m;
+    }
+    a = b; fa = fb;
+    b += fabs(d) > tol ? d : (m > 0.0 ? tol : -tol);
+    int st = residual(&w, b, &fb);
+    if (st) {
+      status = st;
+      break;
+    }
+  }
+  if (status == SD_SUCCESS) {
+    *theta = b;
+    /* leave the solution of the reported theta in sol */
+    if (sol->sin_theta != sin(b))
+      status = residual(&w, b, &fb);
+  }
+  sol->seconds_factor = sd_clock() - t0;
+  if (report) {
+    report->iterations = w.iterations;
+    report->total = w.total;
+    for (int i = 0; i < SD_NEWTON_HISTORY; i++)
+      report->history[i] = i <= w.iterations ? w.history[i] : 0.0;
+  }
+done:
+  sd_system_workspace_free(own);
+  free(w.R); free(w.K); free(w.F); free(w.g); free(w.p); free(w.v); free(w.res);
+  return status;
+}
