@@ -47,3 +47,13 @@ plot dir."/fig4b.tsv" using 2:26 skip 1 with linespoints pt 7 ps 0.6 title "F_el
      dir."/fig4b.tsv" using 2:27 skip 1 with linespoints pt 5 ps 0.6 title "F_S", \
      dir."/fig4b.tsv" using 2:28 skip 1 with linespoints pt 9 ps 0.6 title "F_gamma", \
      dir."/fig4b.tsv" using 2:29 skip 1 with linespoints pt 13 ps 0.8 lw 2 title "total"
+
+set output dir."/young.png"
+unset logscale y; set format y "%g"
+set logscale x; set format x "1e%T"
+set xlabel "softness S = gamma/(E R)"; set ylabel "theta (degrees)"
+set title "theta against S for Young's angles 60, 90, 120 deg, c = 0.5, A = 1e-4 (lines linear, points --nonlinear)"
+set key outside right
+Y = "60 90 120"
+plot for [i=1:3] sprintf("%s/young%s.tsv", dir, word(Y, i)) using 2:8 skip 1 with lines lw 2 lc i title sprintf("theta_Y = %s, linear", word(Y, i)), \
+     for [i=1:3] sprintf("%s/young%s_nl.tsv", dir, word(Y, i)) using 2:8 skip 1 with points pt 7 ps 0.8 lc i title sprintf("theta_Y = %s, nonlinear", word(Y, i))

@@ -16,5 +16,9 @@ done
 "$sd" sweep --scene "$src/fig4a.scene" --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a.tsv" || true
 "$sd" sweep --scene "$src/fig4a.scene" --geometry axi --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a_axi.tsv" || true
 "$sd" sweep --scene "$src/fig4b.scene" --from 1e-3 --to 1e2 --points 21 --output "$out/fig4b.tsv" || true
+for Y in 60 90 120; do
+  "$sd" sweep --scene "$src/young.scene" --young $Y --from 1e-6 --to 1e4 --points 21 --output "$out/young$Y.tsv" || true
+  "$sd" sweep --scene "$src/young.scene" --young $Y --nonlinear --from 1e-6 --to 1e4 --points 21 --output "$out/young${Y}_nl.tsv" || true
+done
 gnuplot -e "dir='$out'" "$src/figures.gp"
-echo "make figures: wrote $out/fig2.png fig3.png fig4a.png fig4b.png"
+echo "make figures: wrote $out/fig2.png fig3.png fig4a.png fig4b.png young.png"

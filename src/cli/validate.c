@@ -135,15 +135,31 @@ int cli_validate(int argc, char **argv, int first)
   char msg[1024];
   if (against)
     return against_file(&o, against);
-  if (o.scene.young_deg != 90.0) {
-    /* the transform needs one solid tension on the whole surface */
+  if (o.scene.young_deg != 90.0 || o.scene.nonlinear) {
+    /* the transform needs one solid tension on the whole surface and the
+     * linear model: say so, and set the scene beside its limits instead */
     sd_result b;
     int sb = sd_solve_scene(&o.scene, &b);
-    printf("# softdrop validate: the Fourier reference does not apply with --young %g\n"
-           "# (gamma_SV != gamma_SL: the solid tension jumps at the contact line); the\n"
-           "# real-space result, whose limits make check tests (Young's law for S/A -> 0,\n"
-           "# the floating lens for S -> infinity):\n", o.scene.young_deg);
+    double Gw, Gd;
+    sd_scene_tensions(&o.scene, &Gw, &Gd);
+    printf("# softdrop validate: the Fourier (or Hankel) reference does not apply here:\n");
+    if (o.scene.young_deg != 90.0)
+      printf("#   --young %g: gamma_SV != gamma_SL, the solid tension jumps at the contact line\n", o.scene.young_deg);
+    if (o.scene.nonlinear)
+      printf("#   --nonlinear: the exact solid-tension term is not linear in h\n");
+    printf("# the real-space result, then the limits it must approach (make check tests them):\n");
     cli_print_result(stdout, &o, &b);
+    /* rigid limit S/A -> 0: Young's law; soft limit S -> inf: the lens */
+    double ty = acos(Gd - Gw);
+    double cl = (Gd * Gd + 1.0 - Gw * Gw) / (2.0 * Gd);
+    printf("limit                          theta (deg)      theta_SL (deg)   this scene: theta - limit\n");
+    printf("Young (S/A -> 0)               %-16.10f -                %+.3e\n", ty * DEG, (b.theta - ty) * DEG);
+    if (fabs(cl) <= 1.0) {
+      double tl = acos(cl), tsl = asin(sin(tl) / Gw);
+      printf("lens, exact (S -> inf)         %-16.10f %-16.10f %+.3e\n", tl * DEG, tsl * DEG, (b.theta - tl) * DEG);
+    } else {
+      printf("lens, exact (S -> inf)         none: (G_SV^2 + 1 - G_SL^2) / (2 G_SV) = %g is outside [-1, 1]\n", cl);
+    }
     return sb == SD_SUCCESS ? EXIT_OK : EXIT_TOL;
   }
   size_t n;
