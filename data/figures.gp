@@ -1,6 +1,6 @@
 # figures.gp: draws the figures from the tables written by figures.sh
 # sweep table columns: 2 softness, 8 theta, 11 theta_s, 12 epsilon, 14 h1,
-# 26-29 dF_el dF_S dF_gamma dF_total (with --fixed-volume)
+# 27-30 dF_el dF_S dF_gamma dF_total (with --fixed-volume)
 set terminal pngcairo size 1000,700 font ",11" noenhanced
 set datafile separator "\t"
 set datafile missing "-"
@@ -43,10 +43,10 @@ unset logscale y; set format y "%g"
 set xlabel "S0 = gamma/(E R0)"; set ylabel "energy / (gamma R0), relative to the rigid drop"
 set title "Fig. 4b: energies at fixed volume, c = 0.5"
 set key bottom left
-plot dir."/fig4b.tsv" using 2:26 skip 1 with linespoints pt 7 ps 0.6 title "F_el", \
-     dir."/fig4b.tsv" using 2:27 skip 1 with linespoints pt 5 ps 0.6 title "F_S", \
-     dir."/fig4b.tsv" using 2:28 skip 1 with linespoints pt 9 ps 0.6 title "F_gamma", \
-     dir."/fig4b.tsv" using 2:29 skip 1 with linespoints pt 13 ps 0.8 lw 2 title "total"
+plot dir."/fig4b.tsv" using 2:27 skip 1 with linespoints pt 7 ps 0.6 title "F_el", \
+     dir."/fig4b.tsv" using 2:28 skip 1 with linespoints pt 5 ps 0.6 title "F_S", \
+     dir."/fig4b.tsv" using 2:29 skip 1 with linespoints pt 9 ps 0.6 title "F_gamma", \
+     dir."/fig4b.tsv" using 2:30 skip 1 with linespoints pt 13 ps 0.8 lw 2 title "total"
 
 set output dir."/young.png"
 unset logscale y; set format y "%g"

@@ -97,6 +97,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   res->stage = "heights h(0), h(1)";
   res->unknowns = mesh->n;
   res->rcond = sol->rcond;
+  res->nonzeros = sol->nonzeros;
   res->seconds_assembly = sol->seconds_assembly;
   res->seconds_factor = sol->seconds_factor;
   if (!isfinite(res->h0) || !isfinite(res->h1))

@@ -42,6 +42,12 @@ struct sd_system_workspace {
 int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
                    double *rcond);
 void sd_solution_running_ends(sd_solution *sol);
+/* system.c: dense or sparse for this scene (--assembly auto: cost model) */
+int sd_assembly_choice(const sd_scene *scene, size_t N);
+/* sparse.c: drop, factor (UMFPACK), refine against the full matrix */
+int sd_sparse_solve(double *Amat, double *b, int M, double tol,
+                    sd_system_workspace *sws, double *rcond,
+                    size_t *nonzeros, int *refinements);
 int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
                       double *K, double *F);
 

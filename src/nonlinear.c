@@ -173,6 +173,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     goto done;
   memcpy(sol->p, w.p, N * sizeof(double));
   sol->sin_theta = 1.0;
+  sol->nonzeros = N * N; /* Newton's Jacobian is dense (--assembly is not used) */
   sd_solution_running_ends(sol);
   double mw, md, uw, ud, th0;
   sol->nonlinear = 0; /* the slopes of the linear solve */

@@ -146,6 +146,8 @@ typedef struct {
   double *P;           /* running integral of the smooth part at panel starts */
   double rcond;        /* reciprocal condition estimate after equilibration */
   double seconds_assembly, seconds_factor; /* where the time went */
+  size_t nonzeros;     /* entries kept in the factored matrix (dense: N^2) */
+  int refinements;     /* sparse path: refinement steps against the full matrix */
   int nonlinear;       /* --nonlinear: p depends on theta; p1 = p / sin_theta */
   double sin_theta;    /* the sin(theta) of that solve */
 } sd_solution;
@@ -207,6 +209,7 @@ typedef struct {
   double seconds;
   double error_estimate;
   double rcond;
+  size_t nonzeros; /* entries of the factored matrix (dense: unknowns^2) */
   double u_wet, u_dry; /* where the slope extrema sit (offsets from x = 1) */
   double seconds_assembly, seconds_factor; /* of the reported solve */
   /* --fixed-volume (volume.c): R/R0 and energies in units gamma R0 relative

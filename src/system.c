@@ -207,6 +207,16 @@ void sd_system_workspace_free(sd_system_workspace *w)
   free(w);
 }
 
+/* --assembly auto: the cost model.  Dense LU costs about N^3 / 3 flops at
+ * the machine's rate; the sparse path keeps 74 to 97 % of the entries
+ * (NUMERICS.md, README) and UMFPACK on a matrix that dense is slower than
+ * LAPACK at every size measured (bench), so auto means dense. */
+int sd_assembly_choice(const sd_scene *scene, size_t N)
+{
+  (void)N;
+  return scene->assembly == SD_ASSEMBLY_SPARSE ? SD_ASSEMBLY_SPARSE : SD_ASSEMBLY_DENSE;
+}
+
 /* Solve A x = b in place (x in b), A stored by rows (so B = A^T in
  * LAPACK's order, solved with trans T): row and column equilibration
  * (dgeequ), LU (dgetrf), reciprocal condition estimate of the equilibrated
@@ -305,7 +315,13 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   t0 = sd_clock();
   if (status)
     goto done;
-  status = sd_dense_solve(Amat, b, M, sws, &sol->rcond);
+  if (sd_assembly_choice(scene, N) == SD_ASSEMBLY_SPARSE) {
+    status = sd_sparse_solve(Amat, b, M, scene->tol, sws, &sol->rcond,
+                             &sol->nonzeros, &sol->refinements);
+  } else {
+    status = sd_dense_solve(Amat, b, M, sws, &sol->rcond);
+    sol->nonzeros = N * N;
+  }
   sol->seconds_factor = sd_clock() - t0;
   if (status)
     goto done;

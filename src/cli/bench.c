@@ -45,6 +45,14 @@ int cli_bench(int argc, char **argv, int first)
     sd_solve_scene(&sc, &r);
     printf("bie\ttol %g, N %zu\t%.4f\t%.1f\t%.2e\n", tols[i], r.unknowns, r.seconds,
            8e-6 * r.unknowns * r.unknowns, sd_result_distance(&r, &ref));
+    /* the sparse path on the same scene: entries kept, factor time */
+    sd_scene sp = sc;
+    sp.assembly = SD_ASSEMBLY_SPARSE;
+    sd_result q;
+    if (!sc.nonlinear && sd_solve_scene(&sp, &q) != SD_ENOMEM)
+      printf("bie-sparse\ttol %g, N %zu, %.0f%% kept\t%.4f\t%.1f\t%.2e\n", tols[i], q.unknowns,
+             100.0 * q.nonzeros / ((double)q.unknowns * q.unknowns), q.seconds,
+             12e-6 * q.nonzeros + 8e-6 * q.unknowns * q.unknowns, sd_result_distance(&q, &ref));
     fflush(stdout);
   }
   if (sc.young_deg != 90.0) {

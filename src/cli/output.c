@@ -68,6 +68,7 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
   add_num(f, "seconds", e, r->seconds);
   add_num(f, "error_estimate", e, r->error_estimate);
   add_num(f, "rcond", e, r->rcond);
+  add_num(f, "nonzeros", "%.0f", (double)r->nonzeros);
   add_num(f, "seconds_assembly", e, r->seconds_assembly);
   add_num(f, "seconds_factor", e, r->seconds_factor);
   if (s->nonlinear) {
@@ -154,6 +155,7 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   fprintf(out, "seconds         %.4f\n", r->seconds);
   fprintf(out, "error_estimate  %.2e\n", r->error_estimate);
   fprintf(out, "rcond           %.2e\n", r->rcond);
+  fprintf(out, "nonzeros        %zu\n", r->nonzeros);
   if (s->nonlinear)
     fprintf(out, "newton          %d steps from the linear solution, %d over the theta iteration\n",
             r->newton_iterations, r->newton_total);

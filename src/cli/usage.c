@@ -106,7 +106,6 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
   const char *what = NULL;
   if (s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT)
     what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";
-  else if (s->assembly == SD_ASSEMBLY_SPARSE) what = "--assembly sparse";
   else if (s->young_deg != 90.0 && s->width == 0.0)
     what = "--young other than 90 with --width 0 (a Dirac contact line between unequal tensions)";
   else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)

@@ -1,0 +1,154 @@
+/* sparse.c: the sparse path (--assembly sparse).
+ *
+ * The rows are assembled as for the dense path, then equilibrated (row and
+ * column scaling to entries of at most 1, LAPACK dgeequ), and the entries
+ * of the scaled matrix below the drop tolerance delta are left out; the
+ * rest is stored compressed-column and factored by UMFPACK.  The bound that
+ * keeps the answers within --tol is not an a priori one: perturbation
+ * theory would ask for delta below tol / cond (about 1e-16 at the measured
+ * condition numbers 1e5 .. 1e8), which drops nothing.  Instead the sparse
+ * factors only precondition: iterative refinement against the full scaled
+ * matrix, x <- x + As^-1 (b - A x), converges to the dense answer when the
+ * dropped part E satisfies ||As^-1 E|| < 1, and is stopped when the
+ * backward error ||b - A x|| / (||A|| ||x|| + ||b||) is that of a dense LU
+ * (1e-14, or a stall below 1e-13): the answer is then as accurate as the
+ * dense one, whose accuracy the tests measure.  A refinement that stalls
+ * above that fails the solve (SD_ETOL is not used: the numbers would be
+ * wrong).
+ * delta = sqrt(tol) / 100 keeps the contraction well below 1 per step, so
+ * a few steps suffice (measured, README).
+ *
+ * Sparsity: NUMERICS.md measured 3-26 % zeros for this formulation; the
+ * equilibrated entries decay only like (panel length / distance), one
+ * factor 2 per grading level, so at a drop tolerance delta each row keeps
+ * about 2 log2(1/delta) levels of a mesh that has 2 log2(L/A) of them.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <umfpack.h>
+#include "softdrop.h"
+#include "internal.h"
+#include "lapack.h"
+
+/* one attempt at drop tolerance delta on the scaled matrix */
+static int attempt(const double *Amat, double *b, size_t N, double delta,
+                   const double *rs, const double *cs, double *rcond,
+                   size_t *nonzeros, int *refinements)
+{
+  int M = (int)N;
+  size_t nnz = 0;
+  for (size_t k = 0; k < N * N; k++)
+    if (fabs(Amat[k]) > delta)
+      nnz++;
+  int *Ap = malloc((N + 1) * sizeof(int)), *Ai = malloc(nnz * sizeof(int));
+  double *Ax = malloc(nnz * sizeof(double)), *x = calloc(N, sizeof(double));
+  double *r = malloc(N * sizeof(double)), *dx = malloc(N * sizeof(double));
+  void *Symbolic = NULL, *Numeric = NULL;
+  int status = SD_ENOMEM;
+  if (!Ap || !Ai || !Ax || !x || !r || !dx)
+    goto done;
+  size_t k = 0;
+  for (size_t j = 0; j < N; j++) { /* column j of A~: entries Amat[N i + j] */
+    Ap[j] = (int)k;
+    for (size_t i = 0; i < N; i++) {
+      double a = Amat[N * i + j];
+      if (fabs(a) > delta) {
+        Ai[k] = (int)i;
+        Ax[k++] = a;
+      }
+    }
+  }
+  Ap[N] = (int)k;
+  *nonzeros = nnz;
+  double Control[UMFPACK_CONTROL], Info[UMFPACK_INFO];
+  umfpack_di_defaults(Control);
+  status = SD_ESING;
+  if (umfpack_di_symbolic(M, M, Ap, Ai, Ax, &Symbolic, Control, Info) != UMFPACK_OK)
+    goto done;
+  if (umfpack_di_numeric(Ap, Ai, Ax, Symbolic, &Numeric, Control, Info) != UMFPACK_OK)
+    goto done;
+  *rcond = Info[UMFPACK_RCOND];
+  for (size_t i = 0; i < N; i++)
+    r[i] = b[i] * cs[i];
+  /* refine until the backward error ||b - A x|| / (||A|| ||x|| + ||b||)
+   * is that of a dense LU (1e-14), or accept a stall within a factor 100 */
+  double anorm = 0.0, bnorm = 0.0;
+  for (size_t i = 0; i < N; i++) {
+    double s = 0.0;
+    for (size_t j = 0; j < N; j++)
+      s += fabs(Amat[N * i + j]);
+    anorm = fmax(anorm, s);
+    bnorm = fmax(bnorm, fabs(r[i]));
+  }
+  status = SD_EMAXITER;
+  double last = INFINITY;
+  for (int it = 0; it < 30; it++) {
+    if (umfpack_di_solve(UMFPACK_A, Ap, Ai, Ax, dx, r, Numeric, Control, Info) != UMFPACK_OK) {
+      status = SD_ESING;
+      break;
+    }
+    double xn = 0.0;
+    for (size_t i = 0; i < N; i++) {
+      x[i] += dx[i];
+      xn = fmax(xn, fabs(x[i]));
+    }
+    *refinements = it;
+    /* the residual against the full scaled matrix */
+    double rn = 0.0;
+    for (size_t i = 0; i < N; i++) {
+      const double *row = Amat + N * i;
+      double s = 0.0;
+      for (size_t j = 0; j < N; j++)
+        s += row[j] * x[j];
+      r[i] = b[i] * cs[i] - s;
+      rn = fmax(rn, fabs(r[i]));
+    }
+    double be = rn / (anorm * xn + bnorm);
+    if (be <= 1e-14) {
+      status = SD_SUCCESS;
+      break;
+    }
+    if (!(be <= 0.5 * last)) {
+      /* stalls: the rounding floor if it is near a dense LU's, otherwise
+       * the dropped part is too large for the refinement to converge */
+      if (be <= 1e-13)
+        status = SD_SUCCESS;
+      break;
+    }
+    last = be;
+  }
+  if (status == SD_SUCCESS)
+    for (size_t i = 0; i < N; i++)
+      b[i] = rs[i] * x[i]; /* b is left alone on failure, for the next try */
+done:
+  if (Symbolic) umfpack_di_free_symbolic(&Symbolic);
+  if (Numeric) umfpack_di_free_numeric(&Numeric);
+  free(Ap); free(Ai); free(Ax); free(x); free(r); free(dx);
+  return status;
+}
+
+int sd_sparse_solve(double *Amat, double *b, int M, double tol,
+                    sd_system_workspace *sws, double *rcond,
+                    size_t *nonzeros, int *refinements)
+{
+  int info = 0;
+  double *rs = sws->rs, *cs = sws->cs;
+  double rowcnd, colcnd, amax;
+  dgeequ_(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
+  if (info != 0)
+    return SD_ESING;
+  size_t N = (size_t)M;
+  /* scaled A~_ij = cs_i a_ij rs_j (Amat holds the rows of A) */
+  for (size_t i = 0; i < N; i++)
+    for (size_t j = 0; j < N; j++)
+      Amat[N * i + j] *= rs[j] * cs[i];
+  /* a refinement that does not converge retries with a drop tolerance 1000
+   * times smaller (the jump of the solid tension, --young, needs it) */
+  int status = SD_EMAXITER;
+  for (double delta = 0.01 * sqrt(tol); delta > 1e-17; delta *= 1e-3) {
+    status = attempt(Amat, b, N, delta, rs, cs, rcond, nonzeros, refinements);
+    if (status != SD_EMAXITER)
+      break;
+  }
+  return status;
+}
