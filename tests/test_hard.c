@@ -34,8 +34,42 @@ static void hard(double S, double c, double A, double tol)
   check_close(r.h1, f.h1, 10 * tol, 1e-14, "  h(1) against the reference");
 }
 
+/* the axisymmetric drop on the same hard scenes: finite, honest, and
+ * against the Hankel transform where that keeps its digits (A = 0 or
+ * A >= 1e-3, moderate S) */
+static void hard_axi(double S, double c, double A, double tol)
+{
+  sd_scene sc;
+  sd_scene_set_default(&sc);
+  sc.geometry = SD_GEOMETRY_AXI;
+  sc.softness = S;
+  sc.gamma_ratio = c;
+  sc.width = A;
+  sc.tol = tol;
+  sd_result r;
+  int st = sd_solve_scene(&sc, &r);
+  double v[] = {r.theta, r.theta_sl, r.theta_sv, r.h0, r.h1, r.F_el, r.F_S, r.volume, r.error_estimate};
+  int finite = 1;
+  for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+    finite &= isfinite(v[i]);
+  int honest = st == SD_SUCCESS ? r.error_estimate <= tol : (st == SD_ETOL && r.error_estimate > tol);
+  check_true(finite && honest, "axi S=%g c=%g A=%g tol=%g: status %d, estimate %.2e, N %zu, finite %d",
+             S, c, A, tol, st, r.error_estimate, r.unknowns, finite);
+  if (st != SD_SUCCESS || S > 1e2 || S < 1e-6 || (A > 0.0 && A < 1e-3))
+    return;
+  double h0, h1, mw, md, s = sin(r.theta);
+  if (sd_hankel_point_values(&sc, &h0, &h1, &mw, &md) == SD_SUCCESS)
+    check_close(r.h1, s * h1, 10 * tol, 1e-14, "  axi h(1) against the Hankel transform");
+}
+
 int main(void)
 {
+  hard_axi(1.0, 0.1, 1e-12, 1e-8);
+  hard_axi(1e8, 0.1, 0.0, 1e-8);
+  hard_axi(1e-12, 0.1, 0.0, 1e-8);
+  hard_axi(1e-3, 1e-3, 1e-3, 1e-8);
+  hard_axi(1.0, 1.0, 0.0, 1e-8);
+  hard_axi(1e-2, 1.0, 1.5e-2, 1e-8); /* A = 3SG/2 */
   hard(1.0, 0.1, 1e-12, 1e-8);     /* the smallest force width */
   hard(1e-12, 0.1, 1e-5, 1e-8);    /* the stiffest solid, S/A = 1e-7 */
   hard(1e-12, 0.1, 0.0, 1e-8);
