@@ -64,6 +64,24 @@ static void split_kernel_part(double *Kmat, size_t at, double *a, size_t n)
   }
 }
 
+/* the running integral P(X) = Int_0^X p (or Q = Int_0^r p s ds, axi) on
+ * panel j of a row whose node X lies in panel pi: whole panels before it,
+ * part of its own, nothing after */
+static void add_running(const sd_mesh *mesh, size_t j, size_t pi, double X,
+                        int axi, double *a, double *r, sd_kernel_workspace *ws)
+{
+  size_t n = mesh->prule[j]->order, o = mesh->start[j];
+  const double *u = mesh->u + o, *w = mesh->w + o;
+  if (j < pi) {
+    for (size_t m = 0; m < n; m++)
+      a[m] += w[m] * (axi ? 1.0 + u[m] : 1.0);
+  } else if (j == pi) {
+    sd_kernel_running_weights(mesh, j, X, r, ws);
+    for (size_t m = 0; m < n; m++)
+      a[m] += r[m] * (axi ? 1.0 + u[m] : 1.0);
+  }
+}
+
 /* Axisymmetric rows: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
  * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
 static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
@@ -85,19 +103,11 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
     for (size_t j = 0; j < np; j++) {
       size_t n = mesh->prule[j]->order, o = mesh->start[j];
       double *a = row + o;
-      const double *u = mesh->u + o, *w = mesh->w + o;
       sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
       for (size_t m = 0; m < n; m++)
         a[m] = -gs * x * dg[m];
       split_kernel_part(Kmat, (size_t)M * i + o, a, n);
-      if (j < pi) {
-        for (size_t m = 0; m < n; m++)
-          a[m] += w[m] * (1.0 + u[m]);
-      } else if (j == pi) {
-        sd_kernel_running_weights(mesh, j, X, r, ws);
-        for (size_t m = 0; m < n; m++)
-          a[m] += r[m] * (1.0 + u[m]);
-      }
+      add_running(mesh, j, pi, X, 1, a, r, ws);
     }
     b[i] = sd_line_force_cumulative_axi(X, width);
     if (sg->alpha != 0.0) {
@@ -159,14 +169,7 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
           a[m] -= kp * c[m];
       }
       split_kernel_part(Kmat, (size_t)M * i + o, a, n);
-      if (j < pi) {
-        for (size_t m = 0; m < n; m++)
-          a[m] += w[m];
-      } else if (j == pi) {
-        sd_kernel_running_weights(mesh, j, X, r, ws);
-        for (size_t m = 0; m < n; m++)
-          a[m] += r[m];
-      }
+      add_running(mesh, j, pi, X, 0, a, r, ws);
     }
     b[i] = sd_line_force_cumulative(X, width) -
            sg->alpha * (sd_singular_running(sg, X) + k * sd_singular_hilbert(sg, X));

@@ -35,6 +35,22 @@ static inline void check_true(int cond, const char *fmt, ...)
   if (cond) check_passed++; else check_failed++;
 }
 
+/* the scene most checks start from: defaults, then the four numbers */
+#ifdef SOFTDROP_H
+static inline sd_scene test_scene(sd_geometry geometry, double S, double c,
+                                  double A, double tol)
+{
+  sd_scene sc;
+  sd_scene_set_default(&sc);
+  sc.geometry = geometry;
+  sc.softness = S;
+  sc.gamma_ratio = c;
+  sc.width = A;
+  sc.tol = tol;
+  return sc;
+}
+#endif
+
 static inline int check_summary(void)
 {
   printf("%d passed, %d failed\n", check_passed, check_failed);

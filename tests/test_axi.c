@@ -156,15 +156,9 @@ static void johnson_disc(void)
   sd_mesh_free(m);
 }
 
-static sd_result solve(int geometry, double S, double c, double A, double tol, int *st)
+static sd_result solve(sd_geometry geometry, double S, double c, double A, double tol, int *st)
 {
-  sd_scene sc;
-  sd_scene_set_default(&sc);
-  sc.geometry = geometry;
-  sc.softness = S;
-  sc.gamma_ratio = c;
-  sc.width = A;
-  sc.tol = tol;
+  sd_scene sc = test_scene(geometry, S, c, A, tol);
   sd_result r;
   *st = sd_solve_scene(&sc, &r);
   return r;
@@ -180,12 +174,7 @@ static void against_hankel(void)
     sd_result r = solve(SD_GEOMETRY_AXI, S, c, A, 1e-10, &st);
     check_true(st == SD_SUCCESS, "axi S = %g, c = %g, A = %g: solved within tol 1e-10 (estimate %.2e, N %zu)",
                S, c, A, r.error_estimate, r.unknowns);
-    sd_scene sc;
-    sd_scene_set_default(&sc);
-    sc.geometry = SD_GEOMETRY_AXI;
-    sc.softness = S;
-    sc.gamma_ratio = c;
-    sc.width = A;
+    sd_scene sc = test_scene(SD_GEOMETRY_AXI, S, c, A, 1e-10);
     double h0, h1, mw, md, s = sin(r.theta);
     int sh = sd_hankel_point_values(&sc, &h0, &h1, &mw, &md);
     check_true(sh == SD_SUCCESS, "Hankel quadrature converged (S = %g, c = %g, A = %g)", S, c, A);

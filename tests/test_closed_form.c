@@ -15,12 +15,7 @@
 static void one_scene(double S, double c, double tol, double hrel, double habs,
                       double adeg)
 {
-  sd_scene sc;
-  sd_scene_set_default(&sc);
-  sc.softness = S;
-  sc.gamma_ratio = c;
-  sc.width = 0.0;
-  sc.tol = tol;
+  sd_scene sc = test_scene(SD_GEOMETRY_2D, S, c, 0.0, tol);
   sd_result r;
   int st = sd_solve_scene(&sc, &r);
   /* a stiff or moderate solid must meet the tolerance; a very soft one may

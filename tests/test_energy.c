@@ -81,19 +81,13 @@ static double transform_integral(double S, double k, int which)
  * counterpart): F_S rises, F_gamma falls faster, the total falls
  * monotonically; F_el rises, then returns towards zero; the volume is held
  * ((R/R0)^2 area = pi/2, or (R/R0)^3 volume = 2 pi/3) */
-static void fixed_volume(int geometry, double tol)
+static void fixed_volume(sd_geometry geometry, double tol)
 {
   int axi = geometry == SD_GEOMETRY_AXI;
   const char *g = axi ? "axi" : "2D";
   double S0s[] = {1e-3, 1e-2, 1e-1, 1.0, 1e1, 1e2}, fel[6], fs[6], fg[6], ft[6];
   for (int i = 0; i < 6; i++) {
-    sd_scene sc;
-    sd_scene_set_default(&sc);
-    sc.geometry = geometry;
-    sc.softness = S0s[i];
-    sc.gamma_ratio = 0.5;
-    sc.width = 0.0;
-    sc.tol = tol;
+    sd_scene sc = test_scene(geometry, S0s[i], 0.5, 0.0, tol);
     sd_result r;
     int st = sd_solve_fixed_volume(&sc, &r);
     check_true(st == SD_SUCCESS || st == SD_ETOL, "%s fixed volume S0=%g: status %d, R/R0 = %.10f", g, S0s[i], st, r.R_over_R0);
@@ -124,12 +118,7 @@ int main(void)
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 2; j++) {
       double S = Ss[i], c = cs[j], k = 1.5 * S / c;
-      sd_scene sc;
-      sd_scene_set_default(&sc);
-      sc.softness = S;
-      sc.gamma_ratio = c;
-      sc.width = 0.0;
-      sc.tol = 1e-10;
+      sd_scene sc = test_scene(SD_GEOMETRY_2D, S, c, 0.0, 1e-10);
       sd_result r;
       sd_solve_scene(&sc, &r);
       double s = sin(r.theta);
@@ -152,11 +141,7 @@ int main(void)
   {
     double Sp[4] = {1e-7, 1e-6, 1e4, 1e5}, h[4];
     for (int i = 0; i < 4; i++) {
-      sd_scene sc;
-      sd_scene_set_default(&sc);
-      sc.softness = Sp[i];
-      sc.width = 0.0;
-      sc.tol = 1e-6;
+      sd_scene sc = test_scene(SD_GEOMETRY_2D, Sp[i], 0.1, 0.0, 1e-6);
       sd_result r;
       sd_solve_scene(&sc, &r);
       h[i] = r.h1 / fabs(log(Sp[i]));
@@ -168,12 +153,7 @@ int main(void)
     /* axisymmetric: h(1) ~ 1/S for S >> 1, no logarithm */
     double ha[2];
     for (int i = 0; i < 2; i++) {
-      sd_scene sc;
-      sd_scene_set_default(&sc);
-      sc.geometry = SD_GEOMETRY_AXI;
-      sc.softness = Sp[2 + i];
-      sc.width = 0.0;
-      sc.tol = 1e-6;
+      sd_scene sc = test_scene(SD_GEOMETRY_AXI, Sp[2 + i], 0.1, 0.0, 1e-6);
       sd_result r;
       sd_solve_scene(&sc, &r);
       ha[i] = r.h1;

@@ -14,12 +14,7 @@
 
 static sd_result solve(double S, double c, double A, double tol)
 {
-  sd_scene sc;
-  sd_scene_set_default(&sc);
-  sc.softness = S;
-  sc.gamma_ratio = c;
-  sc.width = A;
-  sc.tol = tol;
+  sd_scene sc = test_scene(SD_GEOMETRY_2D, S, c, A, tol);
   sd_result r;
   int st = sd_solve_scene(&sc, &r);
   check_true(st == SD_SUCCESS || (st == SD_ETOL && S > 1.0),

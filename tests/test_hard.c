@@ -8,25 +8,35 @@
 #include "reference.h"
 #include "check.h"
 
-static void hard(double S, double c, double A, double tol)
+/* one scene in either geometry: finite, honest, and against the
+ * independent reference where that keeps its digits: the closed form or
+ * the Gaussian convolution in 2D (k <= 1e3), the Hankel transform
+ * axisymmetric (A = 0 or A >= 1e-3, moderate S) */
+static void hard_in(sd_geometry g, double S, double c, double A, double tol)
 {
-  sd_scene sc;
-  sd_scene_set_default(&sc);
-  sc.softness = S;
-  sc.gamma_ratio = c;
-  sc.width = A;
-  sc.tol = tol;
+  int axi = g == SD_GEOMETRY_AXI;
+  sd_scene sc = test_scene(g, S, c, A, tol);
   sd_result r;
   int st = sd_solve_scene(&sc, &r);
-  double v[] = {r.theta, r.theta_sl, r.theta_sv, r.h0, r.h1, r.F_el, r.F_S, r.area, r.error_estimate};
+  double v[] = {r.theta, r.theta_sl, r.theta_sv, r.h0, r.h1, r.F_el, r.F_S,
+                axi ? r.volume : r.area, r.error_estimate};
   int finite = 1;
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
     finite &= isfinite(v[i]);
   int honest = st == SD_SUCCESS ? r.error_estimate <= tol : (st == SD_ETOL && r.error_estimate > tol);
-  check_true(finite && honest, "S=%g c=%g A=%g tol=%g: status %d, estimate %.2e, N %zu, finite %d",
-             S, c, A, tol, st, r.error_estimate, r.unknowns, finite);
-  double k = 1.5 * S / c;
-  if (st != SD_SUCCESS || k > 1e3 || S * 1e4 < 1e-12)
+  check_true(finite && honest, "%sS=%g c=%g A=%g tol=%g: status %d, estimate %.2e, N %zu, finite %d",
+             axi ? "axi " : "", S, c, A, tol, st, r.error_estimate, r.unknowns, finite);
+  if (st != SD_SUCCESS)
+    return;
+  if (axi) {
+    if (S > 1e2 || S < 1e-6 || (A > 0.0 && A < 1e-3))
+      return;
+    double h0, h1, mw, md, s = sin(r.theta);
+    if (sd_hankel_point_values(&sc, &h0, &h1, &mw, &md) == SD_SUCCESS)
+      check_close(r.h1, s * h1, 10 * tol, 1e-14, "  axi h(1) against the Hankel transform");
+    return;
+  }
+  if (1.5 * S / c > 1e3 || S * 1e4 < 1e-12)
     return; /* the references lose digits there (or h is below 1e-12 anyway) */
   struct ref_values f;
   ref_scene(S, c, A, &f);
@@ -34,33 +44,8 @@ static void hard(double S, double c, double A, double tol)
   check_close(r.h1, f.h1, 10 * tol, 1e-14, "  h(1) against the reference");
 }
 
-/* the axisymmetric drop on the same hard scenes: finite, honest, and
- * against the Hankel transform where that keeps its digits (A = 0 or
- * A >= 1e-3, moderate S) */
-static void hard_axi(double S, double c, double A, double tol)
-{
-  sd_scene sc;
-  sd_scene_set_default(&sc);
-  sc.geometry = SD_GEOMETRY_AXI;
-  sc.softness = S;
-  sc.gamma_ratio = c;
-  sc.width = A;
-  sc.tol = tol;
-  sd_result r;
-  int st = sd_solve_scene(&sc, &r);
-  double v[] = {r.theta, r.theta_sl, r.theta_sv, r.h0, r.h1, r.F_el, r.F_S, r.volume, r.error_estimate};
-  int finite = 1;
-  for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
-    finite &= isfinite(v[i]);
-  int honest = st == SD_SUCCESS ? r.error_estimate <= tol : (st == SD_ETOL && r.error_estimate > tol);
-  check_true(finite && honest, "axi S=%g c=%g A=%g tol=%g: status %d, estimate %.2e, N %zu, finite %d",
-             S, c, A, tol, st, r.error_estimate, r.unknowns, finite);
-  if (st != SD_SUCCESS || S > 1e2 || S < 1e-6 || (A > 0.0 && A < 1e-3))
-    return;
-  double h0, h1, mw, md, s = sin(r.theta);
-  if (sd_hankel_point_values(&sc, &h0, &h1, &mw, &md) == SD_SUCCESS)
-    check_close(r.h1, s * h1, 10 * tol, 1e-14, "  axi h(1) against the Hankel transform");
-}
+static void hard(double S, double c, double A, double tol) { hard_in(SD_GEOMETRY_2D, S, c, A, tol); }
+static void hard_axi(double S, double c, double A, double tol) { hard_in(SD_GEOMETRY_AXI, S, c, A, tol); }
 
 int main(void)
 {

@@ -15,18 +15,12 @@
 
 #define DEG (180.0 / M_PI)
 
-static sd_result solve(int geometry, double S, double c, double A, double young,
+static sd_result solve(sd_geometry geometry, double S, double c, double A, double young,
                        int nonlinear, double tol, int *st)
 {
-  sd_scene sc;
-  sd_scene_set_default(&sc);
-  sc.geometry = geometry;
-  sc.softness = S;
-  sc.gamma_ratio = c;
-  sc.width = A;
+  sd_scene sc = test_scene(geometry, S, c, A, tol);
   sc.young_deg = young;
   sc.nonlinear = nonlinear;
-  sc.tol = tol;
   sd_result r;
   *st = sd_solve_scene(&sc, &r);
   return r;
@@ -49,7 +43,7 @@ static void small_slopes(void)
   check_close(p2, 2.0, 0.0, 0.1, "nonlinear - linear theta_SL, relative, order in c (0.1 -> 0.05)");
 }
 
-static void lens(int geometry, double c, double young)
+static void lens(sd_geometry geometry, double c, double young)
 {
   int st;
   sd_result r = solve(geometry, 1e6, c, 1e-7, young, 1, 1e-6, &st);
@@ -72,13 +66,8 @@ static void lens(int geometry, double c, double young)
 static void newton_order(void)
 {
   /* the first Newton solve, from the scaled linear solution, at c = 1 */
-  sd_scene sc;
-  sd_scene_set_default(&sc);
-  sc.softness = 1.0;
-  sc.gamma_ratio = 1.0;
-  sc.width = 1e-3;
+  sd_scene sc = test_scene(SD_GEOMETRY_2D, 1.0, 1.0, 1e-3, 1e-6);
   sc.nonlinear = 1;
-  sc.tol = 1e-6;
   sd_mesh_params par;
   sd_mesh_params_for_tol(sc.tol, &par);
   sd_mesh *m = sd_mesh_alloc(&sc, &par);

@@ -10,7 +10,7 @@
 
 int main(void)
 {
-  struct { int geometry; double S, c, A, young; } sc[] = {
+  struct { sd_geometry geometry; double S, c, A, young; } sc[] = {
     {SD_GEOMETRY_2D, 1e-2, 0.1, 0.0, 90.0},  {SD_GEOMETRY_2D, 1.0, 0.1, 1e-5, 90.0},
     {SD_GEOMETRY_2D, 1e-2, 0.1, 1e-9, 90.0}, {SD_GEOMETRY_2D, 1e2, 1.0, 1e-3, 90.0},
     {SD_GEOMETRY_2D, 1e-2, 0.5, 1e-3, 60.0}, {SD_GEOMETRY_AXI, 1.0, 0.3, 1e-3, 90.0},
@@ -21,14 +21,8 @@ int main(void)
     for (int t = 0; t < 2; t++) {
       if (t == 1 && sc[i].young != 90.0)
         continue; /* the --young scenes are slow at 1e-10 (a third solve) */
-      sd_scene s;
-      sd_scene_set_default(&s);
-      s.geometry = sc[i].geometry;
-      s.softness = sc[i].S;
-      s.gamma_ratio = sc[i].c;
-      s.width = sc[i].A;
+      sd_scene s = test_scene(sc[i].geometry, sc[i].S, sc[i].c, sc[i].A, tols[t]);
       s.young_deg = sc[i].young;
-      s.tol = tols[t];
       s.assembly = SD_ASSEMBLY_DENSE;
       sd_result d, p;
       int sd = sd_solve_scene(&s, &d);

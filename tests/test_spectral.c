@@ -14,13 +14,7 @@
 
 static sd_scene scene(double S, double c, double A, double tol)
 {
-  sd_scene s;
-  sd_scene_set_default(&s);
-  s.softness = S;
-  s.gamma_ratio = c;
-  s.width = A;
-  s.tol = tol;
-  return s;
+  return test_scene(SD_GEOMETRY_2D, S, c, A, tol);
 }
 
 int main(void)

@@ -18,13 +18,8 @@
 
 static sd_result solve(double S, double c, double A, double young, double tol, int *st)
 {
-  sd_scene sc;
-  sd_scene_set_default(&sc);
-  sc.softness = S;
-  sc.gamma_ratio = c;
-  sc.width = A;
+  sd_scene sc = test_scene(SD_GEOMETRY_2D, S, c, A, tol);
   sc.young_deg = young;
-  sc.tol = tol;
   sd_result r;
   *st = sd_solve_scene(&sc, &r);
   return r;
