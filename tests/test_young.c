@@ -7,6 +7,7 @@
  *  - S << 1 << S/A: the vertical Neumann balance G_SL tan(theta_SL) +
  *    G_SV tan(theta_SV) = sin(theta), and the mirror symmetry of the local
  *    problem: theta_Y -> 180 - theta_Y inverts theta_SL / theta_SV.
+ * The axisymmetric drop is held to Young's law and the lens as well.
  * MODEL.md also states Limat's theta_SL / theta_SV = gamma_SV / gamma_SL for
  * that regime; this model gives about the square root of it instead (see
  * the notes of issue 7), so that is not asserted here. */
@@ -58,6 +59,22 @@ int main(void)
       check_close(r.theta * DEG, lens * DEG, 0, j ? 1e-4 : 0.05, "S=%g: the lens triangle, theta", Ss[j]);
     }
     check_true(dev[1] < dev[0] / 100, "lens: deviation %.2e at S=1e3, %.2e at S=1e6", dev[0], dev[1]);
+    /* the axisymmetric drop reaches the same (local) triangle */
+    sd_scene sa = test_scene(SD_GEOMETRY_AXI, 1e6, c, 1e-7, 1e-8);
+    sa.young_deg = y;
+    sd_result ra;
+    st = sd_solve_scene(&sa, &ra);
+    check_true(st == SD_SUCCESS || st == SD_ETOL, "axi lens S=1e6: status %d", st);
+    check_close(ra.theta * DEG, lens * DEG, 0, 1e-4, "axi S=1e6: the lens triangle, theta");
+  }
+  /* axisymmetric Young's law for S/A -> 0 */
+  {
+    sd_scene sa = test_scene(SD_GEOMETRY_AXI, 1e-9, 0.1, 1e-3, 1e-8);
+    sa.young_deg = 60.0;
+    sd_result ra;
+    st = sd_solve_scene(&sa, &ra);
+    check_true(st == SD_SUCCESS, "axi S/A = 1e-6, theta_Y = 60: status %d, estimate %.2e", st, ra.error_estimate);
+    check_close(ra.theta * DEG, 60.0, 0, 1e-5, "axi S/A = 1e-6: Young's law, theta = theta_Y = 60");
   }
   /* S << 1 << S/A: vertical balance and mirror symmetry */
   {
