@@ -183,7 +183,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     if (!mesh[i])
       goto done;
   }
-  sws = sd_system_workspace_alloc(mesh[1]->n);
+  sws = sd_system_workspace_alloc(mesh[1]->n + 1); /* + 1: a bordered system */
   if (!sws)
     goto done;
   for (int i = 0; i < 2; i++) {
@@ -196,7 +196,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
   }
   *res = r[1];
   res->error_estimate = order_difference(&r[0], &r[1]);
-  if (scene->young_deg != 90.0 && scene->width > 0.0) {
+  if (scene->young_deg != 90.0) {
     /* unequal tensions: the grading depth, not the order, sets the error
      * (it falls like depth^0.6): a solve 1000 times shallower bounds it, its
      * difference being some 60 times the error of the reported one; a tenth

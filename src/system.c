@@ -86,11 +86,13 @@ static void add_running(const sd_mesh *mesh, size_t j, size_t pi, double X,
  * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
 static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
                         double width, const sd_singular *sg, double *Amat,
-                        double *Kmat, double *b, int M, sd_kernel_workspace *ws)
+                        double *Kmat, double *b, double *scol, int M,
+                        sd_kernel_workspace *ws)
 {
   size_t N = mesh->n, np = mesh->npanels, pi = 0;
   gsl_integration_workspace *qw = NULL;
-  if (sg->alpha != 0.0 && !(qw = gsl_integration_workspace_alloc(1000)))
+  int sing = sg->alpha != 0.0 || scol;
+  if (sing && !(qw = gsl_integration_workspace_alloc(1000)))
     return SD_ENOMEM;
   int status = SD_SUCCESS;
   double dg[SD_MAX_ORDER], r[SD_MAX_ORDER];
@@ -110,14 +112,17 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
       add_running(mesh, j, pi, X, 1, a, r, ws);
     }
     b[i] = sd_line_force_cumulative_axi(X, width);
-    if (sg->alpha != 0.0) {
+    if (sing) {
       /* the split-off singular traction alpha s(r - 1) moves to the right */
       double D = 0.0;
       /* a quadrature that misses its tolerance fails the solve: the
        * right-hand side would be wrong, not just less accurate */
       if (sd_singular_transforms_axi(sg, X, NULL, &D, qw))
         status = SD_EMAXITER;
-      b[i] -= sg->alpha * (sd_singular_running_axi(sg, X) - gs * x * D);
+      double col = sd_singular_running_axi(sg, X) - gs * x * D;
+      b[i] -= sg->alpha * col;
+      if (scol)
+        scol[i] = col;
     }
   }
   if (qw)
@@ -125,9 +130,11 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
   return status;
 }
 
+/* scol (may be NULL): the row's part of the split-off singular traction per
+ * unit alpha, for a system that has alpha as an unknown (bordered) */
 static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
                     const sd_singular *sg, double *Amat, double *Kmat, double *b,
-                    int M, sd_kernel_workspace *ws)
+                    double *scol, int M, sd_kernel_workspace *ws)
 {
   size_t N = mesh->n, np = mesh->npanels;
   double *c = malloc(mesh->order * sizeof(double));
@@ -140,7 +147,7 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
   if (axi) {
     free(c);
     free(r);
-    return assemble_axi(mesh, k_wet, k_dry, width, sg, Amat, Kmat, b, M, ws);
+    return assemble_axi(mesh, k_wet, k_dry, width, sg, Amat, Kmat, b, scol, M, ws);
   }
   for (size_t i = 0; i < N; i++) {
     double X = mesh->u[i], Ximg = -2.0 - X;
@@ -171,8 +178,11 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
       split_kernel_part(Kmat, (size_t)M * i + o, a, n);
       add_running(mesh, j, pi, X, 0, a, r, ws);
     }
-    b[i] = sd_line_force_cumulative(X, width) -
-           sg->alpha * (sd_singular_running(sg, X) + k * sd_singular_hilbert(sg, X));
+    double col = sg->alpha != 0.0 || scol
+                     ? sd_singular_running(sg, X) + k * sd_singular_hilbert(sg, X) : 0.0;
+    b[i] = sd_line_force_cumulative(X, width) - sg->alpha * col;
+    if (scol)
+      scol[i] = col;
   }
   free(c);
   free(r);
@@ -288,9 +298,31 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
   double S = scene->softness;
   int status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
                         1.5 * S * sol->G_dry, scene->width, &sol->sing, R, K, F,
-                        (int)mesh->n, ws);
+                        NULL, (int)mesh->n, ws);
   sd_kernel_workspace_free(ws);
   return status;
+}
+
+/* The continuity row of the bordered system: p_r(0-) = p_r(0+), the
+ * interpolants of the two panels that meet at the contact line, so that
+ * the smooth part carries no log singularity and alpha takes all of it */
+static int continuity_row(const sd_mesh *mesh, double *row, sd_kernel_workspace *ws)
+{
+  double e[SD_MAX_ORDER];
+  int found = 0;
+  for (size_t j = 0; j < mesh->npanels; j++) {
+    double sign = mesh->ub[j] == 0.0 ? -1.0 : (mesh->ua[j] == 0.0 ? 1.0 : 0.0);
+    if (sign == 0.0)
+      continue;
+    found++;
+    size_t n = mesh->prule[j]->order, o = mesh->start[j];
+    for (size_t q = 0; q < n; q++) {
+      for (size_t t = 0; t < n; t++)
+        e[t] = t == q ? 1.0 : 0.0;
+      row[o + q] = sign * sd_kernel_interpolate(mesh, j, e, 0.0, ws);
+    }
+  }
+  return found == 2 ? SD_SUCCESS : SD_EINVAL;
 }
 
 int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
@@ -298,32 +330,50 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
 {
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
-  int M = (int)N;
   double S = scene->softness;
   solution_scene(scene, sol);
+  /* A Dirac contact line between unequal tensions: the log coefficient
+   * alpha depends on the running force at the contact line (the jump of
+   * k Hilb[p] is 1 there, k jumping too), so it joins the unknowns, with
+   * the continuity of the smooth part as its equation (a bordered system) */
+  int bordered = scene->width == 0.0 && sol->G_wet != sol->G_dry;
+  size_t Nb = N + (bordered ? 1 : 0);
+  int M = (int)Nb;
   sd_system_workspace *own = NULL;
-  if (!sws || sws->nmax < N)
-    sws = own = sd_system_workspace_alloc(N);
+  if (!sws || sws->nmax < Nb)
+    sws = own = sd_system_workspace_alloc(Nb);
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+  double *scol = bordered ? malloc(N * sizeof(double)) : NULL;
   int status = SD_SUCCESS;
-  if (!sws || !ws) {
+  if (!sws || !ws || (bordered && !scol)) {
     status = SD_ENOMEM;
     goto done;
   }
   double *Amat = sws->Amat, *b = sws->b;
+  if (bordered)
+    sol->sing.alpha = 0.0; /* b = F; the singular part goes to column N */
   double t0 = sd_clock();
   status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
-                    &sol->sing, Amat, NULL, b, M, ws);
+                    &sol->sing, Amat, NULL, b, scol, M, ws);
+  if (!status && bordered) {
+    for (size_t i = 0; i < N; i++)
+      Amat[Nb * i + N] = scol[i];
+    double *last = Amat + Nb * N;
+    for (size_t j = 0; j < Nb; j++)
+      last[j] = 0.0;
+    status = continuity_row(mesh, last, ws);
+    b[N] = 0.0;
+  }
   sol->seconds_assembly = sd_clock() - t0;
   t0 = sd_clock();
   if (status)
     goto done;
-  if (sd_assembly_choice(scene, N) == SD_ASSEMBLY_SPARSE) {
+  if (!bordered && sd_assembly_choice(scene, N) == SD_ASSEMBLY_SPARSE) {
     status = sd_sparse_solve(Amat, b, M, scene->tol, sws, &sol->rcond,
                              &sol->nonzeros, &sol->refinements);
   } else {
     status = sd_dense_solve(Amat, b, M, sws, &sol->rcond);
-    sol->nonzeros = N * N;
+    sol->nonzeros = Nb * Nb;
   }
   sol->seconds_factor = sd_clock() - t0;
   if (status)
@@ -335,9 +385,11 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
       goto done;
     }
   }
+  if (bordered)
+    sol->sing.alpha = b[N];
   sd_solution_running_ends(sol);
-  goto done;
 done:
+  free(scol);
   sd_system_workspace_free(own);
   sd_kernel_workspace_free(ws);
   return status;

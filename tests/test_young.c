@@ -7,7 +7,9 @@
  *  - S << 1 << S/A: the vertical Neumann balance G_SL tan(theta_SL) +
  *    G_SV tan(theta_SV) = sin(theta), and the mirror symmetry of the local
  *    problem: theta_Y -> 180 - theta_Y inverts theta_SL / theta_SV.
- * The axisymmetric drop is held to Young's law and the lens as well.
+ * The axisymmetric drop is held to Young's law and the lens as well; and
+ * the Dirac line (A = 0) between unequal tensions, whose log coefficient is
+ * solved for, to the symmetric limit and the rigid limit.
  * MODEL.md also states Limat's theta_SL / theta_SV = gamma_SV / gamma_SL for
  * that regime; this model gives about the square root of it instead (see
  * the notes of issue 7), so that is not asserted here. */
@@ -89,6 +91,53 @@ int main(void)
       r[j] = q.theta_sl / q.theta_sv;
     }
     check_close(r[0] * r[1], 1.0, 1e-3, 0, "theta_Y 30 <-> 150 inverts theta_SL/theta_SV (%.5f, %.5f)", r[0], r[1]);
+  }
+  /* A Dirac contact line between unequal tensions (A = 0): the log
+   * coefficient alpha of the traction is solved for (bordered system) */
+  {
+    sd_scene s0 = test_scene(SD_GEOMETRY_2D, 1e-2, 0.1, 0.0, 1e-10), s1 = s0;
+    s1.young_deg = 90.0 + 1e-9;
+    sd_result r0, r1;
+    sd_solution *sol;
+    sd_mesh *m;
+    int st0 = sd_solve_scene(&s0, &r0), st1 = sd_solve_scene_keep(&s1, &r1, &sol, &m);
+    check_true(st0 == SD_SUCCESS && st1 == SD_SUCCESS, "A = 0, theta_Y = 90 and 90 + 1e-9: status %d, %d", st0, st1);
+    check_close(r1.theta, r0.theta, 0, 1e-10, "A = 0, theta_Y -> 90: the bordered solve joins the closed-alpha one (theta)");
+    check_close(r1.h1, r0.h1, 1e-9, 0, "A = 0, theta_Y -> 90: h(1) too");
+    double k = 1.5 * 1e-2 / 0.1;
+    /* alpha is not a reported number: the smooth part takes up what the
+     * continuity row leaves (measured 3e-4 off on the deeper mesh) */
+    check_close(sol ? sol->sing.alpha : NAN, -1.0 / (M_PI * k), 1e-3, 0,
+                "A = 0, theta_Y -> 90: the solved alpha near -1/(pi k)");
+    sd_solution_free(sol);
+    sd_mesh_free(m);
+    /* the rigid limit S -> 0: the cusp stays, theta approaches Young's angle;
+     * the exact horizontal balance at theta = theta_Y forces
+     * G_SV (1 - cos SV) = G_SL (1 - cos SL), i.e. theta_SL / theta_SV ->
+     * sqrt(G_SV / G_SL), and with it theta - theta_Y falls faster than c */
+    double cc[2] = {0.2, 0.1}, dev[2];
+    for (int j = 0; j < 2; j++) {
+      sd_scene sy = test_scene(SD_GEOMETRY_2D, 1e-8, cc[j], 0.0, 1e-8);
+      sy.young_deg = 60.0;
+      sd_result ry;
+      int sty = sd_solve_scene(&sy, &ry);
+      check_true(sty == SD_SUCCESS || sty == SD_ETOL, "A = 0, S = 1e-8, c = %g, theta_Y = 60: status %d, estimate %.2e",
+                 cc[j], sty, ry.error_estimate);
+      dev[j] = fabs(ry.theta * DEG - 60.0);
+      double Gw, Gd;
+      sd_scene_tensions(&sy, &Gw, &Gd);
+      check_close(Gd * (1.0 - cos(ry.theta_sv)), Gw * (1.0 - cos(ry.theta_sl)), 1e-3, 0,
+                  "A = 0, c = %g: G_SV (1 - cos SV) = G_SL (1 - cos SL) near Young's angle", cc[j]);
+    }
+    check_true(dev[0] < 1e-3 && dev[1] < dev[0] / 4.0,
+               "A = 0: |theta - theta_Y| = %.2e, %.2e deg at c = 0.2, 0.1 (at least second order in c)", dev[0], dev[1]);
+    /* the axisymmetric drop with a Dirac line between unequal tensions */
+    sd_scene sa = test_scene(SD_GEOMETRY_AXI, 1e-8, 0.1, 0.0, 1e-8);
+    sa.young_deg = 60.0;
+    sd_result ra;
+    int sta = sd_solve_scene(&sa, &ra);
+    check_true(sta == SD_SUCCESS || sta == SD_ETOL, "axi A = 0, theta_Y = 60: status %d", sta);
+    check_close(ra.theta * DEG, 60.0, 0, 1e-3, "axi A = 0, S = 1e-8: theta near Young's angle");
   }
   return check_summary();
 }

@@ -87,7 +87,9 @@ void cli_usage(FILE *out, const char *command)
     "                        picks by the cost model (dense: the matrix keeps\n"
     "                        70-90 %% of its entries)                    [auto]\n"
     "  --young DEG           Young's angle: gamma_SV - gamma_SL = gamma cos(DEG),\n"
-    "                        gamma_s their mean; A > 0 and --method bie only  [90]\n"
+    "                        gamma_s their mean; --method bie only; with A = 0\n"
+    "                        the log coefficient of the traction is an unknown\n"
+    "                        (a bordered system)                          [90]\n"
     "  --nonlinear           exact solid-tension term G (h'/sqrt(1+h'^2))', exact\n"
     "                        Neumann conditions and angles, by Newton's method\n"
     "                        inside the theta iteration; A > 0 only; the elastic\n"
@@ -115,8 +117,6 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
   const char *what = NULL;
   if (s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT)
     what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";
-  else if (s->young_deg != 90.0 && s->width == 0.0)
-    what = "--young other than 90 with --width 0 (a Dirac contact line between unequal tensions)";
   else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)
     what = "--young other than 90 with --method fft (the Fourier method needs equal solid tensions)";
   else if (s->nonlinear && s->width == 0.0)
@@ -126,7 +126,7 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
   else if (s->fixed_volume && s->method == SD_METHOD_FFT) what = "--fixed-volume with --method fft";
   if (!what)
     return 0;
-  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --assembly dense|auto; --young and --nonlinear with --width > 0 and --method bie)", what);
+  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --young with --method bie; --nonlinear with --width > 0 and --method bie)", what);
   return 1;
 }
 
