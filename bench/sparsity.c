@@ -94,7 +94,7 @@ int main(void)
     sd_solution *sol = sd_solution_alloc(m);
     double *R = calloc(N * N, sizeof(double)), *K = calloc(N * N, sizeof(double));
     double *F = malloc(N * sizeof(double)), *A = malloc(N * N * sizeof(double));
-    sd_assemble_parts(&scene, sol, R, K, F);
+    sd_assemble_parts(&scene, sol, R, K, F, NULL);
     for (size_t d = 0; d < sizeof deltas / sizeof deltas[0]; d++) {
       for (size_t k = 0; k < N * N; k++)
         A[k] = R[k] + K[k];

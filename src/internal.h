@@ -49,7 +49,9 @@ int sd_sparse_solve(double *Amat, double *b, int M, double tol,
                     sd_system_workspace *sws, double *rcond,
                     size_t *nonzeros, int *refinements);
 int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
-                      double *K, double *F);
+                      double *K, double *F, double *scol);
+/* the row p_r(0-) - p_r(0+) = 0 of a bordered system (N entries) */
+int sd_continuity_row(const sd_mesh *mesh, double *row, sd_kernel_workspace *ws);
 
 /* driver.c */
 double sd_clock(void); /* monotonic seconds */

@@ -202,8 +202,10 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
     double first = par->inner * inner;
     if (first > par->step_panel)
       first = par->step_panel; /* the pressure step, as for A > 0 */
-    /* unequal tensions: graded deeper, as for A > 0 */
-    if (scene->young_deg != 90.0 && par->young_inner * inner < first)
+    /* unequal tensions, or the nonlinear jump: the log coefficient is solved
+     * for and the smooth part keeps weaker singularities; graded deeper, as
+     * for unequal tensions with A > 0 */
+    if ((scene->young_deg != 90.0 || scene->nonlinear) && par->young_inner * inner < first)
       first = par->young_inner * inner;
     nl = graded_distances(0, 0, 0, first, par->ratio, 2.0, par->ratio, 1.0, dl);
     nr = graded_distances(0, 0, 0, first, par->ratio, 10.0 * big,

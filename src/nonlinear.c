@@ -20,6 +20,10 @@
  * iteration from the linear theta overshot in the lens limit, where theta
  * moves by 14 degrees.)  A Newton solve that does not converge, or a
  * slope that would need |sin| >= 1, fails the scene (SD_EMAXITER).
+ * With A = 0 the log coefficient of the split-off singularity (singular.c)
+ * is not the linear one, so it joins the unknowns with the continuity of
+ * the smooth part at the contact line as its row (as in system.c for
+ * unequal tensions).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -31,8 +35,10 @@ typedef struct {
   const sd_scene *scene;
   sd_solution *sol;
   sd_system_workspace *sws;
-  size_t N;
+  size_t N, Nb;   /* nodes; unknowns (N + 1 with alpha, A = 0) */
   double *R, *K, *F, *g, *p, *v, *res, *J;
+  double *scol;   /* A = 0: the singular column, running part then kernel part */
+  double *crow;   /* A = 0: the continuity row */
   int iterations;                   /* Newton steps of the first solve */
   int total;                        /* over the theta iteration */
   int solves;                       /* Newton solves so far */
@@ -41,16 +47,18 @@ typedef struct {
   double sin_wet, sin_dry;          /* sin(theta_SL), sin(theta_SV) */
 } nl_work;
 
-/* Newton's method for N(p) = 0 at s = sin(theta), p warm on entry */
+/* Newton's method for N(p) = 0 at s = sin(theta), p warm on entry; with
+ * A = 0 the unknowns are (p_r, alpha), p = alpha s(x-1) + p_r, and the last
+ * row is the continuity of p_r at the contact line */
 static int newton(nl_work *w, double s)
 {
-  size_t N = w->N;
-  int M = (int)N, first = w->solves++ == 0;
+  size_t N = w->N, Nb = w->Nb;
+  int M = (int)Nb, first = w->solves++ == 0, bordered = Nb > N;
   double rc, prev = INFINITY;
   for (int it = 0; it < SD_NEWTON_HISTORY; it++) {
     /* the residual of each row relative to the size of its terms, so that
      * the rounding floor is the same for every S */
-    double norm = 0.0;
+    double norm = 0.0, alpha = bordered ? w->p[N] : 0.0;
     for (size_t i = 0; i < N; i++) {
       const double *Ri = w->R + N * i, *Ki = w->K + N * i;
       double rp = 0.0, kp = 0.0, size = s * fabs(w->F[i]);
@@ -59,11 +67,26 @@ static int newton(nl_work *w, double s)
         kp += Ki[j] * w->p[j];
         size += fabs(Ri[j] * w->p[j]) + fabs(Ki[j] * w->p[j]);
       }
+      if (bordered) {
+        rp += alpha * w->scol[i];
+        kp += alpha * w->scol[N + i];
+        size += fabs(alpha * w->scol[i]) + fabs(alpha * w->scol[N + i]);
+      }
       double v = -kp / w->g[i];
       w->v[i] = v;
       w->res[i] = rp - s * w->F[i] - w->g[i] * v / sqrt(1.0 + v * v);
       if (size > 0.0 && fabs(w->res[i]) / size > norm)
         norm = fabs(w->res[i]) / size;
+    }
+    if (bordered) {
+      double c = 0.0, size = 0.0;
+      for (size_t j = 0; j < N; j++) {
+        c += w->crow[j] * w->p[j];
+        size += fabs(w->crow[j] * w->p[j]);
+      }
+      w->res[N] = c;
+      if (size > 0.0 && fabs(c) / size > norm)
+        norm = fabs(c) / size;
     }
     if (first) {
       w->history[it] = norm;
@@ -79,16 +102,25 @@ static int newton(nl_work *w, double s)
     prev = norm;
     for (size_t i = 0; i < N; i++) {
       double d = 1.0 + w->v[i] * w->v[i], dphi = 1.0 / (d * sqrt(d));
-      double *Ji = w->J + N * i;
+      double *Ji = w->J + Nb * i;
       const double *Ri = w->R + N * i, *Ki = w->K + N * i;
       for (size_t j = 0; j < N; j++)
         Ji[j] = Ri[j] + dphi * Ki[j];
+      if (bordered)
+        Ji[N] = w->scol[i] + dphi * w->scol[N + i];
       w->res[i] = -w->res[i];
+    }
+    if (bordered) {
+      double *Jn = w->J + Nb * N;
+      for (size_t j = 0; j < N; j++)
+        Jn[j] = w->crow[j];
+      Jn[N] = 0.0;
+      w->res[N] = -w->res[N];
     }
     int st = sd_dense_solve(w->J, w->res, M, w->sws, &rc);
     if (st)
       return st;
-    for (size_t j = 0; j < N; j++)
+    for (size_t j = 0; j < Nb; j++)
       w->p[j] += w->res[j];
     w->total++;
   }
@@ -105,6 +137,8 @@ static int residual(nl_work *w, double theta, double *value)
   sd_solution *sol = w->sol;
   for (size_t j = 0; j < w->N; j++)
     sol->p[j] = w->p[j] / s;
+  if (w->Nb > w->N)
+    sol->sing.alpha = w->p[w->N] / s;
   sol->sin_theta = s;
   sd_solution_running_ends(sol);
   double mw, md, uw, ud;
@@ -129,11 +163,13 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
 {
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
-  if (scene->width == 0.0)
-    return SD_ENOTIMPL; /* the split-off singularity assumes the linear jump */
+  /* A = 0: the log coefficient alpha of the split-off singularity depends on
+   * the nonlinear jump, so it is an unknown (a bordered system) */
+  int bordered = scene->width == 0.0;
+  size_t Nb = N + (bordered ? 1 : 0);
   sd_system_workspace *own = NULL;
-  if (!sws || sws->nmax < N)
-    sws = own = sd_system_workspace_alloc(N);
+  if (!sws || sws->nmax < Nb)
+    sws = own = sd_system_workspace_alloc(Nb);
   if (!sws)
     return SD_ENOMEM;
   nl_work w;
@@ -142,19 +178,31 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   w.sol = sol;
   w.sws = sws;
   w.N = N;
+  w.Nb = Nb;
   w.R = malloc(N * N * sizeof(double));
   w.K = malloc(N * N * sizeof(double));
   w.F = malloc(N * sizeof(double));
   w.g = malloc(N * sizeof(double));
-  w.p = malloc(N * sizeof(double));
+  w.p = malloc(Nb * sizeof(double));
   w.v = malloc(N * sizeof(double));
-  w.res = malloc(N * sizeof(double));
+  w.res = malloc(Nb * sizeof(double));
+  double *pgood = malloc(Nb * sizeof(double));
   w.J = sws->Amat;
   int status = SD_ENOMEM;
-  if (!w.R || !w.K || !w.F || !w.g || !w.p || !w.v || !w.res)
+  if (bordered) {
+    w.scol = malloc(2 * N * sizeof(double));
+    w.crow = calloc(N, sizeof(double));
+  }
+  if (!w.R || !w.K || !w.F || !w.g || !w.p || !w.v || !w.res || !pgood ||
+      (bordered && (!w.scol || !w.crow)))
     goto done;
   double t0 = sd_clock();
-  status = sd_assemble_parts(scene, sol, w.R, w.K, w.F);
+  status = sd_assemble_parts(scene, sol, w.R, w.K, w.F, w.scol);
+  if (!status && bordered) {
+    sd_kernel_workspace *kws = sd_kernel_workspace_alloc(mesh->order);
+    status = kws ? sd_continuity_row(mesh, w.crow, kws) : SD_ENOMEM;
+    sd_kernel_workspace_free(kws);
+  }
   sol->seconds_assembly = sd_clock() - t0;
   if (status)
     goto done;
@@ -165,15 +213,28 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   }
   /* the linear solve: the start of Newton and of the theta iteration */
   t0 = sd_clock();
-  for (size_t k = 0; k < N * N; k++)
-    w.J[k] = w.R[k] + w.K[k];
+  for (size_t i = 0; i < N; i++) {
+    for (size_t j = 0; j < N; j++)
+      w.J[Nb * i + j] = w.R[N * i + j] + w.K[N * i + j];
+    if (bordered)
+      w.J[Nb * i + N] = w.scol[i] + w.scol[N + i];
+  }
+  if (bordered) {
+    for (size_t j = 0; j < N; j++)
+      w.J[Nb * N + j] = w.crow[j];
+    w.J[Nb * N + N] = 0.0;
+  }
   memcpy(w.p, w.F, N * sizeof(double));
-  status = sd_dense_solve(w.J, w.p, (int)N, sws, &sol->rcond);
+  if (bordered)
+    w.p[N] = 0.0;
+  status = sd_dense_solve(w.J, w.p, (int)Nb, sws, &sol->rcond);
   if (status)
     goto done;
   memcpy(sol->p, w.p, N * sizeof(double));
+  if (bordered)
+    sol->sing.alpha = w.p[N];
   sol->sin_theta = 1.0;
-  sol->nonzeros = N * N; /* Newton's Jacobian is dense (--assembly is not used) */
+  sol->nonzeros = Nb * Nb; /* Newton's Jacobian is dense (--assembly is not used) */
   sd_solution_running_ends(sol);
   double mw, md, uw, ud, th0;
   sol->nonlinear = 0; /* the slopes of the linear solve */
@@ -183,7 +244,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   sol->nonlinear = 1;
   if (status)
     goto done;
-  for (size_t j = 0; j < N; j++)
+  for (size_t j = 0; j < Nb; j++)
     w.p[j] *= sin(th0);
   /* bracket theta by steps from the linear theta (g > 0: theta too small),
    * halving a step whose Newton solve fails, then Brent's method */
@@ -201,10 +262,12 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
       step *= 0.5;
       continue;
     }
+    memcpy(pgood, w.p, Nb * sizeof(double));
     status = residual(&w, tb, &fb);
     if (status) {
       /* too far: back to the last good theta and its solution */
       step *= 0.5;
+      memcpy(w.p, pgood, Nb * sizeof(double));
       status = residual(&w, ta, &fa);
       if (status)
         goto done;
@@ -277,5 +340,6 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
 done:
   sd_system_workspace_free(own);
   free(w.R); free(w.K); free(w.F); free(w.g); free(w.p); free(w.v); free(w.res);
+  free(w.scol); free(w.crow); free(pgood);
   return status;
 }

@@ -119,10 +119,14 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
        * right-hand side would be wrong, not just less accurate */
       if (sd_singular_transforms_axi(sg, X, NULL, &D, qw))
         status = SD_EMAXITER;
-      double col = sd_singular_running_axi(sg, X) - gs * x * D;
-      b[i] -= sg->alpha * col;
-      if (scol)
-        scol[i] = col;
+      double run = sd_singular_running_axi(sg, X), ker = -gs * x * D;
+      b[i] -= sg->alpha * (run + ker);
+      if (scol && Kmat) {
+        scol[i] = run;
+        scol[N + i] = ker;
+      } else if (scol) {
+        scol[i] = run + ker;
+      }
     }
   }
   if (qw)
@@ -131,7 +135,9 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
 }
 
 /* scol (may be NULL): the row's part of the split-off singular traction per
- * unit alpha, for a system that has alpha as an unknown (bordered) */
+ * unit alpha, for a system that has alpha as an unknown (bordered); with
+ * Kmat its running-integral part in scol[0..N-1], its kernel part in
+ * scol[N..2N-1] */
 static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
                     const sd_singular *sg, double *Amat, double *Kmat, double *b,
                     double *scol, int M, sd_kernel_workspace *ws)
@@ -178,11 +184,16 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
       split_kernel_part(Kmat, (size_t)M * i + o, a, n);
       add_running(mesh, j, pi, X, 0, a, r, ws);
     }
-    double col = sg->alpha != 0.0 || scol
-                     ? sd_singular_running(sg, X) + k * sd_singular_hilbert(sg, X) : 0.0;
-    b[i] = sd_line_force_cumulative(X, width) - sg->alpha * col;
-    if (scol)
-      scol[i] = col;
+    int sing = sg->alpha != 0.0 || scol;
+    double run = sing ? sd_singular_running(sg, X) : 0.0;
+    double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
+    b[i] = sd_line_force_cumulative(X, width) - sg->alpha * (run + ker);
+    if (scol && Kmat) {
+      scol[i] = run;
+      scol[N + i] = ker;
+    } else if (scol) {
+      scol[i] = run + ker;
+    }
   }
   free(c);
   free(r);
@@ -286,9 +297,11 @@ static void solution_scene(const sd_scene *scene, sd_solution *sol)
 }
 
 /* The two parts of the rows apart (R: running integral, K: kernel) and the
- * forcing F, so that the linear system is (R + K) p1 = F (A > 0 only) */
+ * forcing F, so that the linear system is (R + K) p1 = F; with A = 0 also
+ * the two parts of the split-off singular column in scol (2N, may be NULL:
+ * then A > 0 is assumed) */
 int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
-                      double *K, double *F)
+                      double *K, double *F, double *scol)
 {
   const sd_mesh *mesh = sol->mesh;
   solution_scene(scene, sol);
@@ -296,9 +309,11 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
   if (!ws)
     return SD_ENOMEM;
   double S = scene->softness;
+  if (scol)
+    sol->sing.alpha = 0.0; /* F without the singular part; alpha is solved */
   int status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
                         1.5 * S * sol->G_dry, scene->width, &sol->sing, R, K, F,
-                        NULL, (int)mesh->n, ws);
+                        scol, (int)mesh->n, ws);
   sd_kernel_workspace_free(ws);
   return status;
 }
@@ -306,7 +321,7 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
 /* The continuity row of the bordered system: p_r(0-) = p_r(0+), the
  * interpolants of the two panels that meet at the contact line, so that
  * the smooth part carries no log singularity and alpha takes all of it */
-static int continuity_row(const sd_mesh *mesh, double *row, sd_kernel_workspace *ws)
+int sd_continuity_row(const sd_mesh *mesh, double *row, sd_kernel_workspace *ws)
 {
   double e[SD_MAX_ORDER];
   int found = 0;
@@ -361,7 +376,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     double *last = Amat + Nb * N;
     for (size_t j = 0; j < Nb; j++)
       last[j] = 0.0;
-    status = continuity_row(mesh, last, ws);
+    status = sd_continuity_row(mesh, last, ws);
     b[N] = 0.0;
   }
   sol->seconds_assembly = sd_clock() - t0;

@@ -8,7 +8,9 @@
  *    cos(theta) = c/2), in 2D and axisymmetric, and with theta_Y = 60;
  *  - quadratic convergence of Newton's method (the residual history);
  *  - a clear failure where no solution exists: c = 3 has no lens
- *    (c/2 > 1), so the scene must fail, never print a number. */
+ *    (c/2 > 1), so the scene must fail, never print a number;
+ *  - A = 0: the limit of narrow Gaussians, and the 120-degree Neumann
+ *    triangle of three equal tensions at the point contact line. */
 #include <stdlib.h>
 #include "softdrop.h"
 #include "check.h"
@@ -103,6 +105,27 @@ static void no_lens(void)
              st, sd_strerror(st));
 }
 
+/* A = 0: the log coefficient is solved for; the Dirac line is the limit of
+ * narrow Gaussians, and with three equal tensions (c = 1) the exact Neumann
+ * conditions at the point contact line are the 120-degree triangle */
+static void dirac(void)
+{
+  const double c[2] = {0.1, 1.0};
+  for (int i = 0; i < 2; i++) {
+    int s0, s1;
+    sd_result a = solve(SD_GEOMETRY_2D, 1.0, c[i], 0.0, 90.0, 1, 1e-6, &s0);
+    sd_result b = solve(SD_GEOMETRY_2D, 1.0, c[i], 1e-9, 90.0, 1, 1e-6, &s1);
+    check_true((s0 == SD_SUCCESS || s0 == SD_ETOL) && (s1 == SD_SUCCESS || s1 == SD_ETOL),
+               "nonlinear A = 0 and A = 1e-9, c = %g: status %d, %d (estimates %.1e, %.1e)", c[i], s0, s1,
+               a.error_estimate, b.error_estimate);
+    check_close(a.theta * DEG, b.theta * DEG, 0, 1e-5, "nonlinear, c = %g: the Dirac line is the limit A -> 0 (theta, deg)", c[i]);
+    check_close(a.theta_sl * DEG, b.theta_sl * DEG, 0, 1e-5, "nonlinear, c = %g: theta_SL, deg", c[i]);
+    if (c[i] == 1.0)
+      check_close((a.theta + a.theta_sl) * DEG, 120.0, 0, 1e-9,
+                  "nonlinear A = 0, c = 1: theta + theta_SL = 120 deg (three equal tensions)");
+  }
+}
+
 int main(void)
 {
   small_slopes();
@@ -112,5 +135,6 @@ int main(void)
   lens(SD_GEOMETRY_AXI, 1.0, 90.0);
   newton_order();
   no_lens();
+  dirac();
   return check_summary();
 }

@@ -92,7 +92,7 @@ void cli_usage(FILE *out, const char *command)
     "                        (a bordered system)                          [90]\n"
     "  --nonlinear           exact solid-tension term G (h'/sqrt(1+h'^2))', exact\n"
     "                        Neumann conditions and angles, by Newton's method\n"
-    "                        inside the theta iteration; A > 0 only; the elastic\n"
+    "                        inside the theta iteration; the elastic\n"
     "                        kernel stays linear\n"
     "  --fixed-volume        hold the drop's area (2D) or volume (axi) fixed:\n"
     "                        --softness and --width are then relative to R0\n"
@@ -119,14 +119,12 @@ int cli_not_yet(const cli_options *o, char *err, size_t len)
     what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";
   else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)
     what = "--young other than 90 with --method fft (the Fourier method needs equal solid tensions)";
-  else if (s->nonlinear && s->width == 0.0)
-    what = "--nonlinear with --width 0 (the split-off Dirac singularity assumes the linear jump)";
   else if (s->nonlinear && s->method == SD_METHOD_FFT)
     what = "--nonlinear with --method fft (the Fourier method is linear)";
   else if (s->fixed_volume && s->method == SD_METHOD_FFT) what = "--fixed-volume with --method fft";
   if (!what)
     return 0;
-  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --young with --method bie; --nonlinear with --width > 0 and --method bie)", what);
+  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --young and --nonlinear with --method bie)", what);
   return 1;
 }
 
