@@ -118,8 +118,8 @@ static int integrate(hk *h, int omega, double *value)
 {
   gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
   gsl_integration_workspace *cw = gsl_integration_workspace_alloc(1000);
-  gsl_integration_qawo_table *tc = gsl_integration_qawo_table_alloc(omega, 1.0, GSL_INTEG_COSINE, 50);
-  gsl_integration_qawo_table *ts = gsl_integration_qawo_table_alloc(omega, 1.0, GSL_INTEG_SINE, 50);
+  gsl_integration_qawo_table *tc = gsl_integration_qawo_table_alloc(omega, 1.0, GSL_INTEG_COSINE, 60);
+  gsl_integration_qawo_table *ts = gsl_integration_qawo_table_alloc(omega, 1.0, GSL_INTEG_SINE, 60);
   int status = SD_ENOMEM;
   if (!w || !cw || !tc || !ts)
     goto done;
@@ -133,16 +133,36 @@ static int integrate(hk *h, int omega, double *value)
     sum += r;
   }
   gsl_function T = {tail, h};
+  /* with A > 0 the Gaussian cut-off near k = 1/A lies far out in the tail:
+   * up to K1 = 40/A the tail is integrated on pieces growing by 4 (QAG for
+   * the steady part, QAWO for the oscillating ones), so that no adaptive
+   * rule has to find the cut-off on a mapped infinite range */
+  double a = K0, K1 = h->A > 0.0 ? 40.0 / h->A : K0;
+  for (double b; a < K1; a = b) {
+    b = fmin(4.0 * a, K1);
+    h->part = 0;
+    if (gsl_integration_qag(&T, a, b, eps, 1e-13, 1000, GSL_INTEG_GAUSS61, w, &r, &e) && e > 1e-12 * h->S)
+      status = SD_ETOL;
+    sum += r;
+    for (int part = 1; part <= 2; part++) {
+      gsl_integration_qawo_table *t = part == 1 ? tc : ts;
+      gsl_integration_qawo_table_set_length(t, b - a);
+      h->part = part;
+      if (gsl_integration_qawo(&T, a, eps, 1e-13, 1000, w, t, &r, &e) && e > 1e-12 * h->S)
+        status = SD_ETOL;
+      sum += r;
+    }
+  }
   h->part = 0;
-  if (gsl_integration_qagiu(&T, K0, eps, 1e-13, 1000, w, &r, &e) && e > 1e-12 * h->S)
+  if (gsl_integration_qagiu(&T, a, eps, 1e-13, 1000, w, &r, &e) && e > 1e-12 * h->S)
     status = SD_ETOL;
   sum += r;
   h->part = 1;
-  if (gsl_integration_qawf(&T, K0, eps, 1000, w, cw, tc, &r, &e) && e > 1e-12 * h->S)
+  if (gsl_integration_qawf(&T, a, eps, 1000, w, cw, tc, &r, &e) && e > 1e-12 * h->S)
     status = SD_ETOL;
   sum += r;
   h->part = 2;
-  if (gsl_integration_qawf(&T, K0, eps, 1000, w, cw, ts, &r, &e) && e > 1e-12 * h->S)
+  if (gsl_integration_qawf(&T, a, eps, 1000, w, cw, ts, &r, &e) && e > 1e-12 * h->S)
     status = SD_ETOL;
   sum += r;
   *value = sum;

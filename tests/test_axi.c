@@ -167,7 +167,8 @@ static sd_result solve(sd_geometry geometry, double S, double c, double A, doubl
 static void against_hankel(void)
 {
   const double scenes[][3] = {{1e-2, 0.1, 0.0}, {1.0, 0.1, 0.0}, {1e-4, 0.3, 0.0}, {10.0, 1.0, 0.0},
-                              {1.0, 0.3, 1e-2}, {0.1, 1.0, 1e-3}, {1e-2, 0.1, 1e-5}};
+                              {1.0, 0.3, 1e-2}, {0.1, 1.0, 1e-3}, {1e-2, 0.1, 1e-5},
+                              {1e-2, 0.1, 1e-9}, {1.0, 0.1, 1e-12}};
   for (size_t i = 0; i < sizeof scenes / sizeof scenes[0]; i++) {
     double S = scenes[i][0], c = scenes[i][1], A = scenes[i][2];
     int st;

@@ -186,9 +186,9 @@ int cli_validate(int argc, char **argv, int first)
   /* the quadrature's own accuracy: QAWF on the 2D transform loses digits to
    * the Gaussian cut-off for A > 0; the Hankel tail is taken analytically */
   double s = sin(b.theta), A = o.scene.width;
-  /* the Hankel tail misses digits of a Gaussian cut-off far beyond K0 = 200 pi
-   * (measured: 9e-9 at A = 1e-9, S = 1e-2; 1e-15 for A >= 1e-3) */
-  double qest = axi ? (A > 0.0 && A < 1e-3 ? 1e-8 : 1e-12) : (A > 0 ? 1e-8 : 1e-11);
+  /* the Hankel tail takes the Gaussian cut-off on pieces (1e-15 measured
+   * for A from 1e-12 to 1e-2) */
+  double qest = axi ? 1e-12 : (A > 0 ? 1e-8 : 1e-11);
   printf("# softdrop validate: %s, S = %g, c = %g, A = %g, tol = %g\n", axi ? "axisymmetric" : "2D",
          sc.softness, sc.gamma_ratio, sc.width, sc.tol);
   if (fft_ok && (sf == SD_SUCCESS || sf == SD_ETOL))
