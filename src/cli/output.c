@@ -195,10 +195,14 @@ int cli_write_profile(const char *path, const cli_options *o, const sd_result *r
     return -1;
   }
   const sd_scene *s = &o->scene;
-  fprintf(f, "# softdrop profile: geometry 2d, softness %.17g, gamma_ratio %.17g, width %.17g, tol %.3g\n",
-          s->softness, s->gamma_ratio, s->width, s->tol);
+  fprintf(f, "# softdrop profile: geometry %s, softness %.17g, gamma_ratio %.17g, width %.17g, tol %.3g%s%s\n",
+          geometry_name(s->geometry), s->softness, s->gamma_ratio, s->width, s->tol,
+          s->young_deg != 90.0 ? ", young" : "", s->nonlinear ? ", nonlinear" : "");
+  if (s->young_deg != 90.0)
+    fprintf(f, "# young %.17g deg\n", s->young_deg);
   fprintf(f, "# theta %.17g deg, h1 %.17g\n", r->theta * DEG, r->h1);
-  fprintf(f, "# columns: x  h(x)  h'(x)  H(x) (liquid arc, wet side |x| <= 1; '-' outside)\n");
+  fprintf(f, "# columns: %s  h  h'  H (liquid arc, wet side %s <= 1; '-' outside)\n",
+          s->geometry == SD_GEOMETRY_AXI ? "r" : "x", s->geometry == SD_GEOMETRY_AXI ? "r" : "|x|");
   fprintf(f, "# at x = 1 with A = 0 the slope jumps; h' there is the mean of the two sides\n");
   for (size_t i = 0; i < p->n; i++) {
     if (p->wet[i])
