@@ -55,8 +55,8 @@ int cli_bench(int argc, char **argv, int first)
              12e-6 * q.nonzeros + 8e-6 * q.unknowns * q.unknowns, sd_result_distance(&q, &ref));
     fflush(stdout);
   }
-  if (sc.young_deg != 90.0) {
-    printf("# no Fourier rows: the transform needs equal solid tensions (--young 90)\n");
+  if (sc.young_deg != 90.0 || sc.nonlinear) {
+    printf("# no Fourier rows: the transform needs equal solid tensions (--young 90) and the linear model\n");
     return EXIT_OK;
   }
   if (sc.geometry == SD_GEOMETRY_AXI) {
