@@ -162,16 +162,22 @@ int sd_singular_transforms_axi(const sd_singular *sg, double u, double *G,
       status = SD_ETOL;
     /* breakpoints: -1, the target and r/2 either side of it, the contact
      * line and a geometric ladder from the scale b of s toward it */
-    double pts[64];
+    double pts[72];
     int nb = 0;
     pts[nb++] = -1.0;
     double cand[4] = {u - 0.5 * r, u, u + 0.5 * r, 0.0};
     for (int i = 0; i < 4; i++)
       if (cand[i] > -1.0) pts[nb++] = cand[i];
     double reach = fmax(2.0 * fabs(u), 2.0);
-    for (double d = b; d < reach && nb < 60; d *= 4.0) {
+    for (double d = b; d < reach && nb < 40; d *= 4.0) {
       pts[nb++] = d;
       if (-d > -1.0) pts[nb++] = -d;
+    }
+    /* a target close to the contact line: the ladder goes down to its
+     * distance, so that no piece sees a log singularity just beyond its end */
+    for (double d = 0.25 * b; d > 0.25 * fabs(u) && d > 1e-300 && nb < 62; d *= 0.25) {
+      pts[nb++] = d;
+      pts[nb++] = -d;
     }
     for (int i = 1; i < nb; i++) /* sort */
       for (int j = i; j > 0 && pts[j] < pts[j - 1]; j--) {
