@@ -138,6 +138,18 @@ int main(void)
     int sta = sd_solve_scene(&sa, &ra);
     check_true(sta == SD_SUCCESS || sta == SD_ETOL, "axi A = 0, theta_Y = 60: status %d", sta);
     check_close(ra.theta * DEG, 60.0, 0, 1e-3, "axi A = 0, S = 1e-8: theta near Young's angle");
+    /* a soft axisymmetric scene (its deep grading once broke the split-off
+     * quadrature): the answer at tol 1e-6 is within 1e-6 of the one at 1e-8 */
+    sd_scene sb = test_scene(SD_GEOMETRY_AXI, 1.0, 0.1, 0.0, 1e-6), sf = sb;
+    sb.young_deg = sf.young_deg = 45.0;
+    sf.tol = 1e-8;
+    sd_result rb, rf;
+    int stb = sd_solve_scene(&sb, &rb), stf = sd_solve_scene(&sf, &rf);
+    check_true(stb == SD_SUCCESS && (stf == SD_SUCCESS || stf == SD_ETOL),
+               "axi A = 0, S = 1, theta_Y = 45: status %d, %d, estimates %.2e, %.2e", stb, stf,
+               rb.error_estimate, rf.error_estimate);
+    check_close(sd_result_distance(&rb, &rf), 0.0, 0.0, 1e-6,
+                "axi A = 0, theta_Y = 45: the tol 1e-6 answer within 1e-6 of the tol 1e-8 one");
   }
   return check_summary();
 }
