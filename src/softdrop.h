@@ -226,6 +226,10 @@ int sd_solve_scene(const sd_scene *scene, sd_result *result);
 /* The drop of fixed volume: softness and width of the scene are S0 =
  * gamma/(E R0) and a/R0; the result is the scene at the R found (2D). */
 int sd_solve_fixed_volume(const sd_scene *scene, sd_result *result);
+/* the same, keeping the solution of the drop found (lengths in units of R;
+ * the caller frees both) */
+int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *result,
+                               sd_solution **sol, sd_mesh **mesh);
 
 /* largest difference between two results among h0, h1 (relative) and the
  * angles theta, theta_SL, theta_SV, epsilon (absolute, radians): the measure

@@ -42,6 +42,14 @@ static double volume_residual(double rho, void *vp)
 
 int sd_solve_fixed_volume(const sd_scene *scene, sd_result *res)
 {
+  return sd_solve_fixed_volume_keep(scene, res, NULL, NULL);
+}
+
+int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
+                               sd_solution **sol, sd_mesh **mesh)
+{
+  if (sol) *sol = NULL;
+  if (mesh) *mesh = NULL;
   struct vol v;
   memset(&v, 0, sizeof v);
   v.s0 = scene;
@@ -77,7 +85,11 @@ int sd_solve_fixed_volume(const sd_scene *scene, sd_result *res)
   if (status)
     return status;
   sd_scene s = scaled(scene, rho);
-  status = sd_solve_scene(&s, res);
+  if (sol && mesh) {
+    status = sd_solve_scene_keep(&s, res, sol, mesh);
+  } else {
+    status = sd_solve_scene(&s, res);
+  }
   int axi = scene->geometry == SD_GEOMETRY_AXI;
   double scale = axi ? rho * rho : rho;
   res->R_over_R0 = rho;

@@ -182,5 +182,10 @@ maxd=$(awk '/^max \|h - h_bie\|  / { print $5 }' "$tmp/va")
 [ $rc -eq 0 ] && grep -q "Hankel" "$tmp/va" && ok "validate --geometry axi agrees with the Hankel transform" ||
   bad "validate --geometry axi: rc=$rc $(cat "$tmp/va")"
 expect_bad "--geometry axi with --method fft" solve --geometry axi --method fft
+# --fixed-volume with --profile: the profile of the drop found, R/R0 in its header
+rm -f "$tmp/fv.txt"
+"$SOFTDROP" solve --fixed-volume --width 0 --softness 0.1 --tol 1e-6 --profile "$tmp/fv.txt" >/dev/null 2>&1; rc=$?
+[ $rc -eq 0 ] && grep -q '^# fixed volume: R/R0 = ' "$tmp/fv.txt" && [ "$(grep -vc '^#' "$tmp/fv.txt")" -gt 100 ] &&
+  ok "--fixed-volume --profile writes the profile of the drop found" || bad "--fixed-volume --profile: rc=$rc"
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

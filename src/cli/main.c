@@ -33,11 +33,7 @@ static int cmd_solve(int argc, char **argv, int first)
     status = sd_fft_solve_scene(&o.scene, strcmp(o.fft_far_field, "none") != 0, n, L, &r);
   } else {
     if (o.scene.fixed_volume) {
-      if (o.profile) {
-        fprintf(stderr, "softdrop: --profile is not written with --fixed-volume yet\n");
-        return EXIT_INPUT;
-      }
-      status = sd_solve_fixed_volume(&o.scene, &r);
+      status = sd_solve_fixed_volume_keep(&o.scene, &r, &sol, &mesh);
     } else {
       status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh);
     }

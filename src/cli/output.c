@@ -200,6 +200,9 @@ int cli_write_profile(const char *path, const cli_options *o, const sd_result *r
           s->young_deg != 90.0 ? ", young" : "", s->nonlinear ? ", nonlinear" : "");
   if (s->young_deg != 90.0)
     fprintf(f, "# young %.17g deg\n", s->young_deg);
+  if (s->fixed_volume)
+    fprintf(f, "# fixed volume: R/R0 = %.17g; softness and width above are per R0, lengths below in units of R\n",
+            r->R_over_R0);
   fprintf(f, "# theta %.17g deg, h1 %.17g\n", r->theta * DEG, r->h1);
   fprintf(f, "# columns: %s  h  h'  H (liquid arc, wet side %s <= 1; '-' outside)\n",
           s->geometry == SD_GEOMETRY_AXI ? "r" : "x", s->geometry == SD_GEOMETRY_AXI ? "r" : "|x|");
