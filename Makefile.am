@@ -1,7 +1,7 @@
 # Makefile.am: softdrop library, command-line program, tests and benchmarks
 ACLOCAL_AMFLAGS = -I m4
-AM_CFLAGS = -Wall -Wextra $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS)
-SD_LIBS = src/libsoftdrop.a $(GSL_LIBS) $(FFTW_LIBS) $(SUITESPARSE_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) -lm
+AM_CFLAGS = -Wall -Wextra $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS) $(OPENMP_CFLAGS)
+SD_LIBS = src/libsoftdrop.a $(GSL_LIBS) $(FFTW_LIBS) $(SUITESPARSE_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
 
 lib_LIBRARIES = src/libsoftdrop.a
 include_HEADERS = src/softdrop.h

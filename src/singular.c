@@ -141,8 +141,7 @@ static int add_quad(gsl_function *F, double a, double b, gsl_integration_workspa
 int sd_singular_transforms_axi(const sd_singular *sg, double u, double *G,
                                double *D, void *gsl_workspace)
 {
-  gsl_integration_workspace *w = gsl_workspace;
-  gsl_set_error_handler_off(); /* failures come back as status codes */
+  gsl_integration_workspace *w = gsl_workspace; /* GSL's handler is off (callers) */
   double b = sg->b, r = 1.0 + u;
   int status = SD_SUCCESS;
   if (r <= 0.0) {

@@ -177,6 +177,7 @@ double sd_solution_height(const sd_solution *sol, double u,
     }
     if (sol->sing.alpha != 0.0) {
       double G = NAN;
+      gsl_set_error_handler_off();
       gsl_integration_workspace *qw = gsl_integration_workspace_alloc(1000);
       if (qw)
         sd_singular_transforms_axi(&sol->sing, u, &G, NULL, qw);

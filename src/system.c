@@ -22,6 +22,7 @@
 #include "softdrop.h"
 #include "internal.h"
 #include "lapack.h"
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
 sd_solution *sd_solution_alloc(const sd_mesh *mesh)
@@ -84,54 +85,112 @@ static void add_running(const sd_mesh *mesh, size_t j, size_t pi, double X,
 
 /* Axisymmetric rows: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
  * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
-static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
-                        double width, const sd_singular *sg, double *Amat,
-                        double *Kmat, double *b, double *scol, int M,
-                        sd_kernel_workspace *ws)
+/* the panel that holds node i */
+static size_t node_panel(const sd_mesh *mesh, size_t i)
 {
-  size_t N = mesh->n, np = mesh->npanels, pi = 0;
-  gsl_integration_workspace *qw = NULL;
-  int sing = sg->alpha != 0.0 || scol;
-  if (sing && !(qw = gsl_integration_workspace_alloc(1000)))
-    return SD_ENOMEM;
-  int status = SD_SUCCESS;
+  size_t pi = 0;
+  while (i >= mesh->start[pi + 1])
+    pi++;
+  return pi;
+}
+
+/* the rows are independent: with OpenMP they are shared among threads,
+ * each with its own kernel workspace (a sweep's threads run this serially) */
+typedef struct {
+  const sd_mesh *mesh;
+  int axi;
+  double k_wet, k_dry, width;
+  const sd_singular *sg;
+  double *Amat, *Kmat, *b, *scol;
+  int M;
+} rows_job;
+
+/* Axisymmetric row i: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
+ * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
+static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *qw)
+{
+  const sd_mesh *mesh = jb->mesh;
+  const sd_singular *sg = jb->sg;
+  size_t N = mesh->n, np = mesh->npanels, pi = node_panel(mesh, i);
+  int M = jb->M, status = SD_SUCCESS;
   double dg[SD_MAX_ORDER], r[SD_MAX_ORDER];
-  for (size_t i = 0; i < N; i++) {
-    double X = mesh->u[i], x = 1.0 + X;
-    double gs = (X < 0.0 ? k_wet : k_dry) / 1.5;
-    while (i >= mesh->start[pi + 1])
-      pi++;
-    double *row = Amat + (size_t)M * i;
-    for (size_t j = 0; j < np; j++) {
-      size_t n = mesh->prule[j]->order, o = mesh->start[j];
-      double *a = row + o;
-      sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
-      for (size_t m = 0; m < n; m++)
-        a[m] = -gs * x * dg[m];
-      split_kernel_part(Kmat, (size_t)M * i + o, a, n);
-      add_running(mesh, j, pi, X, 1, a, r, ws);
-    }
-    b[i] = sd_line_force_cumulative_axi(X, width);
-    if (sing) {
-      /* the split-off singular traction alpha s(r - 1) moves to the right */
-      double D = 0.0;
-      /* a quadrature that misses its tolerance fails the solve: the
-       * right-hand side would be wrong, not just less accurate */
-      if (sd_singular_transforms_axi(sg, X, NULL, &D, qw))
-        status = SD_EMAXITER;
-      double run = sd_singular_running_axi(sg, X), ker = -gs * x * D;
-      b[i] -= sg->alpha * (run + ker);
-      if (scol && Kmat) {
-        scol[i] = run;
-        scol[N + i] = ker;
-      } else if (scol) {
-        scol[i] = run + ker;
-      }
+  double X = mesh->u[i], x = 1.0 + X;
+  double gs = (X < 0.0 ? jb->k_wet : jb->k_dry) / 1.5;
+  double *row = jb->Amat + (size_t)M * i;
+  for (size_t j = 0; j < np; j++) {
+    size_t n = mesh->prule[j]->order, o = mesh->start[j];
+    double *a = row + o;
+    sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
+    for (size_t m = 0; m < n; m++)
+      a[m] = -gs * x * dg[m];
+    split_kernel_part(jb->Kmat, (size_t)M * i + o, a, n);
+    add_running(mesh, j, pi, X, 1, a, r, ws);
+  }
+  jb->b[i] = sd_line_force_cumulative_axi(X, jb->width);
+  if (sg->alpha != 0.0 || jb->scol) {
+    /* the split-off singular traction alpha s(r - 1) moves to the right;
+     * a quadrature that misses its tolerance fails the solve: the
+     * right-hand side would be wrong, not just less accurate */
+    double D = 0.0;
+    if (sd_singular_transforms_axi(sg, X, NULL, &D, qw))
+      status = SD_EMAXITER;
+    double run = sd_singular_running_axi(sg, X), ker = -gs * x * D;
+    jb->b[i] -= sg->alpha * (run + ker);
+    if (jb->scol && jb->Kmat) {
+      jb->scol[i] = run;
+      jb->scol[N + i] = ker;
+    } else if (jb->scol) {
+      jb->scol[i] = run + ker;
     }
   }
-  if (qw)
-    gsl_integration_workspace_free(qw);
   return status;
+}
+
+/* 2D row i: P(x) + k Hilb[p](x) = F(x), with the even image */
+static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
+{
+  const sd_mesh *mesh = jb->mesh;
+  const sd_singular *sg = jb->sg;
+  size_t N = mesh->n, np = mesh->npanels, pi = node_panel(mesh, i);
+  int M = jb->M;
+  double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
+  double X = mesh->u[i], Ximg = -2.0 - X;
+  /* the solid tension, and so k = 3 S G / 2, of the side the node is on */
+  double k = X < 0.0 ? jb->k_wet : jb->k_dry, kp = k / M_PI;
+  double *row = jb->Amat + (size_t)M * i;
+  for (size_t j = 0; j < np; j++) {
+    size_t n = mesh->prule[j]->order, o = mesh->start[j];
+    double *a = row + o;
+    const double *u = mesh->u + o, *w = mesh->w + o;
+    double len = mesh->ub[j] - mesh->ua[j];
+    double dx = X > mesh->ub[j] ? X - mesh->ub[j] : mesh->ua[j] - X;
+    double di = mesh->ua[j] - Ximg; /* the image lies at x <= 0 */
+    if (dx >= len && di >= len) {
+      /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
+      for (size_t m = 0; m < n; m++)
+        a[m] = kp * w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m]));
+    } else {
+      sd_kernel_panel_weights(mesh, j, X, c, NULL, ws);
+      for (size_t m = 0; m < n; m++)
+        a[m] = kp * c[m];
+      sd_kernel_panel_weights(mesh, j, Ximg, c, NULL, ws);
+      for (size_t m = 0; m < n; m++)
+        a[m] -= kp * c[m];
+    }
+    split_kernel_part(jb->Kmat, (size_t)M * i + o, a, n);
+    add_running(mesh, j, pi, X, 0, a, r, ws);
+  }
+  int sing = sg->alpha != 0.0 || jb->scol;
+  double run = sing ? sd_singular_running(sg, X) : 0.0;
+  double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
+  jb->b[i] = sd_line_force_cumulative(X, jb->width) - sg->alpha * (run + ker);
+  if (jb->scol && jb->Kmat) {
+    jb->scol[i] = run;
+    jb->scol[N + i] = ker;
+  } else if (jb->scol) {
+    jb->scol[i] = run + ker;
+  }
+  return SD_SUCCESS;
 }
 
 /* scol (may be NULL): the row's part of the split-off singular traction per
@@ -140,64 +199,35 @@ static int assemble_axi(const sd_mesh *mesh, double k_wet, double k_dry,
  * scol[N..2N-1] */
 static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
                     const sd_singular *sg, double *Amat, double *Kmat, double *b,
-                    double *scol, int M, sd_kernel_workspace *ws)
+                    double *scol, int M)
 {
-  size_t N = mesh->n, np = mesh->npanels;
-  double *c = malloc(mesh->order * sizeof(double));
-  double *r = malloc(mesh->order * sizeof(double));
-  if (!c || !r) {
-    free(c); free(r);
-    return SD_ENOMEM;
-  }
-  size_t pi = 0;
-  if (axi) {
-    free(c);
-    free(r);
-    return assemble_axi(mesh, k_wet, k_dry, width, sg, Amat, Kmat, b, scol, M, ws);
-  }
-  for (size_t i = 0; i < N; i++) {
-    double X = mesh->u[i], Ximg = -2.0 - X;
-    /* the solid tension, and so k = 3 S G / 2, of the side the node is on */
-    double k = X < 0.0 ? k_wet : k_dry, kp = k / M_PI;
-    while (i >= mesh->start[pi + 1])
-      pi++;
-    double *row = Amat + (size_t)M * i;
-    for (size_t j = 0; j < np; j++) {
-      size_t n = mesh->prule[j]->order, o = mesh->start[j];
-      double *a = row + o;
-      const double *u = mesh->u + o, *w = mesh->w + o;
-      double len = mesh->ub[j] - mesh->ua[j];
-      double dx = X > mesh->ub[j] ? X - mesh->ub[j] : mesh->ua[j] - X;
-      double di = mesh->ua[j] - Ximg; /* the image lies at x <= 0 */
-      if (dx >= len && di >= len) {
-        /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
-        for (size_t m = 0; m < n; m++)
-          a[m] = kp * w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m]));
-      } else {
-        sd_kernel_panel_weights(mesh, j, X, c, NULL, ws);
-        for (size_t m = 0; m < n; m++)
-          a[m] = kp * c[m];
-        sd_kernel_panel_weights(mesh, j, Ximg, c, NULL, ws);
-        for (size_t m = 0; m < n; m++)
-          a[m] -= kp * c[m];
-      }
-      split_kernel_part(Kmat, (size_t)M * i + o, a, n);
-      add_running(mesh, j, pi, X, 0, a, r, ws);
+  rows_job jb = {mesh, axi, k_wet, k_dry, width, sg, Amat, Kmat, b, scol, M};
+  long N = (long)mesh->n;
+  int status = SD_SUCCESS;
+  int need_q = axi && (sg->alpha != 0.0 || scol);
+  gsl_set_error_handler_off(); /* once, before the threads: failures come back as codes */
+#pragma omp parallel if (N > 400)
+  {
+    sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+    gsl_integration_workspace *qw = need_q ? gsl_integration_workspace_alloc(1000) : NULL;
+    int mine = !ws || (need_q && !qw) ? SD_ENOMEM : SD_SUCCESS;
+#pragma omp for schedule(dynamic, 16)
+    for (long i = 0; i < N; i++) {
+      if (mine)
+        continue;
+      int st = axi ? axi_row(&jb, (size_t)i, ws, qw) : plane_row(&jb, (size_t)i, ws);
+      if (st)
+        mine = st;
     }
-    int sing = sg->alpha != 0.0 || scol;
-    double run = sing ? sd_singular_running(sg, X) : 0.0;
-    double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
-    b[i] = sd_line_force_cumulative(X, width) - sg->alpha * (run + ker);
-    if (scol && Kmat) {
-      scol[i] = run;
-      scol[N + i] = ker;
-    } else if (scol) {
-      scol[i] = run + ker;
+    if (mine) {
+#pragma omp critical
+      status = mine;
     }
+    if (qw)
+      gsl_integration_workspace_free(qw);
+    sd_kernel_workspace_free(ws);
   }
-  free(c);
-  free(r);
-  return SD_SUCCESS;
+  return status;
 }
 
 
@@ -305,17 +335,12 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
 {
   const sd_mesh *mesh = sol->mesh;
   solution_scene(scene, sol);
-  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
-  if (!ws)
-    return SD_ENOMEM;
   double S = scene->softness;
   if (scol)
     sol->sing.alpha = 0.0; /* F without the singular part; alpha is solved */
-  int status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
-                        1.5 * S * sol->G_dry, scene->width, &sol->sing, R, K, F,
-                        scol, (int)mesh->n, ws);
-  sd_kernel_workspace_free(ws);
-  return status;
+  return assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
+                  1.5 * S * sol->G_dry, scene->width, &sol->sing, R, K, F,
+                  scol, (int)mesh->n);
 }
 
 /* The continuity row of the bordered system: p_r(0-) = p_r(0+), the
@@ -369,7 +394,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     sol->sing.alpha = 0.0; /* b = F; the singular part goes to column N */
   double t0 = sd_clock();
   status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
-                    &sol->sing, Amat, NULL, b, scol, M, ws);
+                    &sol->sing, Amat, NULL, b, scol, M);
   if (!status && bordered) {
     for (size_t i = 0; i < N; i++)
       Amat[Nb * i + N] = scol[i];
