@@ -1,7 +1,8 @@
 /* profile_file.c: reading a user's profile table (validate --against):
  * columns x h [h'], '#' comments, blank lines, any spacing or commas; the
- * same number of columns on every data line.  A malformed line is refused
- * with its number and what was expected. */
+ * same number of columns on every data line.  A fourth column (softdrop's
+ * own profiles: the liquid arc H, '-' outside the drop) is read and ignored.
+ * A malformed line is refused with its number and what was expected. */
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -31,7 +32,7 @@ int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_
     return EXIT_INPUT;
   }
   char line[4096];
-  int lineno = 0;
+  int lineno = 0, ncols = -1;
   while (fgets(line, sizeof line, f)) {
     lineno++;
     if (!strchr(line, '\n') && !feof(f)) {
@@ -48,7 +49,24 @@ int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_
     for (;;) {
       while (*q == ' ' || *q == '\t' || *q == ',') q++;
       if (!*q) break;
-      if (nv == 3) { nv = 4; break; }
+      if (nv == 4) { nv = 5; break; }
+      if (nv == 3) {
+        /* the ignored fourth column: a number or a lone '-' */
+        char *e4 = q;
+        if (*q == '-' && (q[1] == '\0' || q[1] == ' ' || q[1] == '\t' || q[1] == ',')) {
+          e4 = q + 1;
+        } else {
+          double v4 = strtod(q, &e4);
+          if (e4 == q || !isfinite(v4)) {
+            snprintf(err, len, "--against %s:%d: expected a number or '-' in column 4, got '%.40s'", name, lineno, q);
+            cli_profile_free(p);
+            return EXIT_INPUT;
+          }
+        }
+        nv = 4;
+        q = e4;
+        continue;
+      }
       errno = 0;
       v[nv] = strtod(q, &end);
       if (end == q || !isfinite(v[nv]) || errno == ERANGE) {
@@ -61,14 +79,14 @@ int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_
     }
     if (nv == 0)
       continue;
-    if (nv < 2 || nv > 3 || (p->has_slope >= 0 && (nv == 3) != p->has_slope)) {
-      snprintf(err, len, "--against %s:%d: expected %s columns (x h%s), got %d", name, lineno,
-               p->has_slope == 1 ? "3" : (p->has_slope == 0 ? "2" : "2 or 3"),
-               p->has_slope == 1 ? " h'" : "", nv > 3 ? 4 : nv);
+    if (nv < 2 || nv > 4 || (ncols >= 0 && nv != ncols)) {
+      snprintf(err, len, "--against %s:%d: expected %s columns (x h [h'] [H]), got %d", name, lineno,
+               ncols == 4 ? "4" : (ncols == 3 ? "3" : (ncols == 2 ? "2" : "2 to 4")), nv > 4 ? 5 : nv);
       cli_profile_free(p);
       return EXIT_INPUT;
     }
-    p->has_slope = nv == 3;
+    ncols = nv;
+    p->has_slope = nv >= 3;
     if (p->n == cap) {
       cap *= 2;
       double *nx = realloc(p->x, cap * sizeof(double));
@@ -85,7 +103,7 @@ int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_
     }
     p->x[p->n] = fabs(v[0]); /* the profile is even */
     p->h[p->n] = v[1];
-    p->dh[p->n] = nv == 3 ? v[2] : 0.0;
+    p->dh[p->n] = nv >= 3 ? v[2] : 0.0;
     p->n++;
   }
   if (p->n == 0) {
