@@ -1,6 +1,6 @@
 # figures.gp: draws the figures from the tables written by figures.sh
-# sweep table columns: 2 softness, 8 theta, 11 theta_s, 12 epsilon, 14 h1,
-# 27-30 dF_el dF_S dF_gamma dF_total (with --fixed-volume)
+# sweep table columns: 2 softness, 10 theta, 13 theta_s, 14 epsilon, 16 h1,
+# 29-32 dF_el dF_S dF_gamma dF_total (with --fixed-volume)
 set terminal pngcairo size 1000,700 font ",11" noenhanced
 set datafile separator "\t"
 set datafile missing "-"
@@ -24,29 +24,29 @@ set logscale x; set format x "1e%T"
 set xlabel "softness S = gamma/(E R)"; set ylabel "degrees"
 set title "Fig. 3: double transition, c = 0.1, A = 1e-5 (points 2D, lines axisymmetric)"
 set key top left
-plot dir."/fig3.tsv" using 2:(180-$11) skip 1 with points pt 7 ps 0.7 lc 1 title "pi - theta_S, 2D (cusp: S ~ A)", \
-     dir."/fig3.tsv" using 2:12 skip 1 with points pt 5 ps 0.7 lc 2 title "epsilon, 2D (rotation: S ~ 1)", \
-     dir."/fig3.tsv" using 2:(90-$8) skip 1 with points pt 9 ps 0.7 lc 3 title "90 - theta, 2D", \
-     dir."/fig3_axi.tsv" using 2:(180-$11) skip 1 with lines lw 2 lc 1 title "pi - theta_S, axisymmetric", \
-     dir."/fig3_axi.tsv" using 2:12 skip 1 with lines lw 2 lc 2 title "epsilon, axisymmetric", \
-     dir."/fig3_axi.tsv" using 2:(90-$8) skip 1 with lines lw 2 lc 3 title "90 - theta, axisymmetric"
+plot dir."/fig3.tsv" using 2:(180-$13) skip 1 with points pt 7 ps 0.7 lc 1 title "pi - theta_S, 2D (cusp: S ~ A)", \
+     dir."/fig3.tsv" using 2:14 skip 1 with points pt 5 ps 0.7 lc 2 title "epsilon, 2D (rotation: S ~ 1)", \
+     dir."/fig3.tsv" using 2:(90-$10) skip 1 with points pt 9 ps 0.7 lc 3 title "90 - theta, 2D", \
+     dir."/fig3_axi.tsv" using 2:(180-$13) skip 1 with lines lw 2 lc 1 title "pi - theta_S, axisymmetric", \
+     dir."/fig3_axi.tsv" using 2:14 skip 1 with lines lw 2 lc 2 title "epsilon, axisymmetric", \
+     dir."/fig3_axi.tsv" using 2:(90-$10) skip 1 with lines lw 2 lc 3 title "90 - theta, axisymmetric"
 
 set output dir."/fig4a.png"
 set logscale xy; set format y "1e%T"
 set ylabel "h(1) / R"
 set title "Fig. 4a: contact-line elevation, c = 0.1, A = 0"
-plot dir."/fig4a.tsv" using 2:14 skip 1 with linespoints pt 7 ps 0.6 title "h(1), 2D", \
-     dir."/fig4a_axi.tsv" using 2:14 skip 1 with linespoints pt 5 ps 0.6 title "h(1), axisymmetric"
+plot dir."/fig4a.tsv" using 2:16 skip 1 with linespoints pt 7 ps 0.6 title "h(1), 2D", \
+     dir."/fig4a_axi.tsv" using 2:16 skip 1 with linespoints pt 5 ps 0.6 title "h(1), axisymmetric"
 
 set output dir."/fig4b.png"
 unset logscale y; set format y "%g"
 set xlabel "S0 = gamma/(E R0)"; set ylabel "energy / (gamma R0), relative to the rigid drop"
 set title "Fig. 4b: energies at fixed volume, c = 0.5"
 set key bottom left
-plot dir."/fig4b.tsv" using 2:27 skip 1 with linespoints pt 7 ps 0.6 title "F_el", \
-     dir."/fig4b.tsv" using 2:28 skip 1 with linespoints pt 5 ps 0.6 title "F_S", \
-     dir."/fig4b.tsv" using 2:29 skip 1 with linespoints pt 9 ps 0.6 title "F_gamma", \
-     dir."/fig4b.tsv" using 2:30 skip 1 with linespoints pt 13 ps 0.8 lw 2 title "total"
+plot dir."/fig4b.tsv" using 2:29 skip 1 with linespoints pt 7 ps 0.6 title "F_el", \
+     dir."/fig4b.tsv" using 2:30 skip 1 with linespoints pt 5 ps 0.6 title "F_S", \
+     dir."/fig4b.tsv" using 2:31 skip 1 with linespoints pt 9 ps 0.6 title "F_gamma", \
+     dir."/fig4b.tsv" using 2:32 skip 1 with linespoints pt 13 ps 0.8 lw 2 title "total"
 
 set output dir."/young.png"
 unset logscale y; set format y "%g"
@@ -55,5 +55,5 @@ set xlabel "softness S = gamma/(E R)"; set ylabel "theta (degrees)"
 set title "theta against S for Young's angles 60, 90, 120 deg, c = 0.5, A = 1e-4 (lines linear, points --nonlinear)"
 set key outside right
 Y = "60 90 120"
-plot for [i=1:3] sprintf("%s/young%s.tsv", dir, word(Y, i)) using 2:8 skip 1 with lines lw 2 lc i title sprintf("theta_Y = %s, linear", word(Y, i)), \
-     for [i=1:3] sprintf("%s/young%s_nl.tsv", dir, word(Y, i)) using 2:8 skip 1 with points pt 7 ps 0.8 lc i title sprintf("theta_Y = %s, nonlinear", word(Y, i))
+plot for [i=1:3] sprintf("%s/young%s.tsv", dir, word(Y, i)) using 2:10 skip 1 with lines lw 2 lc i title sprintf("theta_Y = %s, linear", word(Y, i)), \
+     for [i=1:3] sprintf("%s/young%s_nl.tsv", dir, word(Y, i)) using 2:10 skip 1 with points pt 7 ps 0.8 lc i title sprintf("theta_Y = %s, nonlinear", word(Y, i))

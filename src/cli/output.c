@@ -49,6 +49,8 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
   add_num(f, "tol", g, s->tol);
   add_text(f, "method", method_name(s->method));
   add_text(f, "assembly", asm_used);
+  add_num(f, "young", g, s->young_deg);
+  add_num(f, "nonlinear", "%.0f", (double)s->nonlinear);
   f->key[f->n] = NULL; /* the inputs end here */
   add_num(f, "theta", g, r->theta * DEG);
   add_num(f, "theta_sl", g, r->theta_sl * DEG);
