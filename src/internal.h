@@ -6,6 +6,8 @@
 
 /* rule.c: P_0(t) .. P_nmax(t) by the three-term recurrence */
 void sd_legendre_values(size_t nmax, double t, double *P);
+/* rule.c: the Lagrange basis L[m] of the rule's nodes at t (barycentric) */
+void sd_rule_lagrange(const sd_rule *rule, double t, double *L);
 
 /* kernel.c: Int_{ua}^{X} p over panel j, and the panel interpolant at X */
 void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
@@ -51,7 +53,7 @@ int sd_sparse_solve(double *Amat, double *b, int M, double tol,
 int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
                       double *K, double *F, double *scol);
 /* the row p_r(0-) - p_r(0+) = 0 of a bordered system (N entries) */
-int sd_continuity_row(const sd_mesh *mesh, double *row, sd_kernel_workspace *ws);
+int sd_continuity_row(const sd_mesh *mesh, double *row);
 
 /* driver.c */
 double sd_clock(void); /* monotonic seconds */

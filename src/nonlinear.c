@@ -198,11 +198,8 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     goto done;
   double t0 = sd_clock();
   status = sd_assemble_parts(scene, sol, w.R, w.K, w.F, w.scol);
-  if (!status && bordered) {
-    sd_kernel_workspace *kws = sd_kernel_workspace_alloc(mesh->order);
-    status = kws ? sd_continuity_row(mesh, w.crow, kws) : SD_ENOMEM;
-    sd_kernel_workspace_free(kws);
-  }
+  if (!status && bordered)
+    status = sd_continuity_row(mesh, w.crow);
   sol->seconds_assembly = sd_clock() - t0;
   if (status)
     goto done;

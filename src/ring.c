@@ -106,28 +106,6 @@ static split_kernel ring_split(double r, double s, double d)
   return k;
 }
 
-/* Lagrange basis of the rule's nodes at t (barycentric formula; the
- * weights of Gauss-Legendre nodes are (-1)^m sqrt((1 - t_m^2) w_m)) */
-static void lagrange(const sd_rule *rule, double t, double *L)
-{
-  size_t n = rule->order;
-  double den = 0.0;
-  for (size_t m = 0; m < n; m++) {
-    double dt = t - rule->t[m];
-    if (dt == 0.0) {
-      for (size_t i = 0; i < n; i++)
-        L[i] = i == m ? 1.0 : 0.0;
-      return;
-    }
-    double lam = ((m & 1) ? -1.0 : 1.0) *
-                 sqrt((1.0 - rule->t[m] * rule->t[m]) * rule->w[m]);
-    L[m] = lam / dt;
-    den += L[m];
-  }
-  for (size_t m = 0; m < n; m++)
-    L[m] /= den;
-}
-
 /* add the integrals over the piece [pa, pb] of panel j (offsets), with the
  * split kernel (the core around the target) or the full one (the others) */
 static void add_piece(const sd_mesh *mesh, size_t j, double pa, double pb,
@@ -157,7 +135,7 @@ static void add_piece(const sd_mesh *mesh, size_t j, double pa, double pb,
       if (dg)
         vd = wq * dG;
     }
-    lagrange(rule, (uq - mid) / half, L);
+    sd_rule_lagrange(rule, (uq - mid) / half, L);
     for (size_t m = 0; m < n; m++) {
       if (g) g[m] += vg * L[m];
       if (dg) dg[m] += vd * L[m];

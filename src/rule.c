@@ -33,9 +33,10 @@ sd_rule *sd_rule_alloc(size_t order)
   r->t = malloc(order * sizeof(double));
   r->w = malloc(order * sizeof(double));
   r->proj = malloc(order * order * sizeof(double));
+  r->bary = malloc(order * sizeof(double));
   double *P = malloc(order * sizeof(double));
   gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(order);
-  if (!r->t || !r->w || !r->proj || !P || !tab) {
+  if (!r->t || !r->w || !r->proj || !r->bary || !P || !tab) {
     free(P);
     if (tab)
       gsl_integration_glfixed_table_free(tab);
@@ -44,6 +45,9 @@ sd_rule *sd_rule_alloc(size_t order)
   }
   for (size_t m = 0; m < order; m++)
     gsl_integration_glfixed_point(-1.0, 1.0, m, &r->t[m], &r->w[m], tab);
+  /* barycentric weights of Gauss-Legendre nodes: (-1)^m sqrt((1 - t_m^2) w_m) */
+  for (size_t m = 0; m < order; m++)
+    r->bary[m] = ((m & 1) ? -1.0 : 1.0) * sqrt((1.0 - r->t[m] * r->t[m]) * r->w[m]);
   for (size_t m = 0; m < order; m++) {
     sd_legendre_values(order - 1, r->t[m], P);
     for (size_t k = 0; k < order; k++)
@@ -95,7 +99,28 @@ void sd_rule_free(sd_rule *r)
   free(r->t);
   free(r->w);
   free(r->proj);
+  free(r->bary);
   free(r->near_node);
   free(r->near_lag);
   free(r);
+}
+
+/* the Lagrange basis of the rule's nodes at t in [-1, 1], by the
+ * barycentric formula (O(order) per point) */
+void sd_rule_lagrange(const sd_rule *rule, double t, double *L)
+{
+  size_t n = rule->order;
+  double den = 0.0;
+  for (size_t m = 0; m < n; m++) {
+    double dt = t - rule->t[m];
+    if (dt == 0.0) {
+      for (size_t i = 0; i < n; i++)
+        L[i] = i == m ? 1.0 : 0.0;
+      return;
+    }
+    L[m] = rule->bary[m] / dt;
+    den += L[m];
+  }
+  for (size_t m = 0; m < n; m++)
+    L[m] /= den;
 }

@@ -67,6 +67,7 @@ typedef struct {
   size_t order;
   double *t, *w; /* nodes and weights on [-1, 1] */
   double *proj;  /* proj[k*order + m]: coefficient k from node value m */
+  double *bary;  /* barycentric weights of the nodes (Lagrange basis) */
   /* near-field tables for a target beyond t = 1: the dyadic intervals
    * B_l = [1 - 2^(1-l), 1 - 2^-l] and T_l = [1 - 2^-l, 1], l < SD_NEAR_LEVELS;
    * for interval I and its Gauss node q: node[I][q] and

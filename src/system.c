@@ -13,8 +13,11 @@
  * P(inf) = 0 needs no border: far out the equation reads P = -k Hilb[p] =
  * O(x^-3), which pins it (a bordered system with a multiplier gave the
  * same numbers to 1e-13, with an equilibrated rcond 1e4 times smaller).
- * Dense LU (LAPACK) after row and
- * column equilibration, with a reciprocal condition estimate.
+ * Axisymmetric rows read Q(r) - G r S Int dG/dr p ds = F(r) (ring.c).  With
+ * A = 0 between unequal tensions alpha itself is an unknown, bordered by the
+ * continuity of the smooth part.  Dense LU (LAPACK) after row and column
+ * equilibration, with a reciprocal condition estimate, or the sparse path
+ * (sparse.c).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -50,9 +53,6 @@ void sd_solution_free(sd_solution *s)
   free(s);
 }
 
-/* Row i of the collocation matrix is stored contiguously: Amat[i*M + col],
- * i.e. the transpose in LAPACK's column-major order (solved with trans T).
- * Panel pairs far from both the target and its image take a fused loop. */
 /* with Kmat, the kernel part of the row goes there and Amat keeps the
  * running integral alone (the nonlinear model needs the two apart) */
 static void split_kernel_part(double *Kmat, size_t at, double *a, size_t n)
@@ -83,8 +83,6 @@ static void add_running(const sd_mesh *mesh, size_t j, size_t pi, double X,
   }
 }
 
-/* Axisymmetric rows: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
- * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
 /* the panel that holds node i */
 static size_t node_panel(const sd_mesh *mesh, size_t i)
 {
@@ -94,8 +92,10 @@ static size_t node_panel(const sd_mesh *mesh, size_t i)
   return pi;
 }
 
-/* the rows are independent: with OpenMP they are shared among threads,
- * each with its own kernel workspace (a sweep's threads run this serially) */
+/* Row i of the collocation matrix is stored contiguously: Amat[i*M + col],
+ * i.e. the transpose in LAPACK's column-major order (solved with trans T).
+ * The rows are independent: with OpenMP they are shared among threads,
+ * each with its own kernel workspace (a sweep's threads run this serially). */
 typedef struct {
   const sd_mesh *mesh;
   int axi;
@@ -146,7 +146,8 @@ static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *
   return status;
 }
 
-/* 2D row i: P(x) + k Hilb[p](x) = F(x), with the even image */
+/* 2D row i: P(x) + k Hilb[p](x) = F(x), with the even image; panel pairs
+ * far from both the target and its image take a fused loop */
 static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
 {
   const sd_mesh *mesh = jb->mesh;
@@ -346,21 +347,20 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
 /* The continuity row of the bordered system: p_r(0-) = p_r(0+), the
  * interpolants of the two panels that meet at the contact line, so that
  * the smooth part carries no log singularity and alpha takes all of it */
-int sd_continuity_row(const sd_mesh *mesh, double *row, sd_kernel_workspace *ws)
+int sd_continuity_row(const sd_mesh *mesh, double *row)
 {
-  double e[SD_MAX_ORDER];
+  double L[SD_MAX_ORDER];
   int found = 0;
   for (size_t j = 0; j < mesh->npanels; j++) {
     double sign = mesh->ub[j] == 0.0 ? -1.0 : (mesh->ua[j] == 0.0 ? 1.0 : 0.0);
     if (sign == 0.0)
       continue;
     found++;
+    /* u = 0 is the panel's end t = -sign */
     size_t n = mesh->prule[j]->order, o = mesh->start[j];
-    for (size_t q = 0; q < n; q++) {
-      for (size_t t = 0; t < n; t++)
-        e[t] = t == q ? 1.0 : 0.0;
-      row[o + q] = sign * sd_kernel_interpolate(mesh, j, e, 0.0, ws);
-    }
+    sd_rule_lagrange(mesh->prule[j], -sign, L);
+    for (size_t q = 0; q < n; q++)
+      row[o + q] = sign * L[q];
   }
   return found == 2 ? SD_SUCCESS : SD_EINVAL;
 }
@@ -382,10 +382,9 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   sd_system_workspace *own = NULL;
   if (!sws || sws->nmax < Nb)
     sws = own = sd_system_workspace_alloc(Nb);
-  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
   double *scol = bordered ? malloc(N * sizeof(double)) : NULL;
   int status = SD_SUCCESS;
-  if (!sws || !ws || (bordered && !scol)) {
+  if (!sws || (bordered && !scol)) {
     status = SD_ENOMEM;
     goto done;
   }
@@ -401,7 +400,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     double *last = Amat + Nb * N;
     for (size_t j = 0; j < Nb; j++)
       last[j] = 0.0;
-    status = sd_continuity_row(mesh, last, ws);
+    status = sd_continuity_row(mesh, last);
     b[N] = 0.0;
   }
   sol->seconds_assembly = sd_clock() - t0;
@@ -431,6 +430,5 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
 done:
   free(scol);
   sd_system_workspace_free(own);
-  sd_kernel_workspace_free(ws);
   return status;
 }
