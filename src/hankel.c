@@ -174,15 +174,24 @@ done:
   return status;
 }
 
-int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
-                           double *m_wet, double *m_dry)
+/* the scene's numbers for the transform; one solid tension only */
+static int hk_scene(const sd_scene *scene, int squared, hk *h)
 {
   double G_wet, G_dry;
   sd_scene_tensions(scene, &G_wet, &G_dry);
   if (G_wet != G_dry || scene->softness <= 0.0)
     return SD_EINVAL;
+  *h = (hk){scene->softness, G_wet, scene->width, NULL, 0, 0, squared};
+  return SD_SUCCESS;
+}
+
+int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
+                           double *m_wet, double *m_dry)
+{
+  hk h;
+  if (hk_scene(scene, 0, &h))
+    return SD_EINVAL;
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  hk h = {scene->softness, G_wet, scene->width, NULL, 0, 0, 0};
   int gauss = scene->width > 0.0;
   /* the traction transform e J0(k) - 2 J1(k)/k times the response */
   const term t0[] = {{1.0, gauss, 0, 0, -1}, {-2.0, 0, -1, 1, -1}};
@@ -197,7 +206,7 @@ int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
   h.t = t2;
   if ((st = integrate(&h, 2, &mean))) status = st;
   /* one-sided slopes (A = 0) or the slope at r = 1 itself (A > 0) */
-  double half_jump = scene->width > 0.0 ? 0.0 : 0.5 / G_wet;
+  double half_jump = scene->width > 0.0 ? 0.0 : 0.5 / h.G;
   *m_wet = mean + half_jump;
   *m_dry = mean - half_jump;
   gsl_set_error_handler(old);
@@ -210,24 +219,23 @@ int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
  * ft = e J0(k) - 2 J1(k)/k */
 int sd_hankel_energies(const sd_scene *scene, double *F_el1, double *F_S1)
 {
-  double G_wet, G_dry;
-  sd_scene_tensions(scene, &G_wet, &G_dry);
-  if (G_wet != G_dry || scene->softness <= 0.0)
+  hk h;
+  if (hk_scene(scene, 1, &h))
     return SD_EINVAL;
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  hk h = {scene->softness, G_wet, scene->width, NULL, 3, 0, 1};
   int g = scene->width > 0.0;
   /* ft^2 = e^2 J0^2 - 4 e J0 J1 / k + 4 J1^2 / k^2, and k ft^2 */
   const term te[] = {{1.0, 2 * g, 0, 0, 0}, {-4.0, g, -1, 0, 1}, {4.0, 0, -2, 1, 1}};
   const term ts[] = {{1.0, 2 * g, 1, 0, 0}, {-4.0, g, 0, 0, 1}, {4.0, 0, -1, 1, 1}};
   double ve = 0.0, vs = 0.0;
   h.t = te;
+  h.nt = 3;
   int status = integrate(&h, 2, &ve), st;
   h.t = ts;
   if ((st = integrate(&h, 2, &vs)))
     status = st;
   *F_el1 = M_PI * ve;
-  *F_S1 = M_PI * G_wet * 1.5 * scene->softness * vs;
+  *F_S1 = M_PI * h.G * 1.5 * h.S * vs;
   gsl_set_error_handler(old);
   return status;
 }
