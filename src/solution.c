@@ -57,31 +57,30 @@ double sd_line_force_axi(double u, double A)
   return ring_force(u, A) - (u < 0.0 ? 2.0 : 0.0);
 }
 
-/* Int of ring(1+v) (1+v) dv over [a, b] by 20-point Gauss-Legendre on
- * pieces of width A (the Gaussian is resolved to rounding) */
+/* Int of ring(1+v) (1+v) dv over [a, b] by 20-point Gauss-Legendre (GSL's
+ * fixed rule) on pieces of width A: the Gaussian is resolved to rounding */
 #define RING_REACH 12.0
+struct ring_params { double A; };
+
+static double ring_moment_integrand(double v, void *vp)
+{
+  const struct ring_params *rp = vp;
+  return ring_force(v, rp->A) * (1.0 + v);
+}
+
 static double ring_moment(double a, double b, double A)
 {
-  static const double t[10] = {0.0765265211334973, 0.2277858511416451, 0.3737060887154195,
-                               0.5108670019508271, 0.6360536807265150, 0.7463319064601508,
-                               0.8391169718222188, 0.9122344282513259, 0.9639719272779138,
-                               0.9931285991850949};
-  static const double w[10] = {0.1527533871307258, 0.1491729864726037, 0.1420961093183820,
-                               0.1316886384491766, 0.1181945319615184, 0.1019301198172404,
-                               0.0832767415767048, 0.0626720483341091, 0.0406014298003869,
-                               0.0176140071391521};
-  double s = 0.0;
+  gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(20);
+  if (!tab)
+    return NAN;
+  struct ring_params rp = {A};
+  gsl_function F = {ring_moment_integrand, &rp};
   int n = (int)ceil((b - a) / A);
   if (n < 1) n = 1;
-  double h = (b - a) / n;
-  for (int i = 0; i < n; i++) {
-    double mid = a + (i + 0.5) * h, half = 0.5 * h;
-    for (int q = 0; q < 10; q++)
-      for (int sg = -1; sg <= 1; sg += 2) {
-        double v = mid + sg * half * t[q];
-        s += half * w[q] * ring_force(v, A) * (1.0 + v);
-      }
-  }
+  double h = (b - a) / n, s = 0.0;
+  for (int i = 0; i < n; i++)
+    s += gsl_integration_glfixed(&F, a + i * h, a + (i + 1) * h, tab);
+  gsl_integration_glfixed_table_free(tab);
   return s;
 }
 
