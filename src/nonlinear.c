@@ -15,7 +15,7 @@
  * wet side, sin(theta_SV) = -min on the dry side.  h is no longer
  * proportional to sin(theta), so theta (the exact horizontal condition
  * G_SV cos(theta_SV) - G_SL cos(theta_SL) = cos(theta)) is bracketed by
- * doubling steps from the linear theta and found by Brent's method, one
+ * doubling steps from the linear theta and found by Brent's method (GSL), one
  * Newton solve per evaluation, each warm-started from the last.  (A secant
  * iteration from the linear theta overshot in the lens limit, where theta
  * moves by 14 degrees.)  A Newton solve that does not converge, or a
@@ -28,6 +28,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
 #include "softdrop.h"
 #include "internal.h"
 
@@ -157,6 +159,19 @@ static int residual(nl_work *w, double theta, double *value)
   return SD_SUCCESS;
 }
 
+/* the residual as a GSL function; a failed solve is kept in status */
+struct theta_fn { nl_work *w; int status; };
+
+static double theta_residual(double theta, void *vp)
+{
+  struct theta_fn *tf = vp;
+  double g = 0.0;
+  int st = residual(tf->w, theta, &g);
+  if (st && tf->status == SD_SUCCESS)
+    tf->status = st;
+  return st ? 0.0 : g;
+}
+
 int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
                        sd_system_workspace *sws, double *theta,
                        sd_newton_report *report)
@@ -281,51 +296,43 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   status = SD_EMAXITER;
   if (!bracketed)
     goto done;
-  if (fa == 0.0) {
-    tb = ta;
-    fb = fa;
-  }
-  /* Brent (inverse quadratic interpolation with bisection) on [ta, tb] */
-  double a = ta, b = tb, c = ta, d = 0.0, e = 0.0, fc = fa;
-  for (int it = 0; it < 100; it++) {
-    if (fb * fc > 0.0) { c = a; fc = fa; d = e = b - a; }
-    if (fabs(fc) < fabs(fb)) { a = b; b = c; c = a; fa = fb; fb = fc; fc = fa; }
-    double tol = 2e-16 * fabs(b) + 1e-16, m = 0.5 * (c - b);
-    if (fabs(m) <= tol || fb == 0.0) {
-      status = SD_SUCCESS;
-      break;
+  double root = ta;
+  if (fa != 0.0) {
+    /* Brent's method (GSL) on the bracket, as for the linear theta */
+    struct theta_fn tf = {&w, SD_SUCCESS};
+    gsl_function Fn = {theta_residual, &tf};
+    gsl_set_error_handler_off();
+    gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!rs) {
+      status = SD_ENOMEM;
+      goto done;
     }
-    if (fabs(e) >= tol && fabs(fa) > fabs(fb)) {
-      double sr = fb / fa, pp, q;
-      if (a == c) {
-        pp = 2.0 * m * sr; q = 1.0 - sr;
-      } else {
-        double qq = fa / fc, rr = fb / fc;
-        pp = sr * (2.0 * m * qq * (qq - rr) - (b - a) * (rr - 1.0));
-        q = (qq - 1.0) * (rr - 1.0) * (sr - 1.0);
+    gsl_root_fsolver_set(rs, &Fn, fmin(ta, tb), fmax(ta, tb));
+    /* stopped when two iterates agree: the bracket of Brent's method can
+     * stay wide on one side, and each evaluation is a Newton solve */
+    double prev = fmax(ta, tb);
+    for (int it = 0; it < 100 && tf.status == SD_SUCCESS; it++) {
+      gsl_root_fsolver_iterate(rs);
+      root = gsl_root_fsolver_root(rs);
+      if (gsl_root_test_delta(root, prev, 1e-16, 2e-16) == GSL_SUCCESS ||
+          gsl_root_test_interval(gsl_root_fsolver_x_lower(rs), gsl_root_fsolver_x_upper(rs),
+                                 1e-16, 2e-16) == GSL_SUCCESS) {
+        status = SD_SUCCESS;
+        break;
       }
-      if (pp > 0.0) q = -q; else pp = -pp;
-      if (2.0 * pp < fmin(3.0 * m * q - fabs(tol * q), fabs(e * q))) {
-        e = d; d = pp / q;
-      } else {
-        d = m; e = m;
-      }
-    } else {
-      d = m; e = m;
+      prev = root;
     }
-    a = b; fa = fb;
-    b += fabs(d) > tol ? d : (m > 0.0 ? tol : -tol);
-    int st = residual(&w, b, &fb);
-    if (st) {
-      status = st;
-      break;
-    }
+    gsl_root_fsolver_free(rs);
+    if (tf.status)
+      status = tf.status;
+  } else {
+    status = SD_SUCCESS;
   }
   if (status == SD_SUCCESS) {
-    *theta = b;
+    *theta = root;
     /* leave the solution of the reported theta in sol */
-    if (sol->sin_theta != sin(b))
-      status = residual(&w, b, &fb);
+    if (sol->sin_theta != sin(root))
+      status = residual(&w, root, &fb);
   }
   sol->seconds_factor = sd_clock() - t0;
   if (report) {
