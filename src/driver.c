@@ -36,7 +36,61 @@ static void rigid_result(const sd_scene *scene, sd_result *r)
   r->unknowns = 0;
   r->error_estimate = 0.0;
   r->rcond = 1.0;
+  r->ferr = 0.0;
   r->u_wet = r->u_dry = 0.0;
+}
+
+/* theta, the solid angles and the heights read from a solved traction */
+static int read_outputs(const sd_scene *scene, const sd_solution *sol,
+                        sd_result *res, sd_kernel_workspace *ws)
+{
+  double mw, md;
+  res->stage = "contact-line slopes";
+  int status = sd_contact_slopes(sol, &mw, &res->u_wet, &md, &res->u_dry);
+  if (status)
+    return status;
+  if (!scene->nonlinear) {
+    res->stage = "Neumann condition for theta";
+    status = sd_theta_solve_tensions(sol->G_wet, sol->G_dry, mw, md, &res->theta);
+    if (status)
+      return status;
+  }
+  double s = sin(res->theta);
+  /* linear: tan of the solid angle = slope; nonlinear: G sin = the tension force */
+  res->theta_sl = scene->nonlinear ? asin(s * mw) : atan(s * mw);
+  res->theta_sv = scene->nonlinear ? -asin(s * md) : -atan(s * md);
+  res->theta_s = M_PI - res->theta_sl - res->theta_sv;
+  res->epsilon = 0.5 * (res->theta_sl - res->theta_sv);
+  res->h0 = s * sd_solution_height(sol, -1.0, ws);
+  res->h1 = s * sd_solution_height(sol, 0.0, ws);
+  return SD_SUCCESS;
+}
+
+/* What the rounding of the linear solve costs the reported numbers: the
+ * same numbers read from the traction without the last correction of its
+ * iterative refinement (sd_dense_solve, sd_sparse_solve), compared with the
+ * reported ones.  The residuals are accumulated in extended precision, so
+ * the correction measures the rounding error of the iterate before it; the
+ * reported traction is at least as good.  A traction whose numbers cannot
+ * be read back counts as wrong in every digit (1). */
+static double rounding_error(const sd_scene *scene, sd_solution *sol,
+                             const sd_result *res, sd_kernel_workspace *ws)
+{
+  const sd_mesh *mesh = sol->mesh;
+  size_t N = mesh->n;
+  double alpha = sol->sing.alpha;
+  sd_result r0 = *res;
+  for (size_t j = 0; j < N; j++)
+    sol->p[j] -= sol->dp[j];
+  sol->sing.alpha -= sol->dp[N]; /* zero unless alpha is an unknown */
+  sd_solution_running_ends(sol);
+  int status = read_outputs(scene, sol, &r0, ws);
+  for (size_t j = 0; j < N; j++)
+    sol->p[j] += sol->dp[j];
+  sol->sing.alpha = alpha;
+  sd_solution_running_ends(sol);
+  double e = status ? 1.0 : sd_result_distance(res, &r0);
+  return isfinite(e) ? e : 1.0;
 }
 
 int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
@@ -57,7 +111,6 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   res->stage = "allocation";
   if (!sol || !ws)
     goto done;
-  double mw, md;
   if (scene->nonlinear) {
     sd_newton_report rep;
     res->stage = "Newton iteration of the nonlinear model inside the theta iteration";
@@ -72,24 +125,11 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
     if (status)
       goto done;
   }
-  res->stage = "contact-line slopes";
-  status = sd_contact_slopes(sol, &mw, &res->u_wet, &md, &res->u_dry);
+  status = read_outputs(scene, sol, res, ws);
   if (status)
     goto done;
-  if (!scene->nonlinear) {
-    res->stage = "Neumann condition for theta";
-    status = sd_theta_solve_tensions(sol->G_wet, sol->G_dry, mw, md, &res->theta);
-    if (status)
-      goto done;
-  }
-  double s = sin(res->theta);
-  /* linear: tan of the solid angle = slope; nonlinear: G sin = the tension force */
-  res->theta_sl = scene->nonlinear ? asin(s * mw) : atan(s * mw);
-  res->theta_sv = scene->nonlinear ? -asin(s * md) : -atan(s * md);
-  res->theta_s = M_PI - res->theta_sl - res->theta_sv;
-  res->epsilon = 0.5 * (res->theta_sl - res->theta_sv);
-  res->h0 = s * sd_solution_height(sol, -1.0, ws);
-  res->h1 = s * sd_solution_height(sol, 0.0, ws);
+  /* --nonlinear: Newton's own last step stands for it (not computed) */
+  res->ferr = scene->nonlinear ? 0.0 : rounding_error(scene, sol, res, ws);
   res->stage = "energies";
   status = sd_energies(sol, res->theta, res);
   if (status)
@@ -214,6 +254,11 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
+  /* the rounding of the linear solve (rounding_error): above tol, the
+   * tolerance is out of reach for this system in double precision,
+   * whatever the mesh */
+  if (res->ferr > res->error_estimate)
+    res->error_estimate = res->ferr;
   if (!(res->error_estimate <= scene->tol))
     status = SD_ETOL;
 done:

@@ -36,19 +36,20 @@ double sd_solution_slope_map(const sd_solution *sol, double v);
 struct sd_system_workspace {
   size_t nmax;
   double *Amat, *b, *rs, *cs, *work;
+  double *Acopy, *bcopy; /* the equilibrated system and its residual */
   int *ipiv, *iwork;
 };
 
 /* system.c: dense equilibrated LU solve of a row-stored matrix (in place),
  * running integrals at the panel ends, the rows in two parts */
 int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
-                   double *rcond);
+                   double *rcond, double *corr);
 void sd_solution_running_ends(sd_solution *sol);
 /* system.c: dense or sparse for this scene (--assembly auto: cost model) */
 int sd_assembly_choice(const sd_scene *scene, size_t N);
 /* sparse.c: drop, factor (UMFPACK), refine against the full matrix */
 int sd_sparse_solve(double *Amat, double *b, int M, double tol,
-                    sd_system_workspace *sws, double *rcond,
+                    sd_system_workspace *sws, double *rcond, double *corr,
                     size_t *nonzeros, int *refinements);
 int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
                       double *K, double *F, double *scol);

@@ -119,7 +119,7 @@ static int newton(nl_work *w, double s)
       Jn[N] = 0.0;
       w->res[N] = -w->res[N];
     }
-    int st = sd_dense_solve(w->J, w->res, M, w->sws, &rc);
+    int st = sd_dense_solve(w->J, w->res, M, w->sws, &rc, NULL);
     if (st)
       return st;
     for (size_t j = 0; j < Nb; j++)
@@ -239,7 +239,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   memcpy(w.p, w.F, N * sizeof(double));
   if (bordered)
     w.p[N] = 0.0;
-  status = sd_dense_solve(w.J, w.p, (int)Nb, sws, &sol->rcond);
+  status = sd_dense_solve(w.J, w.p, (int)Nb, sws, &sol->rcond, NULL);
   if (status)
     goto done;
   memcpy(sol->p, w.p, N * sizeof(double));

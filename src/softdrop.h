@@ -146,6 +146,8 @@ typedef struct {
   double *p;           /* smooth part of p1 at the nodes */
   double *P;           /* running integral of the smooth part at panel starts */
   double rcond;        /* reciprocal condition estimate after equilibration */
+  double *dp;          /* the last refinement correction of p and alpha
+                          (N + 1): what the rounding of the solve cost */
   double seconds_assembly, seconds_factor; /* where the time went */
   size_t nonzeros;     /* entries kept in the factored matrix (dense: N^2) */
   int refinements;     /* sparse path: refinement steps against the full matrix */
@@ -210,6 +212,8 @@ typedef struct {
   double seconds;
   double error_estimate;
   double rcond;
+  double ferr; /* rounding error of the reported numbers, estimated from
+                  the refinement correction of the linear solve */
   size_t nonzeros; /* entries of the factored matrix (dense: unknowns^2) */
   double u_wet, u_dry; /* where the slope extrema sit (offsets from x = 1) */
   double seconds_assembly, seconds_factor; /* of the reported solve */

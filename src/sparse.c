@@ -9,12 +9,17 @@
  * condition numbers 1e5 .. 1e8), which drops nothing.  Instead the sparse
  * factors only precondition: iterative refinement against the full scaled
  * matrix, x <- x + As^-1 (b - A x), converges to the dense answer when the
- * dropped part E satisfies ||As^-1 E|| < 1, and is stopped when the
- * backward error ||b - A x|| / (||A|| ||x|| + ||b||) is that of a dense LU
- * (1e-14, or a stall below 1e-13): the answer is then as accurate as the
- * dense one, whose accuracy the tests measure.  A refinement that stalls
- * above that fails the solve (SD_ETOL is not used: the numbers would be
- * wrong).
+ * dropped part E satisfies ||As^-1 E|| < 1.  The residual is accumulated in
+ * long double (as in sd_dense_solve), so the refinement converges to the
+ * solution of the scaled system within about cond * 2^-64, not merely to a
+ * small backward error: it stops when a correction no longer changes x
+ * (1e-16 relative), or when the residual stalls.  A stop with a backward
+ * error ||b - A x|| / (||A|| ||x|| + ||b||) above 1e-13 fails the solve
+ * (SD_ETOL is not used: the numbers would be wrong).  One more correction
+ * from the final residual is kept for the rounding estimate (ferr).
+ * (A first rule that stopped at a backward error of 1e-14 left the soft
+ * scenes 1e-8 relative from the dense answer at --tol 1e-12: that stopping
+ * test is normwise, and the condition numbers reach 1e8.)
  * delta = sqrt(tol) / 100 keeps the contraction well below 1 per step, so
  * a few steps suffice (measured, README).
  *
@@ -33,7 +38,7 @@
 /* one attempt at drop tolerance delta on the scaled matrix */
 static int attempt(const double *Amat, double *b, size_t N, double delta,
                    const double *rs, const double *cs, double *rcond,
-                   size_t *nonzeros, int *refinements)
+                   double *corr, size_t *nonzeros, int *refinements)
 {
   int M = (int)N;
   size_t nnz = 0;
@@ -70,8 +75,8 @@ static int attempt(const double *Amat, double *b, size_t N, double delta,
   *rcond = Info[UMFPACK_RCOND];
   for (size_t i = 0; i < N; i++)
     r[i] = b[i] * cs[i];
-  /* refine until the backward error ||b - A x|| / (||A|| ||x|| + ||b||)
-   * is that of a dense LU (1e-14), or accept a stall within a factor 100 */
+  /* refine until x stops changing, or the backward error
+   * ||b - A x|| / (||A|| ||x|| + ||b||) stalls */
   double anorm = 0.0, bnorm = 0.0;
   for (size_t i = 0; i < N; i++) {
     double s = 0.0;
@@ -87,25 +92,26 @@ static int attempt(const double *Amat, double *b, size_t N, double delta,
       status = SD_ESING;
       break;
     }
-    double xn = 0.0;
+    double xn = 0.0, dn = 0.0;
     for (size_t i = 0; i < N; i++) {
       x[i] += dx[i];
       xn = fmax(xn, fabs(x[i]));
+      dn = fmax(dn, fabs(dx[i]));
     }
     *refinements = it;
     /* the residual against the full scaled matrix */
     double rn = 0.0;
     for (size_t i = 0; i < N; i++) {
       const double *row = Amat + N * i;
-      double s = 0.0;
+      long double s = b[i] * cs[i]; /* extended, as in sd_dense_solve */
       for (size_t j = 0; j < N; j++)
-        s += row[j] * x[j];
-      r[i] = b[i] * cs[i] - s;
+        s -= (long double)row[j] * x[j];
+      r[i] = (double)s;
       rn = fmax(rn, fabs(r[i]));
     }
     double be = rn / (anorm * xn + bnorm);
-    if (be <= 1e-14) {
-      status = SD_SUCCESS;
+    if (dn <= 1e-16 * xn) { /* the correction no longer changes x */
+      status = be <= 1e-13 ? SD_SUCCESS : SD_EMAXITER;
       break;
     }
     if (!(be <= 0.5 * last)) {
@@ -117,9 +123,21 @@ static int attempt(const double *Amat, double *b, size_t N, double delta,
     }
     last = be;
   }
+  /* one more correction from the converged residual: what the rounding
+   * of the answer costs, as in sd_dense_solve */
+  if (status == SD_SUCCESS) {
+    if (umfpack_di_solve(UMFPACK_A, Ap, Ai, Ax, dx, r, Numeric, Control, Info) != UMFPACK_OK)
+      status = SD_ESING;
+    else
+      for (size_t i = 0; i < N; i++)
+        x[i] += dx[i];
+  }
   if (status == SD_SUCCESS)
-    for (size_t i = 0; i < N; i++)
+    for (size_t i = 0; i < N; i++) {
       b[i] = rs[i] * x[i]; /* b is left alone on failure, for the next try */
+      if (corr)
+        corr[i] = rs[i] * dx[i]; /* the last correction, as in sd_dense_solve */
+    }
 done:
   if (Symbolic) umfpack_di_free_symbolic(&Symbolic);
   if (Numeric) umfpack_di_free_numeric(&Numeric);
@@ -128,7 +146,7 @@ done:
 }
 
 int sd_sparse_solve(double *Amat, double *b, int M, double tol,
-                    sd_system_workspace *sws, double *rcond,
+                    sd_system_workspace *sws, double *rcond, double *corr,
                     size_t *nonzeros, int *refinements)
 {
   int info = 0;
@@ -146,7 +164,7 @@ int sd_sparse_solve(double *Amat, double *b, int M, double tol,
    * times smaller (the jump of the solid tension, --young, needs it) */
   int status = SD_EMAXITER;
   for (double delta = 0.01 * sqrt(tol); delta > 1e-17; delta *= 1e-3) {
-    status = attempt(Amat, b, N, delta, rs, cs, rcond, nonzeros, refinements);
+    status = attempt(Amat, b, N, delta, rs, cs, rcond, corr, nonzeros, refinements);
     if (status != SD_EMAXITER)
       break;
   }

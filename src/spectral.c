@@ -285,6 +285,7 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
     r->area = (r->theta - s * cos(r->theta)) / (s * s) + 2.0 * ar;
     r->unknowns = n;
     r->rcond = 1.0;
+    r->ferr = 0.0;
     r->u_wet = r->u_dry = 0.0;
     r->seconds_assembly = r->seconds_factor = 0.0;
   }

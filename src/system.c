@@ -37,7 +37,8 @@ sd_solution *sd_solution_alloc(const sd_mesh *mesh)
   s->sin_theta = 1.0;
   s->p = calloc(mesh->n, sizeof(double));
   s->P = calloc(mesh->npanels + 1, sizeof(double));
-  if (!s->p || !s->P) {
+  s->dp = calloc(mesh->n + 1, sizeof(double)); /* + 1: alpha, bordered */
+  if (!s->p || !s->P || !s->dp) {
     sd_solution_free(s);
     return NULL;
   }
@@ -50,6 +51,7 @@ void sd_solution_free(sd_solution *s)
     return;
   free(s->p);
   free(s->P);
+  free(s->dp);
   free(s);
 }
 
@@ -245,7 +247,10 @@ sd_system_workspace *sd_system_workspace_alloc(size_t nmax)
   w->work = malloc(4 * nmax * sizeof(double));
   w->ipiv = malloc(nmax * sizeof(int));
   w->iwork = malloc(nmax * sizeof(int));
-  if (!w->Amat || !w->b || !w->rs || !w->cs || !w->work || !w->ipiv || !w->iwork) {
+  w->Acopy = malloc(nmax * nmax * sizeof(double));
+  w->bcopy = malloc(nmax * sizeof(double));
+  if (!w->Amat || !w->b || !w->rs || !w->cs || !w->work || !w->ipiv || !w->iwork ||
+      !w->Acopy || !w->bcopy) {
     sd_system_workspace_free(w);
     return NULL;
   }
@@ -258,7 +263,7 @@ void sd_system_workspace_free(sd_system_workspace *w)
   if (!w)
     return;
   free(w->Amat); free(w->b); free(w->rs); free(w->cs); free(w->work);
-  free(w->ipiv); free(w->iwork);
+  free(w->ipiv); free(w->iwork); free(w->Acopy); free(w->bcopy);
   free(w);
 }
 
@@ -275,9 +280,21 @@ int sd_assembly_choice(const sd_scene *scene, size_t N)
 /* Solve A x = b in place (x in b), A stored by rows (so B = A^T in
  * LAPACK's order, solved with trans T): row and column equilibration
  * (dgeequ), LU (dgetrf), reciprocal condition estimate of the equilibrated
- * matrix (dgecon).  A is overwritten; sws gives the scratch. */
+ * matrix (dgecon), then iterative refinement with the residual of the
+ * equilibrated system accumulated in long double: each correction d solves
+ * B~ d = r with the same factors.  The iteration converges (while eps
+ * times the condition number is below 1) to the solution of the
+ * equilibrated system within about cond * 2^-64 (the long double
+ * residual's rounding) instead of the cond * 2^-53 of one LU: one LU with
+ * partial pivoting alone was measured 1e-9 relative off in h(1) at
+ * S = 100, c = 0.01, where the refined answer agrees with the sparse path's
+ * to 4e-13.  When corr is not NULL it receives the last correction in the
+ * unknowns of A (N entries): the caller reads from it what the rounding
+ * costs its reported numbers (LAPACK's dgerfs bound, eps n / rcond in
+ * effect, was 1e-5 for scenes accurate to 1e-12, so a bound cannot serve).
+ * A is overwritten; sws gives the scratch. */
 int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
-                   double *rcond)
+                   double *rcond, double *corr)
 {
   int info = 0, one = 1;
   double *rs = sws->rs, *cs = sws->cs, *work = sws->work;
@@ -294,11 +311,47 @@ int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
   for (int i = 0; i < M; i++)
     b[i] *= cs[i];
   double anorm = dlange_("1", &M, &M, Amat, &M, work, 1);
+  double *A0 = sws->Acopy, *bc = sws->bcopy, last = INFINITY;
+  memcpy(A0, Amat, (size_t)M * M * sizeof(double));
+  memcpy(bc, b, (size_t)M * sizeof(double));
   dgetrf_(&M, &M, Amat, &M, ipiv, &info);
   if (info != 0)
     return SD_ESING;
   dgecon_("1", &M, Amat, &M, &anorm, rcond, work, iwork, &info, 1);
   dgetrs_("T", &M, &one, Amat, &M, ipiv, b, &M, &info, 1);
+  /* refine: r = b~ - A~ y row by row of A~ (the rows of A0) in long
+   * double, y += B~^-T r, until a correction no longer changes y or the
+   * corrections stop halving; the last correction is kept */
+  double *d = work; /* dgecon is done with it */
+  for (int it = 0; it < 10; it++) {
+    for (int i = 0; i < M; i++) {
+      const double *row = A0 + (size_t)M * i;
+      long double a0 = bc[i], a1 = 0.0L, a2 = 0.0L, a3 = 0.0L; /* 4 chains: */
+      int j = 0;                                              /* x87 latency */
+      for (; j + 3 < M; j += 4) {
+        a0 -= (long double)row[j] * b[j];
+        a1 -= (long double)row[j + 1] * b[j + 1];
+        a2 -= (long double)row[j + 2] * b[j + 2];
+        a3 -= (long double)row[j + 3] * b[j + 3];
+      }
+      for (; j < M; j++)
+        a0 -= (long double)row[j] * b[j];
+      d[i] = (double)((a0 + a1) + (a2 + a3));
+    }
+    dgetrs_("T", &M, &one, Amat, &M, ipiv, d, &M, &info, 1);
+    double yn = 0.0, dn = 0.0;
+    for (int j = 0; j < M; j++) {
+      b[j] += d[j];
+      yn = fmax(yn, fabs(b[j]));
+      dn = fmax(dn, fabs(d[j]));
+    }
+    if (corr)
+      for (int j = 0; j < M; j++)
+        corr[j] = rs[j] * d[j];
+    if (!(dn > 1e-16 * yn) || !(dn < 0.5 * last))
+      break;
+    last = dn;
+  }
   for (int j = 0; j < M; j++)
     b[j] *= rs[j];
   return SD_SUCCESS;
@@ -409,9 +462,9 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     goto done;
   if (!bordered && sd_assembly_choice(scene, N) == SD_ASSEMBLY_SPARSE) {
     status = sd_sparse_solve(Amat, b, M, scene->tol, sws, &sol->rcond,
-                             &sol->nonzeros, &sol->refinements);
+                             sol->dp, &sol->nonzeros, &sol->refinements);
   } else {
-    status = sd_dense_solve(Amat, b, M, sws, &sol->rcond);
+    status = sd_dense_solve(Amat, b, M, sws, &sol->rcond, sol->dp);
     sol->nonzeros = Nb * Nb;
   }
   sol->seconds_factor = sd_clock() - t0;

@@ -4,12 +4,72 @@
  * ones within --tol (sd_result_distance, the measure of error_estimate) on
  * every kind of scene the other suites use, and it must really drop
  * entries (nonzeros below N^2) while the dense path reports N^2. */
+#include <math.h>
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "check.h"
+
+/* The rounding estimate (ferr): two direct solvers that share nothing but
+ * the matrix (LAPACK's dense LU, UMFPACK's sparse one with its own
+ * pivoting, both refined) must agree on one mesh within what each says its
+ * rounding costs.  The hardest-conditioned scenes of the suites. */
+static void rounding_agrees(double S, double c, double A, double young, double tol)
+{
+  sd_scene s = test_scene(SD_GEOMETRY_2D, S, c, A, tol);
+  s.young_deg = young;
+  sd_mesh_params par;
+  sd_mesh_params_for_tol(tol, &par);
+  sd_mesh *m = sd_mesh_alloc(&s, &par);
+  sd_result d, p;
+  s.assembly = SD_ASSEMBLY_DENSE;
+  int sd = sd_solve_on_mesh(&s, m, &d, NULL, NULL);
+  s.assembly = SD_ASSEMBLY_SPARSE;
+  int sp = sd_solve_on_mesh(&s, m, &p, NULL, NULL);
+  double dist = sd_result_distance(&d, &p), bound = 10.0 * (d.ferr + p.ferr) + 4e-16;
+  check_true(sd == SD_SUCCESS && sp == SD_SUCCESS && dist <= bound && d.ferr <= tol && p.ferr <= tol,
+             "S = %g c = %g A = %g Y = %g, one mesh of %zu (rcond %.1e): dense and sparse differ "
+             "by %.2e, within 10 (ferr %.1e + %.1e)", S, c, A, young, m->n, d.rcond, dist, d.ferr, p.ferr);
+  sd_mesh_free(m);
+}
+
+/* sd_dense_solve on a Hilbert matrix: n = 6 (condition 3e7 in the max
+ * norm) refines until the corrections reach the floor of its long double
+ * residual, n cond 2^-64 = 1e-11 (one LU alone leaves 1e-10); n = 14
+ * (condition above 1/eps) cannot converge, and the last correction says so
+ * (it is the estimate the driver compares with --tol) */
+static void hilbert(int n, int expect_bad)
+{
+  sd_system_workspace *w = sd_system_workspace_alloc((size_t)n);
+  double *A = malloc((size_t)n * n * sizeof(double)), *b = malloc(n * sizeof(double));
+  double *corr = malloc(n * sizeof(double)), rcond;
+  for (int i = 0; i < n; i++) {
+    b[i] = 0.0;
+    for (int j = 0; j < n; j++) {
+      A[n * i + j] = 1.0 / (i + j + 1.0);
+      b[i] += A[n * i + j];
+    }
+  }
+  int st = sd_dense_solve(A, b, n, w, &rcond, corr);
+  double xn = 0.0, cn = 0.0;
+  for (int i = 0; i < n; i++) {
+    xn = fmax(xn, fabs(b[i]));
+    cn = fmax(cn, fabs(corr[i]));
+  }
+  double rel = cn / xn;
+  check_true(st == SD_SUCCESS && (expect_bad ? rel > 1e-8 : rel < 1e-11),
+             "Hilbert n = %d (rcond %.1e): last refinement correction %.1e relative", n, rcond, rel);
+  free(A); free(b); free(corr);
+  sd_system_workspace_free(w);
+}
 
 int main(void)
 {
+  hilbert(6, 0);
+  hilbert(14, 1);
+  rounding_agrees(100.0, 0.01, 1e-5, 90.0, 1e-12); /* tiny h(1), rcond 1e-8 */
+  rounding_agrees(1.0, 0.1, 1e-12, 90.0, 1e-10);
+  rounding_agrees(1e-2, 0.5, 1e-3, 60.0, 1e-8);    /* rcond 1e-16 */
   struct { sd_geometry geometry; double S, c, A, young; } sc[] = {
     {SD_GEOMETRY_2D, 1e-2, 0.1, 0.0, 90.0},  {SD_GEOMETRY_2D, 1.0, 0.1, 1e-5, 90.0},
     {SD_GEOMETRY_2D, 1e-2, 0.1, 1e-9, 90.0}, {SD_GEOMETRY_2D, 1e2, 1.0, 1e-3, 90.0},

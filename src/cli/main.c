@@ -63,8 +63,13 @@ static int cmd_solve(int argc, char **argv, int first)
   }
   cli_print_result(stdout, &o, &r);
   if (status == SD_ETOL) {
-    fprintf(stderr, "softdrop: warning: error estimate %.2e exceeds --tol %.2e\n",
-            r.error_estimate, o.scene.tol);
+    if (r.ferr > o.scene.tol)
+      fprintf(stderr, "softdrop: warning: the rounding of the linear solve alone costs "
+              "an estimated %.2e (ferr; rcond %.2e), above --tol %.2e: this tolerance "
+              "is out of reach in double precision\n", r.ferr, r.rcond, o.scene.tol);
+    else
+      fprintf(stderr, "softdrop: warning: error estimate %.2e exceeds --tol %.2e\n",
+              r.error_estimate, o.scene.tol);
     rc = EXIT_TOL;
   }
   sd_solution_free(sol);

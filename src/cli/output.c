@@ -84,6 +84,7 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
     add_num(f, "dF_gamma", g, r->dF_gamma);
     add_num(f, "dF_total", g, r->dF_total);
   }
+  add_num(f, "ferr", e, r->ferr);
   if (status)
     add_text(f, "status", status);
 }
@@ -157,6 +158,7 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   fprintf(out, "seconds         %.4f\n", r->seconds);
   fprintf(out, "error_estimate  %.2e\n", r->error_estimate);
   fprintf(out, "rcond           %.2e\n", r->rcond);
+  fprintf(out, "ferr            %.2e\n", r->ferr);
   fprintf(out, "nonzeros        %zu\n", r->nonzeros);
   if (s->nonlinear)
     fprintf(out, "newton          %d steps from the linear solution, %d over the theta iteration\n",

@@ -106,7 +106,8 @@ void cli_usage(FILE *out, const char *command)
     "\n"
     "Angles in degrees.  theta_sl, theta_sv are the extreme solid slopes on\n"
     "either side of the contact line (one-sided limits when A = 0).  The\n"
-    "error_estimate compares the reported solve with one on a coarser mesh;\n"
+    "error_estimate compares the reported solve with one on a coarser mesh,\n"
+    "or is ferr (what the rounding of the linear solve costs) if larger;\n"
     "when it exceeds --tol the numbers are printed, a warning goes to stderr\n"
     "and the exit status is 1.  Bad input: exit 2, nothing on stdout.\n");
 }
