@@ -68,7 +68,7 @@ rc=$?
 rc=$?
 [ $rc -eq 0 ] && ok "default scene solves (exit 0)" || bad "default scene: rc=$rc $(cat "$tmp/err")"
 for k in theta theta_sl theta_sv theta_s epsilon h0 h1 F_el F_S F_gamma area \
-         unknowns seconds error_estimate geometry softness gamma_ratio width method assembly; do
+         unknowns seconds error_estimate rcond ferr nonzeros geometry softness gamma_ratio width method assembly; do
   grep -q "\"$k\": " "$tmp/j" && ok "json key $k" || bad "json key $k missing"
 done
 grep -qi nan "$tmp/j" && bad "NaN in JSON output" || ok "no NaN in JSON output"
