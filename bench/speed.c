@@ -76,6 +76,9 @@ int main(int argc, char **argv)
     return 0;
   }
   int quick = argc > 1 && !strcmp(argv[1], "--quick");
+  /* --bie: the real-space rows only, to re-measure them after a solver
+   * change without the FFT's minutes */
+  int bie_only = argc > 1 && !strcmp(argv[1], "--bie");
   double As[] = {0.0, 1e-3, 1e-5, 1e-7, 1e-9};
   double Ss[] = {1e-3, 1.0, 1e2};
   double c = 0.1;
@@ -110,6 +113,8 @@ int main(int argc, char **argv)
                t[1], 8.0 * r.unknowns * r.unknowns / 1e6, eh, ea, e);
         fflush(stdout);
       }
+      if (bie_only)
+        continue;
       /* FFT, far field corrected: for the automatic periods of tol 1e-6,
        * 1e-8, 1e-10, grids from 256 points per unit length up to the
        * automatic one of tol 1e-10; then the plain method */

@@ -73,9 +73,14 @@ static int read_outputs(const sd_scene *scene, const sd_solution *sol,
  * the correction measures the rounding error of the iterate before it; the
  * reported traction is at least as good.  A traction whose numbers cannot
  * be read back counts as wrong in every digit (1). */
-static double rounding_error(const sd_scene *scene, sd_solution *sol,
-                             const sd_result *res, sd_kernel_workspace *ws)
+double sd_rounding_error(const sd_scene *scene, sd_solution *sol,
+                         const sd_result *res)
 {
+  if (scene->nonlinear || scene->softness == 0.0)
+    return 0.0; /* Newton's converged step stands for it; rigid: no solve */
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(sol->mesh->order);
+  if (!ws)
+    return 1.0;
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
   double alpha = sol->sing.alpha;
@@ -89,6 +94,7 @@ static double rounding_error(const sd_scene *scene, sd_solution *sol,
     sol->p[j] += sol->dp[j];
   sol->sing.alpha = alpha;
   sd_solution_running_ends(sol);
+  sd_kernel_workspace_free(ws);
   double e = status ? 1.0 : sd_result_distance(res, &r0);
   return isfinite(e) ? e : 1.0;
 }
@@ -128,8 +134,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   status = read_outputs(scene, sol, res, ws);
   if (status)
     goto done;
-  /* --nonlinear: Newton's own last step stands for it (not computed) */
-  res->ferr = scene->nonlinear ? 0.0 : rounding_error(scene, sol, res, ws);
+  res->ferr = 0.0; /* sd_rounding_error, for the solve that is reported */
   res->stage = "energies";
   status = sd_energies(sol, res->theta, res);
   if (status)
@@ -254,7 +259,8 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
-  /* the rounding of the linear solve (rounding_error): above tol, the
+  res->ferr = sd_rounding_error(scene, sol, res);
+  /* the rounding of the linear solve (sd_rounding_error): above tol, the
    * tolerance is out of reach for this system in double precision,
    * whatever the mesh */
   if (res->ferr > res->error_estimate)

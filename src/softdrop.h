@@ -248,6 +248,10 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
 
 /* Solve on one given mesh (no error estimate); also returns the solution
  * when sol_out is not NULL (caller frees it and the mesh stays alive). */
+/* What the rounding of the linear solve costs the numbers of res, read
+ * from sol (the result's ferr; sd_solve_on_mesh leaves it 0) */
+double sd_rounding_error(const sd_scene *scene, sd_solution *sol,
+                         const sd_result *res);
 int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
                      sd_result *result, sd_solution **sol_out,
                      sd_system_workspace *ws);

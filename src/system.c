@@ -288,7 +288,7 @@ int sd_assembly_choice(const sd_scene *scene, size_t N)
  * residual's rounding) instead of the cond * 2^-53 of one LU: one LU with
  * partial pivoting alone was measured 1e-9 relative off in h(1) at
  * S = 100, c = 0.01, where the refined answer agrees with the sparse path's
- * to 4e-13.  When corr is not NULL it receives the last correction in the
+ * to 3e-14.  When corr is not NULL it receives the last correction in the
  * unknowns of A (N entries): the caller reads from it what the rounding
  * costs its reported numbers (LAPACK's dgerfs bound, eps n / rcond in
  * effect, was 1e-5 for scenes accurate to 1e-12, so a bound cannot serve).

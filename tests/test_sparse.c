@@ -22,10 +22,19 @@ static void rounding_agrees(double S, double c, double A, double young, double t
   sd_mesh_params_for_tol(tol, &par);
   sd_mesh *m = sd_mesh_alloc(&s, &par);
   sd_result d, p;
+  sd_solution *sol;
   s.assembly = SD_ASSEMBLY_DENSE;
-  int sd = sd_solve_on_mesh(&s, m, &d, NULL, NULL);
+  int sd = sd_solve_on_mesh(&s, m, &d, &sol, NULL);
+  if (!sd) {
+    d.ferr = sd_rounding_error(&s, sol, &d);
+    sd_solution_free(sol);
+  }
   s.assembly = SD_ASSEMBLY_SPARSE;
-  int sp = sd_solve_on_mesh(&s, m, &p, NULL, NULL);
+  int sp = sd_solve_on_mesh(&s, m, &p, &sol, NULL);
+  if (!sp) {
+    p.ferr = sd_rounding_error(&s, sol, &p);
+    sd_solution_free(sol);
+  }
   double dist = sd_result_distance(&d, &p), bound = 10.0 * (d.ferr + p.ferr) + 4e-16;
   check_true(sd == SD_SUCCESS && sp == SD_SUCCESS && dist <= bound && d.ferr <= tol && p.ferr <= tol,
              "S = %g c = %g A = %g Y = %g, one mesh of %zu (rcond %.1e): dense and sparse differ "
