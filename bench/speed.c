@@ -6,10 +6,11 @@
  * far-field correction over grid sizes at the automatic period; the plain
  * FFT (the paper's) over periods at the corrected method's finest spacing.
  * Columns: wall time (median of 3 for runs under a second), memory (the
- * dense matrix, or the FFT buffers), and the error against the best
- * independent reference: the closed form for A = 0, the Gaussian
- * convolution for A > 0 (tests/reference.c): the larger of the relative
- * error of h(1) and the absolute error of theta_SL (radians).
+ * dense matrix and the copy its refinement keeps, or the FFT buffers), and
+ * the error against the best independent reference: the closed form for
+ * A = 0, the Gaussian convolution for A > 0 (tests/reference.c): the larger
+ * of the relative error of h(1) and the absolute error of theta_SL
+ * (radians).
  * Grids above 2^26 points, or more than the free memory, are not run.
  */
 #include <math.h>
@@ -110,7 +111,7 @@ int main(int argc, char **argv)
         qsort(t, 3, sizeof t[0], cmp);
         double eh, ea, e = err_of(&r, &f, &eh, &ea);
         printf("bie\t%g\t%g\ttol %g, N %zu\t%.4f\t%.1f\t%.2e\t%.2e\t%.2e\n", A, S, tols[it], r.unknowns,
-               t[1], 8.0 * r.unknowns * r.unknowns / 1e6, eh, ea, e);
+               t[1], 16.0 * r.unknowns * r.unknowns / 1e6, eh, ea, e);
         fflush(stdout);
       }
       if (bie_only)

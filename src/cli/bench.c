@@ -43,8 +43,9 @@ int cli_bench(int argc, char **argv, int first)
     sd_result r;
     sc.tol = tols[i];
     sd_solve_scene(&sc, &r);
+    /* memory: the dense matrix and the copy its refinement keeps */
     printf("bie\ttol %g, N %zu\t%.4f\t%.1f\t%.2e\n", tols[i], r.unknowns, r.seconds,
-           8e-6 * r.unknowns * r.unknowns, sd_result_distance(&r, &ref));
+           16e-6 * r.unknowns * r.unknowns, sd_result_distance(&r, &ref));
     /* the sparse path on the same scene: entries kept, factor time */
     sd_scene sp = sc;
     sp.assembly = SD_ASSEMBLY_SPARSE;
@@ -52,7 +53,8 @@ int cli_bench(int argc, char **argv, int first)
     if (!sc.nonlinear && sd_solve_scene(&sp, &q) != SD_ENOMEM)
       printf("bie-sparse\ttol %g, N %zu, %.0f%% kept\t%.4f\t%.1f\t%.2e\n", tols[i], q.unknowns,
              100.0 * q.nonzeros / ((double)q.unknowns * q.unknowns), q.seconds,
-             12e-6 * q.nonzeros + 8e-6 * q.unknowns * q.unknowns, sd_result_distance(&q, &ref));
+             12e-6 * q.nonzeros + 8e-6 * q.unknowns * q.unknowns, /* factors + full matrix */
+             sd_result_distance(&q, &ref));
     fflush(stdout);
   }
   if (sc.young_deg != 90.0 || sc.nonlinear) {
