@@ -27,7 +27,13 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 1e-7 ? 18 : (t < 1e-5 ? 14 : 10)));
   p->ratio = 2.0;
   p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
-  p->inner = 1e-3;
+  /* A = 0: the first panel, over min(k, 1).  Measured over c in {0.01,
+   * 0.1, 1} and S in {1e-10 .. 1e2} against the closed form: 1e-2 keeps
+   * every true error below tol and exits 1 no more often than 1e-3 down to
+   * tol 1e-10, with 5 to 7 % fewer unknowns (2160 -> 2020 at S = 1e-10);
+   * at 1e-12 it exits 1 on 10 scenes instead of 4, and 1e-1 on 7 instead
+   * of 1 at 1e-8 */
+  p->inner = t < 3e-11 ? 1e-3 : 1e-2;
   /* unequal tensions (A > 0): the jump of k at the contact line leaves an
    * error that falls only like (depth)^0.6 of the grading (measured, S = 1e-4
    * and 1, theta_Y = 60: 4.6e-5, 7e-7, 1.2e-8 at depths 1e-3, 1e-6, 1e-9 of
