@@ -107,13 +107,28 @@ typedef struct {
   int M;
 } rows_job;
 
+/* row i's entry of the split-off singular column (assemble: scol), if
+ * asked for: its running-integral and kernel parts apart with Kmat, else
+ * their sum */
+static void singular_column(const rows_job *jb, size_t i, double run, double ker)
+{
+  if (!jb->scol)
+    return;
+  if (jb->Kmat) {
+    jb->scol[i] = run;
+    jb->scol[jb->mesh->n + i] = ker;
+  } else {
+    jb->scol[i] = run + ker;
+  }
+}
+
 /* Axisymmetric row i: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
  * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
 static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *qw)
 {
   const sd_mesh *mesh = jb->mesh;
   const sd_singular *sg = jb->sg;
-  size_t N = mesh->n, np = mesh->npanels, pi = node_panel(mesh, i);
+  size_t np = mesh->npanels, pi = node_panel(mesh, i);
   int M = jb->M, status = SD_SUCCESS;
   double dg[SD_MAX_ORDER], r[SD_MAX_ORDER];
   double X = mesh->u[i], x = 1.0 + X;
@@ -138,12 +153,7 @@ static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *
       status = SD_EMAXITER;
     double run = sd_singular_running_axi(sg, X), ker = -gs * x * D;
     jb->b[i] -= sg->alpha * (run + ker);
-    if (jb->scol && jb->Kmat) {
-      jb->scol[i] = run;
-      jb->scol[N + i] = ker;
-    } else if (jb->scol) {
-      jb->scol[i] = run + ker;
-    }
+    singular_column(jb, i, run, ker);
   }
   return status;
 }
@@ -154,7 +164,7 @@ static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
 {
   const sd_mesh *mesh = jb->mesh;
   const sd_singular *sg = jb->sg;
-  size_t N = mesh->n, np = mesh->npanels, pi = node_panel(mesh, i);
+  size_t np = mesh->npanels, pi = node_panel(mesh, i);
   int M = jb->M;
   double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
   double X = mesh->u[i], Ximg = -2.0 - X;
@@ -187,12 +197,7 @@ static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
   double run = sing ? sd_singular_running(sg, X) : 0.0;
   double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
   jb->b[i] = sd_line_force_cumulative(X, jb->width) - sg->alpha * (run + ker);
-  if (jb->scol && jb->Kmat) {
-    jb->scol[i] = run;
-    jb->scol[N + i] = ker;
-  } else if (jb->scol) {
-    jb->scol[i] = run + ker;
-  }
+  singular_column(jb, i, run, ker);
   return SD_SUCCESS;
 }
 
