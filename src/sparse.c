@@ -33,11 +33,11 @@
 #include <umfpack.h>
 #include "softdrop.h"
 #include "internal.h"
-#include "lapack.h"
 
-/* one attempt at drop tolerance delta on the scaled matrix */
-static int attempt(const double *Amat, double *b, size_t N, double delta,
-                   const double *rs, const double *cs, double *rcond,
+/* one attempt at drop tolerance delta on the scaled matrix A~ and the
+ * scaled right-hand side bs; x = rs y goes to b on success */
+static int attempt(const double *Amat, const double *bs, double *b, size_t N,
+                   double delta, const double *rs, double *rcond,
                    double *corr, size_t *nonzeros, int *refinements)
 {
   int M = (int)N;
@@ -74,7 +74,7 @@ static int attempt(const double *Amat, double *b, size_t N, double delta,
     goto done;
   *rcond = Info[UMFPACK_RCOND];
   for (size_t i = 0; i < N; i++)
-    r[i] = b[i] * cs[i];
+    r[i] = bs[i];
   /* refine until x stops changing, or the backward error
    * ||b - A x|| / (||A|| ||x|| + ||b||) stalls */
   double anorm = 0.0, bnorm = 0.0;
@@ -100,10 +100,14 @@ static int attempt(const double *Amat, double *b, size_t N, double delta,
     }
     *refinements = it;
     /* the residual against the full scaled matrix */
+    /* extended, as in sd_dense_solve, but in one chain: the dense path's
+     * four-chain sum (system.c) moves this path's rounding estimate on
+     * the hardest test scene (S = 100, tol 1e-12) from 3.9e-13 to 2.0e-12,
+     * above that tol */
     double rn = 0.0;
     for (size_t i = 0; i < N; i++) {
       const double *row = Amat + N * i;
-      long double s = b[i] * cs[i]; /* extended, as in sd_dense_solve */
+      long double s = bs[i];
       for (size_t j = 0; j < N; j++)
         s -= (long double)row[j] * x[j];
       r[i] = (double)s;
@@ -149,22 +153,17 @@ int sd_sparse_solve(double *Amat, double *b, int M, double tol,
                     sd_system_workspace *sws, double *rcond, double *corr,
                     size_t *nonzeros, int *refinements)
 {
-  int info = 0;
-  double *rs = sws->rs, *cs = sws->cs;
-  double rowcnd, colcnd, amax;
-  dgeequ_(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
-  if (info != 0)
+  double *rs = sws->rs, *cs = sws->cs, *bs = sws->bcopy;
+  if (sd_equilibrate(Amat, M, rs, cs))
     return SD_ESING;
   size_t N = (size_t)M;
-  /* scaled A~_ij = cs_i a_ij rs_j (Amat holds the rows of A) */
   for (size_t i = 0; i < N; i++)
-    for (size_t j = 0; j < N; j++)
-      Amat[N * i + j] *= rs[j] * cs[i];
+    bs[i] = b[i] * cs[i];
   /* a refinement that does not converge retries with a drop tolerance 1000
    * times smaller (the jump of the solid tension, --young, needs it) */
   int status = SD_EMAXITER;
   for (double delta = 0.01 * sqrt(tol); delta > 1e-17; delta *= 1e-3) {
-    status = attempt(Amat, b, N, delta, rs, cs, rcond, corr, nonzeros, refinements);
+    status = attempt(Amat, bs, b, N, delta, rs, rcond, corr, nonzeros, refinements);
     if (status != SD_EMAXITER)
       break;
   }

@@ -282,6 +282,44 @@ int sd_assembly_choice(const sd_scene *scene, size_t N)
   return scene->assembly == SD_ASSEMBLY_SPARSE ? SD_ASSEMBLY_SPARSE : SD_ASSEMBLY_DENSE;
 }
 
+/* Row and column equilibration of the row-stored M x M matrix in place
+ * (LAPACK dgeequ on B = A^T): rs scales the rows of B (columns of A), cs
+ * its columns (rows of A), A~_ij = cs_i a_ij rs_j; A x = b becomes
+ * A~ y = cs b, x = rs y.  Shared by the dense and the sparse path. */
+int sd_equilibrate(double *Amat, int M, double *rs, double *cs)
+{
+  int info = 0;
+  double rowcnd, colcnd, amax;
+  dgeequ_(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
+  if (info != 0)
+    return SD_ESING;
+  for (int i = 0; i < M; i++)
+    for (int j = 0; j < M; j++)
+      Amat[(size_t)M * i + j] *= rs[j] * cs[i];
+  return SD_SUCCESS;
+}
+
+/* r = b - A x for the row-stored N x N matrix A, accumulated in long double
+ * (the dense refinement; four chains hide the x87 latency) */
+static void residual_extended(const double *A, size_t N, const double *b,
+                              const double *x, double *r)
+{
+  for (size_t i = 0; i < N; i++) {
+    const double *row = A + N * i;
+    long double a0 = b[i], a1 = 0.0L, a2 = 0.0L, a3 = 0.0L;
+    size_t j = 0;
+    for (; j + 3 < N; j += 4) {
+      a0 -= (long double)row[j] * x[j];
+      a1 -= (long double)row[j + 1] * x[j + 1];
+      a2 -= (long double)row[j + 2] * x[j + 2];
+      a3 -= (long double)row[j + 3] * x[j + 3];
+    }
+    for (; j < N; j++)
+      a0 -= (long double)row[j] * x[j];
+    r[i] = (double)((a0 + a1) + (a2 + a3));
+  }
+}
+
 /* Solve A x = b in place (x in b), A stored by rows (so B = A^T in
  * LAPACK's order, solved with trans T): row and column equilibration
  * (dgeequ), LU (dgetrf), reciprocal condition estimate of the equilibrated
@@ -304,15 +342,8 @@ int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
   int info = 0, one = 1;
   double *rs = sws->rs, *cs = sws->cs, *work = sws->work;
   int *ipiv = sws->ipiv, *iwork = sws->iwork;
-  double rowcnd, colcnd, amax;
-  dgeequ_(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
-  if (info != 0)
+  if (sd_equilibrate(Amat, M, rs, cs))
     return SD_ESING;
-  /* rs scales the rows of B (columns of A), cs its columns (rows of A);
-   * A x = b becomes B~^T y = cs b, x = rs y */
-  for (int i = 0; i < M; i++)
-    for (int j = 0; j < M; j++)
-      Amat[(size_t)M * i + j] *= rs[j] * cs[i];
   for (int i = 0; i < M; i++)
     b[i] *= cs[i];
   double anorm = dlange_("1", &M, &M, Amat, &M, work, 1);
@@ -329,20 +360,7 @@ int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
    * corrections stop halving; the last correction is kept */
   double *d = work; /* dgecon is done with it */
   for (int it = 0; it < 10; it++) {
-    for (int i = 0; i < M; i++) {
-      const double *row = A0 + (size_t)M * i;
-      long double a0 = bc[i], a1 = 0.0L, a2 = 0.0L, a3 = 0.0L; /* 4 chains: */
-      int j = 0;                                              /* x87 latency */
-      for (; j + 3 < M; j += 4) {
-        a0 -= (long double)row[j] * b[j];
-        a1 -= (long double)row[j + 1] * b[j + 1];
-        a2 -= (long double)row[j + 2] * b[j + 2];
-        a3 -= (long double)row[j + 3] * b[j + 3];
-      }
-      for (; j < M; j++)
-        a0 -= (long double)row[j] * b[j];
-      d[i] = (double)((a0 + a1) + (a2 + a3));
-    }
+    residual_extended(A0, (size_t)M, bc, b, d);
     dgetrs_("T", &M, &one, Amat, &M, ipiv, d, &M, &info, 1);
     double yn = 0.0, dn = 0.0;
     for (int j = 0; j < M; j++) {
@@ -350,15 +368,15 @@ int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
       yn = fmax(yn, fabs(b[j]));
       dn = fmax(dn, fabs(d[j]));
     }
-    if (corr)
-      for (int j = 0; j < M; j++)
-        corr[j] = rs[j] * d[j];
     if (!(dn > 1e-16 * yn) || !(dn < 0.5 * last))
       break;
     last = dn;
   }
-  for (int j = 0; j < M; j++)
+  for (int j = 0; j < M; j++) {
     b[j] *= rs[j];
+    if (corr)
+      corr[j] = rs[j] * d[j];
+  }
   return SD_SUCCESS;
 }
 
