@@ -34,12 +34,8 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res)
   for (size_t j = 0; j < m->npanels; j++) {
     size_t n = m->prule[j]->order, o = m->start[j];
     for (size_t q = 0; q < n; q++) {
-      double u = m->u[o + q], w = m->w[o + q];
-      sd_kernel_running_weights(m, j, u, r, ws);
-      double P = sol->P[j], x = 1.0 + u;
-      for (size_t i = 0; i < n; i++)
-        P += r[i] * sol->p[o + i] * (axi ? 1.0 + m->u[o + i] : 1.0);
-      P += sd_solution_singular_running(sol, u);
+      double u = m->u[o + q], w = m->w[o + q], x = 1.0 + u;
+      double P = sd_solution_running(sol, j, u, ws, r);
       double G = u < 0.0 ? sol->G_wet : sol->G_dry; /* the side's solid tension */
       double dh = s * sd_solution_slope_map(sol, (P - sd_solution_forcing(sol, u)) / (G * (axi ? x : 1.0)));
       el -= w * s * P * dh;

@@ -27,6 +27,10 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res);
 
 /* solution.c: F(x) = Int_0^x f (2D) or Int_0^r f s ds (axisymmetric) */
 double sd_solution_forcing(const sd_solution *sol, double u);
+/* P(u) = Int_0^x p (2D) or Q = Int_0^r p s ds (axisymmetric), u in panel
+ * j, the split-off part included; r: scratch of the panel's order */
+double sd_solution_running(const sd_solution *sol, size_t j, double u,
+                           sd_kernel_workspace *ws, double *r);
 /* alpha times the running integral of the split-off singular traction */
 double sd_solution_singular_running(const sd_solution *sol, double u);
 /* h'/sin(theta) from (P - F)/G per unit sin(theta) (nonlinear: exact) */

@@ -108,8 +108,8 @@ double sd_solution_forcing(const sd_solution *sol, double u)
 }
 
 /* P(x) = Int_0^x p (2D) or Q(r) = Int_0^r p s ds (axisymmetric) */
-static double running_integral(const sd_solution *sol, size_t j, double u,
-                               sd_kernel_workspace *ws, double *r)
+double sd_solution_running(const sd_solution *sol, size_t j, double u,
+                           sd_kernel_workspace *ws, double *r)
 {
   const sd_mesh *m = sol->mesh;
   sd_kernel_running_weights(m, j, u, r, ws);
@@ -152,7 +152,7 @@ double sd_solution_slope(const sd_solution *sol, double u)
     /* G h1' = P - F, or G r h1' = Q - F axisymmetric (h1' = 0 on the axis) */
     double den = sol->geometry == SD_GEOMETRY_AXI ? 1.0 + u : 1.0;
     v = (u < 0.0 ? 1.0 / sol->G_wet : 1.0 / sol->G_dry) *
-        (running_integral(sol, j, u, ws, r) - sd_solution_forcing(sol, u)) / den;
+        (sd_solution_running(sol, j, u, ws, r) - sd_solution_forcing(sol, u)) / den;
     if (den == 0.0)
       v = 0.0;
     v = sd_solution_slope_map(sol, v);
@@ -216,7 +216,7 @@ static double curvature(double u, void *vp)
     return p - sd_line_force(u, sol->width);
   double x = 1.0 + u;
   return p - sd_line_force_axi(u, sol->width) -
-         (running_integral(sol, cp->panel, u, cp->ws, cp->r) - sd_solution_forcing(sol, u)) /
+         (sd_solution_running(sol, cp->panel, u, cp->ws, cp->r) - sd_solution_forcing(sol, u)) /
              (x * x);
 }
 
@@ -244,7 +244,7 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
     double uprev = a, gprev = curvature(a, &cp);
     for (int s = 0; s <= ns; s++) {
       double us = s == ns ? b : a + (b - a) * s / ns;
-      double val = sign * c * (running_integral(sol, j, us, ws, r) -
+      double val = sign * c * (sd_solution_running(sol, j, us, ws, r) -
                                sd_solution_forcing(sol, us)) / (axi ? 1.0 + us : 1.0);
       if (val > *best) {
         *best = val;
@@ -264,7 +264,7 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
           if (gsl_root_test_interval(lo, hi, 0.0, 1e-15) == GSL_SUCCESS)
             break;
         }
-        double v = sign * c * (running_integral(sol, j, root, ws, r) -
+        double v = sign * c * (sd_solution_running(sol, j, root, ws, r) -
                                sd_solution_forcing(sol, root)) / (axi ? 1.0 + root : 1.0);
         if (v > *best) {
           *best = v;
