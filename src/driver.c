@@ -140,7 +140,8 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   if (status)
     goto done;
   res->stage = "heights h(0), h(1)";
-  res->unknowns = mesh->n;
+  res->unknowns = sol->unknowns;
+  res->nodes = mesh->n;
   res->rcond = sol->rcond;
   res->nonzeros = sol->nonzeros;
   res->seconds_assembly = sol->seconds_assembly;

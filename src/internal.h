@@ -62,6 +62,28 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
 /* the row p_r(0-) - p_r(0+) = 0 of a bordered system (N entries) */
 int sd_continuity_row(const sd_mesh *mesh, double *row);
 
+/* system.c: the rows of one (small) mesh, for the compression: the scene's
+ * part of an assembly */
+typedef struct {
+  int axi;
+  double k_wet, k_dry, width;
+  const sd_singular *sg;
+} sd_assembly_ctx;
+int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
+                     double *Amat, double *b);
+
+/* compress.c: the graded levels round the contact line compressed (RCIP);
+ * alloc gives NULL when the mesh has no chain of levels worth it */
+typedef struct sd_compress sd_compress;
+sd_compress *sd_compress_alloc(const sd_mesh *mesh);
+void sd_compress_free(sd_compress *c);
+size_t sd_compress_unknowns(const sd_compress *c);
+/* solve; p and dp (the last refinement correction) on the fine nodes */
+int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
+                      sd_system_workspace *sws, double *p, double *dp,
+                      double *rcond, double *seconds_assembly,
+                      double *seconds_factor);
+
 /* driver.c */
 double sd_clock(void); /* monotonic seconds */
 

@@ -28,6 +28,7 @@ void sd_scene_set_default(sd_scene *s)
   s->tol = 1e-8;
   s->method = SD_METHOD_BIE;
   s->assembly = SD_ASSEMBLY_AUTO;
+  s->compression = SD_COMPRESSION_AUTO;
   s->young_deg = 90.0;
   s->nonlinear = 0;
   s->fixed_volume = 0;

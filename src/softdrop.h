@@ -36,6 +36,10 @@ typedef enum {
   SD_ASSEMBLY_DENSE = 1,
   SD_ASSEMBLY_SPARSE = 2
 } sd_assembly;
+typedef enum {
+  SD_COMPRESSION_AUTO = 0, /* compress the graded levels when the scene allows */
+  SD_COMPRESSION_OFF = 1   /* solve the fine system */
+} sd_compression;
 
 /* ---- scene: the inputs of one configuration (MODEL.md, Scene and units) */
 typedef struct {
@@ -46,6 +50,7 @@ typedef struct {
   double tol;         /* target relative accuracy */
   sd_method method;
   sd_assembly assembly;
+  sd_compression compression;
   double young_deg;   /* Young's angle, degrees */
   int nonlinear;
   int fixed_volume;
@@ -151,6 +156,7 @@ typedef struct {
   double seconds_assembly, seconds_factor; /* where the time went */
   size_t nonzeros;     /* entries kept in the factored matrix (dense: N^2) */
   int refinements;     /* sparse path: refinement steps against the full matrix */
+  size_t unknowns;     /* of the solved system (compressed: fewer than the nodes) */
   int nonlinear;       /* --nonlinear: p depends on theta; p1 = p / sin_theta */
   double sin_theta;    /* the sin(theta) of that solve */
 } sd_solution;
@@ -208,7 +214,8 @@ typedef struct {
   double h0, h1;
   double F_el, F_S, F_gamma, area; /* area: 2D */
   double volume;                   /* axisymmetric */
-  size_t unknowns;
+  size_t unknowns; /* of the solved system */
+  size_t nodes;    /* of the mesh the traction is known on */
   double seconds;
   double error_estimate;
   double rcond;

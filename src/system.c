@@ -35,6 +35,7 @@ sd_solution *sd_solution_alloc(const sd_mesh *mesh)
     return NULL;
   s->mesh = mesh;
   s->sin_theta = 1.0;
+  s->unknowns = mesh->n;
   s->p = calloc(mesh->n, sizeof(double));
   s->P = calloc(mesh->npanels + 1, sizeof(double));
   s->dp = calloc(mesh->n + 1, sizeof(double)); /* + 1: alpha, bordered */
@@ -238,6 +239,13 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
   return status;
 }
 
+
+int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
+                     double *Amat, double *b)
+{
+  return assemble(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
+                  Amat, NULL, b, NULL, (int)mesh->n);
+}
 
 sd_system_workspace *sd_system_workspace_alloc(size_t nmax)
 {
@@ -463,6 +471,29 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   if (!sws || (bordered && !scol)) {
     status = SD_ENOMEM;
     goto done;
+  }
+  sol->unknowns = Nb;
+  if (!bordered && scene->compression == SD_COMPRESSION_AUTO &&
+      sd_assembly_choice(scene, N) == SD_ASSEMBLY_DENSE) {
+    /* the graded levels compressed (compress.c); the traction comes back
+     * on the fine nodes */
+    sd_compress *cz = sd_compress_alloc(mesh);
+    if (cz) {
+      sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
+                             1.5 * S * sol->G_dry, scene->width, &sol->sing};
+      sol->unknowns = sd_compress_unknowns(cz);
+      status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &sol->rcond,
+                                 &sol->seconds_assembly, &sol->seconds_factor);
+      sd_compress_free(cz);
+      sol->nonzeros = sol->unknowns * sol->unknowns;
+      sol->dp[N] = 0.0;
+      for (size_t j = 0; j < N && !status; j++)
+        if (!isfinite(sol->p[j]))
+          status = SD_ENAN;
+      if (!status)
+        sd_solution_running_ends(sol);
+      goto done;
+    }
   }
   double *Amat = sws->Amat, *b = sws->b;
   if (bordered)

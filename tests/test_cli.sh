@@ -108,9 +108,9 @@ inorder=$(tail -n +2 "$tmp/sw" | cut -f2 | tr '\n' ' ')
 [ $rc -eq 0 ] && [ "$rows" -eq 5 ] && [ "$sorted" = "$inorder" ] && head -1 "$tmp/sw" | grep -q "^geometry.softness" &&
   ok "sweep: header and 5 rows in order ($inorder)" || bad "sweep: rc=$rc rows=$rows $(cat "$tmp/swe")"
 for k in 1 2; do "$SOFTDROP" sweep --width 0 --from 1e-3 --to 1e1 --points 5 --shard $k/2 --output "$tmp/sh$k" 2>/dev/null; done
-strip() { cut -f1-21,23-25,28,29 "$1"; }
+strip() { cut -f1-21,23-25,28-30 "$1"; }
 if [ -e "$tmp/sh1" ] && [ ! -e "$tmp/sh1.partial" ] &&
-   [ "$( { tail -n +2 "$tmp/sh1"; tail -n +2 "$tmp/sh2"; } | cut -f1-21,23-25,28,29 | sort -t"$(printf '\t')" -k2,2g)" = "$(tail -n +2 "$tmp/sw" | cut -f1-21,23-25,28,29)" ]; then
+   [ "$( { tail -n +2 "$tmp/sh1"; tail -n +2 "$tmp/sh2"; } | cut -f1-21,23-25,28-30 | sort -t"$(printf '\t')" -k2,2g)" = "$(tail -n +2 "$tmp/sw" | cut -f1-21,23-25,28-30)" ]; then
   ok "sweep shards 1/2 + 2/2 sorted give the one-run table"
 else bad "sweep shards do not recombine"; fi
 expect_bad "--vary must be one of" sweep --vary colour --from 1 --to 2 --points 3
@@ -119,7 +119,7 @@ expect_bad "sweep point 1" sweep --from 1e-13 --to 1 --points 3
 expect_bad "--shard" sweep --from 1e-3 --to 1 --points 3 --shard 3/2
 expect_bad "--output" sweep --from 1e-3 --to 1e-2 --points 2 --output /nonexistent-dir/t.tsv
 "$SOFTDROP" sweep --width 0 --from 1e-3 --to 1e-2 --points 2 --table csv >"$tmp/c" 2>/dev/null
-[ "$(head -1 "$tmp/c" | tr -cd , | wc -c)" -eq 28 ] && ok "sweep --table csv: 29 columns" || bad "csv columns"
+[ "$(head -1 "$tmp/c" | tr -cd , | wc -c)" -eq 29 ] && ok "sweep --table csv: 30 columns" || bad "csv columns"
 "$SOFTDROP" sweep --width 0 --from 1e-3 --to 1e-2 --points 2 --table jsonl >"$tmp/j" 2>/dev/null
 [ "$(grep -c '^{"geometry"' "$tmp/j")" -eq 2 ] && ok "sweep --table jsonl: one object a line" || bad "jsonl rows"
 
@@ -140,7 +140,7 @@ kill -INT $pid
 wait $pid
 rc=$?
 rows=$(tail -n +2 "$tmp/int.tsv.partial" 2>/dev/null | wc -l)
-whole=$(awk -F"\t" 'NF != 29 { bad++ } END { print bad + 0 }' "$tmp/int.tsv.partial" 2>/dev/null)
+whole=$(awk -F"\t" 'NF != 30 { bad++ } END { print bad + 0 }' "$tmp/int.tsv.partial" 2>/dev/null)
 if [ $rc -eq 130 ] && [ "$rows" -ge 1 ] && [ "$whole" = 0 ] && [ ! -e "$tmp/int.tsv" ] && grep -q interrupted "$tmp/ie"; then
   ok "sweep interrupted by SIGINT: exit 130, $rows whole rows kept in FILE.partial"
 else bad "sweep SIGINT: rc=$rc rows=$rows badlines=$whole $(cat "$tmp/ie")"; fi

@@ -21,6 +21,7 @@ static void rounding_agrees(double S, double c, double A, double young, double t
   sd_mesh_params par;
   sd_mesh_params_for_tol(tol, &par);
   sd_mesh *m = sd_mesh_alloc(&s, &par);
+  s.compression = SD_COMPRESSION_OFF; /* the two factorizations of one fine system */
   sd_result d, p;
   sd_solution *sol;
   s.assembly = SD_ASSEMBLY_DENSE;

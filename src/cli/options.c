@@ -90,6 +90,12 @@ int cli_apply(cli_options *o, const char *key, const char *value,
     else BAD("%s%s--assembly must be dense, sparse or auto, got '%s'", w, sep, value);
     return 0;
   }
+  if (!strcmp(key, "compression")) {
+    if (!strcmp(value, "auto")) o->scene.compression = SD_COMPRESSION_AUTO;
+    else if (!strcmp(value, "off")) o->scene.compression = SD_COMPRESSION_OFF;
+    else BAD("%s%s--compression must be auto or off, got '%s'", w, sep, value);
+    return 0;
+  }
   if (!strcmp(key, "fft-far-field")) {
     if (strcmp(value, "subtract") && strcmp(value, "none"))
       BAD("%s%s--fft-far-field must be subtract or none, got '%s'", w, sep, value);

@@ -85,6 +85,7 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
     add_num(f, "dF_total", g, r->dF_total);
   }
   add_num(f, "ferr", e, r->ferr);
+  add_num(f, "nodes", "%.0f", (double)r->nodes);
   if (status)
     add_text(f, "status", status);
 }

@@ -1,0 +1,610 @@
+/* compress.c: recursive compression of the graded levels round the contact
+ * line (Helsing's RCIP, written as nested block eliminations).
+ *
+ * The mesh grades geometrically toward the contact line, ratio 2, from a
+ * direct zone |u| <= d_1 (the force core, or the first panel at A = 0)
+ * out to d_J <= 1/2: the breakpoints d_0 < d_1 < ... < d_J with
+ * d_j >= 2 d_{j-1}.  Zone j (|u| <= d_j, every fine panel) is represented
+ * on C_j: per side one Gauss panel of the mesh order over [0, d_{j-1}]
+ * (interpolated) and the fine panel [d_{j-1}, d_j] itself.  Whatever lies
+ * outside zone j sees the zone's inner part from at least d_{j-1} away,
+ * over a length d_{j-1}: the kernels (1/(x-y), the running integral's
+ * constant) are smooth there and their Legendre interpolants converge like
+ * (3 + sqrt 8)^-n, so the fine system restricted to zone j acts on the
+ * outside through
+ *     R_j = Q_j M_j^-1 P_j  (4n x 4n),   y_j = Q_j M_j^-1 b_j,
+ * P_j the interpolation from C_j to the fine nodes, Q_j = W_c^-1 P_j^T W_f
+ * its weighted transpose (Q_j P_j = I exactly).  Adding the two panels
+ * B = [d_j, d_{j+1}] is a 6n-point problem on C_j + B, with L its matrix
+ * (assembled by system.c on that small mesh):
+ *     U = R_j L_CB,  S = L_BB - L_BC U,
+ *     R_b = [R_j + U S^-1 L_BC R_j, -U S^-1; -S^-1 L_BC R_j, S^-1],
+ *     p_B = S^-1 (b_B - L_BC y_j),  y_b = (y_j - U p_B, p_B),
+ * and R_{j+1} = Q_cb R_b P_cb, y_{j+1} = Q_cb y_b with P_cb the
+ * interpolation from C_{j+1} to C_j + B.  The global system keeps the fine
+ * panels outside zone J and C_J, its C rows replaced by
+ *     p~_C + R_J M_CO p_O = y_J
+ * (p~_C = Q_J p: what the outside sees of the zone).  The fine traction of
+ * the zone is reconstructed level by level on the way back down (the field
+ * from outside each zone interpolated from C_j), so everything read from
+ * the solution works on the fine mesh as before.  The solved system has
+ * the size of a mesh that stops at d_J: about 4n unknowns for all the
+ * decades between the molecular width and the drop.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "softdrop.h"
+#include "internal.h"
+#include "lapack.h"
+
+/* row-major C (m x n) = A (m x k) B (k x n) + beta C */
+static void mm(int m, int n, int k, const double *A, const double *B,
+               double beta, double *C)
+{
+  double one = 1.0;
+  if (m == 0 || n == 0)
+    return;
+  dgemm_("N", "N", &n, &m, &k, &one, B, &n, A, &k, &beta, C, &n, 1, 1);
+}
+
+/* an equilibrated LU of a row-major square matrix, kept for later solves */
+typedef struct {
+  int n;
+  double *a, *rs, *cs;
+  int *ipiv;
+} lu_t;
+
+static void lu_free(lu_t *f)
+{
+  free(f->a); free(f->rs); free(f->cs); free(f->ipiv);
+  memset(f, 0, sizeof *f);
+}
+
+/* takes A (row-major, n x n, malloc'ed) */
+static int lu_factor(lu_t *f, double *A, int n)
+{
+  int info = 0;
+  f->n = n;
+  f->a = A;
+  f->rs = malloc(n * sizeof(double));
+  f->cs = malloc(n * sizeof(double));
+  f->ipiv = malloc(n * sizeof(int));
+  if (!f->rs || !f->cs || !f->ipiv)
+    return SD_ENOMEM;
+  if (sd_equilibrate(A, n, f->rs, f->cs))
+    return SD_ESING;
+  dgetrf_(&n, &n, A, &n, f->ipiv, &info);
+  return info ? SD_ESING : SD_SUCCESS;
+}
+
+/* B (row-major, n x nrhs) := A^-1 B */
+static int lu_solve(const lu_t *f, double *B, int nrhs)
+{
+  int n = f->n, info = 0;
+  double *t = malloc((size_t)n * nrhs * sizeof(double));
+  if (!t)
+    return SD_ENOMEM;
+  for (int i = 0; i < n; i++)
+    for (int r = 0; r < nrhs; r++)
+      t[(size_t)r * n + i] = f->cs[i] * B[(size_t)i * nrhs + r];
+  dgetrs_("T", &n, &nrhs, f->a, &n, f->ipiv, t, &n, &info, 1);
+  for (int i = 0; i < n; i++)
+    for (int r = 0; r < nrhs; r++)
+      B[(size_t)i * nrhs + r] = f->rs[i] * t[(size_t)r * n + i];
+  free(t);
+  return info ? SD_ESING : SD_SUCCESS;
+}
+
+/* the interpolation (nf x nc, row-major) from coarse panels (Gauss nodes of
+ * order n on [ca, cb]; exact ones coincide with a fine panel) to the nodes
+ * of the fine mesh; its weighted transpose Q = W_c^-1 P^T W_f (nc x nf) */
+static void prolongation(const sd_mesh *fine, int ncp, const double *ca,
+                         const double *cb, const sd_rule *rule, double *P,
+                         double *Q)
+{
+  size_t n = rule->order, nc = ncp * n, nf = fine->n;
+  double L[SD_MAX_ORDER];
+  memset(P, 0, nf * nc * sizeof(double));
+  for (size_t i = 0; i < nf; i++) {
+    double u = fine->u[i];
+    int c = 0;
+    while (c + 1 < ncp && u > cb[c])
+      c++;
+    double half = 0.5 * (cb[c] - ca[c]), mid = 0.5 * (cb[c] + ca[c]);
+    sd_rule_lagrange(rule, (u - mid) / half, L);
+    for (size_t m = 0; m < n; m++)
+      P[i * nc + c * n + m] = L[m];
+  }
+  for (size_t c = 0; c < nc; c++) {
+    double wc = 0.5 * (cb[c / n] - ca[c / n]) * rule->w[c % n];
+    for (size_t i = 0; i < nf; i++)
+      Q[c * nf + i] = fine->w[i] * P[i * nc + c] / wc;
+  }
+}
+
+/* the four panels of C_j: [-d_j, -d_{j-1}], [-d_{j-1}, 0], [0, d_{j-1}],
+ * [d_{j-1}, d_j]; and the six of C_j + B */
+static void c_panels(double dm, double d, double *a, double *b)
+{
+  a[0] = -d;  b[0] = -dm;
+  a[1] = -dm; b[1] = 0.0;
+  a[2] = 0.0; b[2] = dm;
+  a[3] = dm;  b[3] = d;
+}
+
+static sd_mesh *panels_mesh(int np, const double *a, const double *b, int n)
+{
+  int ord[8];
+  for (int i = 0; i < np; i++)
+    ord[i] = n;
+  return sd_mesh_alloc_panels(np, a, b, ord);
+}
+
+typedef struct {
+  double *R, *y;          /* R_j (4n x 4n), y_j (4n) */
+  double *U, *Lbc, *Lcb;  /* R_j L_CB (4n x 2n), L_BC (2n x 4n), L_CB */
+  double *bB, *Pcb;       /* b on B (2n), P_cb (6n x 4n) */
+  lu_t S;                 /* the Schur complement (2n) */
+} level_t;
+
+struct sd_compress {
+  const sd_mesh *mesh;
+  int n, J;
+  size_t c0, i0;     /* first dry panel; d_j = ub[c0 + i0 + j] */
+  level_t *lev;      /* j = 1 .. J-1 */
+  lu_t Z;            /* M_1, the direct zone */
+  double *P1, *bZ;   /* P_1 (nZ x 4n), b_1 */
+  size_t z0, nZ;     /* fine nodes of the direct zone */
+  double *RJ, *yJ;   /* R_J, y_J */
+};
+
+static double dist(const sd_mesh *m, size_t c0, size_t i)
+{
+  return m->ub[c0 + i];
+}
+
+/* the levels of the mesh: 0 when it has no graded chain to compress (the
+ * caller solves the fine system) */
+static int find_levels(const sd_mesh *m, int n, size_t *c0_out, size_t *i0_out)
+{
+  size_t np = m->npanels, c0 = 0;
+  while (c0 < np && m->ua[c0] != 0.0)
+    c0++;
+  if (c0 == 0 || c0 >= np)
+    return 0;
+  /* the chain must be mirrored on the wet side, of one order, and leave
+   * panels outside it on both sides */
+  size_t imax = 0;
+  int found = 0;
+  for (size_t i = 0; c0 + i + 1 < np && i + 2 <= c0; i++) {
+    double d = dist(m, c0, i);
+    if (d > 0.5)
+      break;
+    if (m->ua[c0 - 1 - i] != -d || (int)m->prule[c0 + i]->order != n ||
+        (int)m->prule[c0 - 1 - i]->order != n)
+      break;
+    imax = i;
+    found = 1;
+  }
+  if (!found)
+    return 0;
+  size_t i0 = imax;
+  while (i0 > 0 && dist(m, c0, i0) >= 1.999 * dist(m, c0, i0 - 1))
+    i0--;
+  /* the direct zone's panels must be of the order too */
+  for (size_t i = 0; i < i0; i++)
+    if ((int)m->prule[c0 + i]->order != n)
+      return 0;
+  *c0_out = c0;
+  *i0_out = i0;
+  return (int)(imax - i0);
+}
+
+sd_compress *sd_compress_alloc(const sd_mesh *mesh)
+{
+  if (mesh->npanels < 4)
+    return NULL;
+  int n = (int)mesh->prule[0]->order;
+  size_t c0, i0;
+  int J = find_levels(mesh, n, &c0, &i0);
+  if (J < 2)
+    return NULL;
+  sd_compress *c = calloc(1, sizeof *c);
+  if (!c)
+    return NULL;
+  c->mesh = mesh;
+  c->n = n;
+  c->J = J;
+  c->c0 = c0;
+  c->i0 = i0;
+  c->lev = calloc(J, sizeof(level_t));
+  if (!c->lev) {
+    free(c);
+    return NULL;
+  }
+  return c;
+}
+
+void sd_compress_free(sd_compress *c)
+{
+  if (!c)
+    return;
+  for (int j = 0; j < c->J; j++) {
+    level_t *l = &c->lev[j];
+    free(l->R); free(l->y); free(l->U); free(l->Lbc); free(l->Lcb);
+    free(l->bB); free(l->Pcb);
+    lu_free(&l->S);
+  }
+  free(c->lev);
+  lu_free(&c->Z);
+  free(c->P1); free(c->bZ); free(c->RJ); free(c->yJ);
+  free(c);
+}
+
+size_t sd_compress_unknowns(const sd_compress *c)
+{
+  const sd_mesh *m = c->mesh;
+  size_t dJ = c->i0 + c->J; /* index of d_J */
+  size_t wet_out = m->start[c->c0 - 1 - dJ];    /* nodes before zone J */
+  size_t dry_out = m->n - m->start[c->c0 + dJ + 1];
+  return wet_out + 4 * (size_t)c->n + dry_out;
+}
+
+/* the direct zone and the levels: R_j, y_j up to R_J, y_J */
+static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
+{
+  const sd_mesh *m = c->mesh;
+  int n = c->n, n2 = 2 * n, n4 = 4 * n, n6 = 6 * n, status = SD_ENOMEM;
+  size_t c0 = c->c0, i0 = c->i0;
+  const sd_rule *rule = m->prule[c0];
+  double ca[6], cb[6];
+  sd_mesh *lm = NULL;
+  double *A = NULL, *b = NULL, *Q = NULL, *X = NULL, *Rb = NULL, *T = NULL;
+  /* the direct zone: every fine panel within d_1 */
+  size_t pa = c0 - 2 - i0, pb = c0 + i0 + 1; /* its first and last panel */
+  c->z0 = m->start[pa];
+  c->nZ = m->start[pb + 1] - c->z0;
+  int nZ = (int)c->nZ;
+  {
+    int *ord = malloc((pb - pa + 1) * sizeof(int));
+    if (!ord)
+      goto done;
+    for (size_t j = pa; j <= pb; j++)
+      ord[j - pa] = (int)m->prule[j]->order;
+    lm = sd_mesh_alloc_panels(pb - pa + 1, m->ua + pa, m->ub + pa, ord);
+    free(ord);
+  }
+  if (!lm)
+    goto done;
+  A = malloc((size_t)nZ * nZ * sizeof(double));
+  c->bZ = malloc(nZ * sizeof(double));
+  c->P1 = malloc((size_t)nZ * n4 * sizeof(double));
+  Q = malloc((size_t)nZ * n4 * sizeof(double) + (size_t)n6 * n4 * sizeof(double));
+  double *R = malloc((size_t)nZ * (n4 + 1) * sizeof(double));
+  c->RJ = malloc((size_t)n4 * n4 * sizeof(double));
+  c->yJ = malloc(n4 * sizeof(double));
+  if (!A || !c->bZ || !c->P1 || !Q || !R || !c->RJ || !c->yJ) {
+    free(R);
+    goto done;
+  }
+  status = sd_assemble_mesh(ctx, lm, A, c->bZ);
+  if (status) {
+    free(R);
+    goto done;
+  }
+  c_panels(dist(m, c0, i0), dist(m, c0, i0 + 1), ca, cb);
+  prolongation(lm, 4, ca, cb, rule, c->P1, Q);
+  status = lu_factor(&c->Z, A, nZ);
+  A = NULL; /* owned by the factor */
+  if (status) {
+    free(R);
+    goto done;
+  }
+  /* M_1^-1 [P_1, b_1], then Q_1 of it: R_1 and y_1 */
+  for (int i = 0; i < nZ; i++) {
+    memcpy(R + (size_t)i * (n4 + 1), c->P1 + (size_t)i * n4, n4 * sizeof(double));
+    R[(size_t)i * (n4 + 1) + n4] = c->bZ[i];
+  }
+  status = lu_solve(&c->Z, R, n4 + 1);
+  if (status) {
+    free(R);
+    goto done;
+  }
+  double *Ry = malloc((size_t)n4 * (n4 + 1) * sizeof(double));
+  if (!Ry) {
+    free(R);
+    status = SD_ENOMEM;
+    goto done;
+  }
+  mm(n4, n4 + 1, nZ, Q, R, 0.0, Ry);
+  free(R);
+  for (int i = 0; i < n4; i++) {
+    memcpy(c->RJ + (size_t)i * n4, Ry + (size_t)i * (n4 + 1), n4 * sizeof(double));
+    c->yJ[i] = Ry[(size_t)i * (n4 + 1) + n4];
+  }
+  free(Ry);
+  sd_mesh_free(lm);
+  lm = NULL;
+  /* the levels: C_j + B_j, j = 1 .. J-1 */
+  X = malloc((size_t)n6 * n6 * sizeof(double));
+  Rb = malloc((size_t)n6 * n6 * sizeof(double));
+  T = malloc((size_t)n6 * n4 * sizeof(double));
+  A = malloc((size_t)n6 * n6 * sizeof(double));
+  b = malloc(n6 * sizeof(double));
+  if (!X || !Rb || !T || !A || !b) {
+    status = SD_ENOMEM;
+    goto done;
+  }
+  for (int j = 1; j < c->J; j++) {
+    level_t *l = &c->lev[j];
+    double dm = dist(m, c0, i0 + j - 1), d = dist(m, c0, i0 + j),
+           dp = dist(m, c0, i0 + j + 1);
+    double la[6] = {-dp, -d, -dm, 0.0, dm, d}, lb[6] = {-d, -dm, 0.0, dm, d, dp};
+    status = SD_ENOMEM;
+    lm = panels_mesh(6, la, lb, n);
+    l->R = c->RJ;  /* R_j, y_j move into the level; new ones for j+1 */
+    l->y = c->yJ;
+    c->RJ = malloc((size_t)n4 * n4 * sizeof(double));
+    c->yJ = malloc(n4 * sizeof(double));
+    l->U = malloc((size_t)n4 * n2 * sizeof(double));
+    l->Lbc = malloc((size_t)n2 * n4 * sizeof(double));
+    l->Lcb = malloc((size_t)n4 * n2 * sizeof(double));
+    l->bB = malloc(n2 * sizeof(double));
+    l->Pcb = malloc((size_t)n6 * n4 * sizeof(double));
+    double *Sm = malloc((size_t)n2 * n2 * sizeof(double));
+    if (!lm || !c->RJ || !c->yJ || !l->U || !l->Lbc || !l->Lcb || !l->bB ||
+        !l->Pcb || !Sm) {
+      free(Sm);
+      goto done;
+    }
+    status = sd_assemble_mesh(ctx, lm, A, b);
+    if (status) {
+      free(Sm);
+      goto done;
+    }
+    /* local nodes: B = panels 0 and 5, C = panels 1..4 (in C_j's order) */
+#define BI(r) ((r) < n ? (r) : (r) + n4)
+    for (int r = 0; r < n2; r++) {
+      l->bB[r] = b[BI(r)];
+      for (int s = 0; s < n4; s++) {
+        l->Lbc[(size_t)r * n4 + s] = A[(size_t)BI(r) * n6 + n + s];
+        l->Lcb[(size_t)s * n2 + r] = A[(size_t)(n + s) * n6 + BI(r)];
+      }
+      for (int s = 0; s < n2; s++)
+        Sm[(size_t)r * n2 + s] = A[(size_t)BI(r) * n6 + BI(s)];
+    }
+    mm(n4, n2, n4, l->R, l->Lcb, 0.0, l->U);
+    mm(n2, n2, n4, l->Lbc, l->U, -1.0, Sm); /* L_BC U - L_BB */
+    for (int r = 0; r < n2 * n2; r++)
+      Sm[r] = -Sm[r]; /* S = L_BB - L_BC U */
+    status = lu_factor(&l->S, Sm, n2);
+    if (status)
+      goto done;
+    /* V = S^-1 L_BC R_j (2n x 4n), in Rb's B rows */
+    double *V = X; /* scratch */
+    mm(n2, n4, n4, l->Lbc, l->R, 0.0, V);
+    if ((status = lu_solve(&l->S, V, n4)))
+      goto done;
+    /* R_b in C + B order (rows and columns: C 0..4n-1, B 4n..6n-1) */
+    double *RbCC = Rb;
+    for (int r = 0; r < n4; r++)
+      memcpy(RbCC + (size_t)r * n6, l->R + (size_t)r * n4, n4 * sizeof(double));
+    /* C,C: R_j + U V; C,B: -U S^-1; B,C: -V; B,B: S^-1 */
+    double *tmp = malloc((size_t)n4 * n4 * sizeof(double));
+    double *Si = malloc((size_t)n2 * n2 * sizeof(double));
+    double *US = malloc((size_t)n4 * n2 * sizeof(double));
+    if (!tmp || !Si || !US) {
+      free(tmp); free(Si); free(US);
+      status = SD_ENOMEM;
+      goto done;
+    }
+    mm(n4, n4, n2, l->U, V, 0.0, tmp);
+    for (int r = 0; r < n2 * n2; r++)
+      Si[r] = (r / n2 == r % n2) ? 1.0 : 0.0;
+    if ((status = lu_solve(&l->S, Si, n2))) {
+      free(tmp); free(Si); free(US);
+      goto done;
+    }
+    mm(n4, n2, n2, l->U, Si, 0.0, US);
+    for (int r = 0; r < n4; r++) {
+      for (int s = 0; s < n4; s++)
+        Rb[(size_t)r * n6 + s] += tmp[(size_t)r * n4 + s];
+      for (int s = 0; s < n2; s++)
+        Rb[(size_t)r * n6 + n4 + s] = -US[(size_t)r * n2 + s];
+    }
+    for (int r = 0; r < n2; r++) {
+      for (int s = 0; s < n4; s++)
+        Rb[(size_t)(n4 + r) * n6 + s] = -V[(size_t)r * n4 + s];
+      for (int s = 0; s < n2; s++)
+        Rb[(size_t)(n4 + r) * n6 + n4 + s] = Si[(size_t)r * n2 + s];
+    }
+    free(tmp); free(Si); free(US);
+    /* y_b: p_B = S^-1 (b_B - L_BC y_j), p~_C = y_j - U p_B */
+    double yb[6 * SD_MAX_ORDER];
+    for (int r = 0; r < n2; r++) {
+      double s = l->bB[r];
+      for (int q = 0; q < n4; q++)
+        s -= l->Lbc[(size_t)r * n4 + q] * l->y[q];
+      yb[n4 + r] = s;
+    }
+    if ((status = lu_solve(&l->S, yb + n4, 1)))
+      goto done;
+    for (int r = 0; r < n4; r++) {
+      double s = l->y[r];
+      for (int q = 0; q < n2; q++)
+        s -= l->U[(size_t)r * n2 + q] * yb[n4 + q];
+      yb[r] = s;
+    }
+    /* P_cb, Q_cb from C_{j+1} to the local mesh; reorder to C + B */
+    double cA[4], cB[4];
+    c_panels(d, dp, cA, cB);
+    double *Pl = T, *Ql = Q; /* local order (6n x 4n), (4n x 6n) */
+    prolongation(lm, 4, cA, cB, rule, Pl, Ql);
+    for (int r = 0; r < n6; r++) {
+      int dst = r < n ? n4 + r : (r < 5 * n ? r - n : r);
+      /* local node r -> position dst in C + B order (B: wet then dry) */
+      memcpy(l->Pcb + (size_t)dst * n4, Pl + (size_t)r * n4, n4 * sizeof(double));
+    }
+    /* Q in C + B column order: X (4n x 6n) */
+    for (int q = 0; q < n4; q++)
+      for (int r = 0; r < n6; r++) {
+        int dst = r < n ? n4 + r : (r < 5 * n ? r - n : r);
+        X[(size_t)q * n6 + dst] = Ql[(size_t)q * n6 + r];
+      }
+    /* R_{j+1} = Q_cb R_b P_cb, y_{j+1} = Q_cb y_b */
+    mm(n6, n4, n6, Rb, l->Pcb, 0.0, T);
+    mm(n4, n4, n6, X, T, 0.0, c->RJ);
+    mm(n4, 1, n6, X, yb, 0.0, c->yJ);
+#undef BI
+    sd_mesh_free(lm);
+    lm = NULL;
+  }
+  status = SD_SUCCESS;
+done:
+  sd_mesh_free(lm);
+  free(A); free(b); free(Q); free(X); free(Rb); free(T);
+  return status;
+}
+
+/* From the field e (on C_J) that the outside makes in zone J, the fine
+ * traction of the zone, level by level down to the direct zone; without
+ * the right-hand side (with_rhs 0) the same map for a correction. */
+static int reconstruct(const sd_compress *c, const double *eJ, int with_rhs,
+                       double *p)
+{
+  const sd_mesh *m = c->mesh;
+  int n = c->n, n2 = 2 * n, n4 = 4 * n, n6 = 6 * n, status;
+  size_t c0 = c->c0, i0 = c->i0;
+  double e[4 * SD_MAX_ORDER], pe[6 * SD_MAX_ORDER], yC[4 * SD_MAX_ORDER],
+      pB[2 * SD_MAX_ORDER];
+  memcpy(e, eJ, n4 * sizeof(double));
+  for (int j = c->J - 1; j >= 1; j--) {
+    const level_t *l = &c->lev[j];
+    mm(n6, 1, n4, l->Pcb, e, 0.0, pe);
+    /* the zone j's compressed answer to the field: y_j - R_j pe_C */
+    for (int r = 0; r < n4; r++) {
+      double s = with_rhs ? l->y[r] : 0.0;
+      for (int q = 0; q < n4; q++)
+        s -= l->R[(size_t)r * n4 + q] * pe[q];
+      yC[r] = s;
+    }
+    for (int r = 0; r < n2; r++) {
+      double s = (with_rhs ? l->bB[r] : 0.0) - pe[n4 + r];
+      for (int q = 0; q < n4; q++)
+        s -= l->Lbc[(size_t)r * n4 + q] * yC[q];
+      pB[r] = s;
+    }
+    if ((status = lu_solve(&l->S, pB, 1)))
+      return status;
+    size_t wet = m->start[c0 - 2 - i0 - j], dry = m->start[c0 + i0 + j + 1];
+    memcpy(p + wet, pB, n * sizeof(double));
+    memcpy(p + dry, pB + n, n * sizeof(double));
+    /* the field in zone j: from outside zone j+1 and from B */
+    for (int r = 0; r < n4; r++) {
+      double s = pe[r];
+      for (int q = 0; q < n2; q++)
+        s += l->Lcb[(size_t)r * n2 + q] * pB[q];
+      e[r] = s;
+    }
+  }
+  int nZ = (int)c->nZ;
+  double *z = p + c->z0;
+  for (int i = 0; i < nZ; i++) {
+    double s = with_rhs ? c->bZ[i] : 0.0;
+    for (int q = 0; q < n4; q++)
+      s -= c->P1[(size_t)i * n4 + q] * e[q];
+    z[i] = s;
+  }
+  return lu_solve(&c->Z, z, 1);
+}
+
+int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
+                      sd_system_workspace *sws, double *p, double *dp,
+                      double *rcond, double *seconds_assembly,
+                      double *seconds_factor)
+{
+  const sd_mesh *m = c->mesh;
+  int n = c->n, n4 = 4 * n;
+  size_t c0 = c->c0, dJ = c->i0 + c->J, np = m->npanels;
+  double t0 = sd_clock();
+  int status = compress_levels(c, ctx);
+  if (status)
+    return status;
+  /* the global mesh: the fine panels outside zone J, and C_J */
+  size_t nwet = c0 - 1 - dJ, ndry = np - (c0 + dJ + 1), ncp = nwet + 4 + ndry;
+  double *ua = malloc(ncp * sizeof(double)), *ub = malloc(ncp * sizeof(double));
+  int *ord = malloc(ncp * sizeof(int));
+  sd_mesh *cm = NULL;
+  double *McC = NULL, *RM = NULL, *corr = NULL;
+  status = SD_ENOMEM;
+  if (!ua || !ub || !ord)
+    goto done;
+  for (size_t j = 0; j < nwet; j++) {
+    ua[j] = m->ua[j]; ub[j] = m->ub[j]; ord[j] = (int)m->prule[j]->order;
+  }
+  c_panels(dist(m, c0, dJ - 1), dist(m, c0, dJ), ua + nwet, ub + nwet);
+  for (size_t j = 0; j < 4; j++)
+    ord[nwet + j] = n;
+  for (size_t j = 0; j < ndry; j++) {
+    size_t f = c0 + dJ + 1 + j;
+    ua[nwet + 4 + j] = m->ua[f]; ub[nwet + 4 + j] = m->ub[f];
+    ord[nwet + 4 + j] = (int)m->prule[f]->order;
+  }
+  cm = sd_mesh_alloc_panels(ncp, ua, ub, ord);
+  if (!cm)
+    goto done;
+  size_t Nc = cm->n, oc = cm->start[nwet];
+  if (sws->nmax < Nc) {
+    status = SD_EINVAL;
+    goto done;
+  }
+  double *A = sws->Amat, *b = sws->b;
+  McC = malloc((size_t)n4 * Nc * sizeof(double));
+  RM = malloc((size_t)n4 * Nc * sizeof(double));
+  corr = malloc(Nc * sizeof(double));
+  if (!McC || !RM || !corr)
+    goto done;
+  if ((status = sd_assemble_mesh(ctx, cm, A, b)))
+    goto done;
+  /* the C rows: p~_C + R_J M_CO p_O = y_J */
+  memcpy(McC, A + oc * Nc, (size_t)n4 * Nc * sizeof(double));
+  for (int r = 0; r < n4; r++)
+    for (int q = 0; q < n4; q++)
+      McC[(size_t)r * Nc + oc + q] = 0.0;
+  mm(n4, (int)Nc, n4, c->RJ, McC, 0.0, RM);
+  for (int r = 0; r < n4; r++) {
+    double *row = A + (oc + r) * Nc;
+    memcpy(row, RM + (size_t)r * Nc, Nc * sizeof(double));
+    for (int q = 0; q < n4; q++)
+      row[oc + q] = r == q ? 1.0 : 0.0;
+    b[oc + r] = c->yJ[r];
+  }
+  *seconds_assembly = sd_clock() - t0;
+  t0 = sd_clock();
+  status = sd_dense_solve(A, b, (int)Nc, sws, rcond, corr);
+  *seconds_factor = sd_clock() - t0;
+  if (status)
+    goto done;
+  /* the outside's field in zone J, then the zone's fine traction */
+  for (int pass = 0; pass < 2; pass++) {
+    const double *x = pass ? corr : b;
+    double *out = pass ? dp : p;
+    double e[4 * SD_MAX_ORDER];
+    for (int r = 0; r < n4; r++) {
+      double s = 0.0;
+      for (size_t q = 0; q < Nc; q++)
+        s += McC[(size_t)r * Nc + q] * x[q];
+      e[r] = s;
+    }
+    memcpy(out, x, oc * sizeof(double));
+    memcpy(out + m->start[c0 + dJ + 1], x + oc + n4, (Nc - oc - n4) * sizeof(double));
+    if ((status = reconstruct(c, e, !pass, out)))
+      goto done;
+  }
+  status = SD_SUCCESS;
+done:
+  sd_mesh_free(cm);
+  free(ua); free(ub); free(ord); free(McC); free(RM); free(corr);
+  return status;
+}
