@@ -38,14 +38,20 @@
 #include "internal.h"
 #include "lapack.h"
 
-/* row-major C (m x n) = A (m x k) B (k x n) + beta C */
-static void mm(int m, int n, int k, const double *A, const double *B,
-               double beta, double *C)
+/* row-major C (m x n) = A (m x k) B (k x n) + beta C, with row strides */
+static void mm_ld(int m, int n, int k, const double *A, int lda, const double *B,
+                  int ldb, double beta, double *C, int ldc)
 {
   double one = 1.0;
   if (m == 0 || n == 0)
     return;
-  dgemm_("N", "N", &n, &m, &k, &one, B, &n, A, &k, &beta, C, &n, 1, 1);
+  dgemm_("N", "N", &n, &m, &k, &one, B, &ldb, A, &lda, &beta, C, &ldc, 1, 1);
+}
+
+static void mm(int m, int n, int k, const double *A, const double *B,
+               double beta, double *C)
+{
+  mm_ld(m, n, k, A, k, B, n, beta, C, n);
 }
 
 /* an equilibrated LU of a row-major square matrix, kept for later solves */
@@ -157,6 +163,7 @@ struct sd_compress {
   double *P1, *bZ;   /* P_1 (nZ x 4n), b_1 */
   size_t z0, nZ;     /* fine nodes of the direct zone */
   double *RJ, *yJ;   /* R_J, y_J */
+  double *bf;        /* the right-hand side on the fine nodes */
 };
 
 static double dist(const sd_mesh *m, size_t c0, size_t i)
@@ -238,7 +245,7 @@ void sd_compress_free(sd_compress *c)
   }
   free(c->lev);
   lu_free(&c->Z);
-  free(c->P1); free(c->bZ); free(c->RJ); free(c->yJ);
+  free(c->P1); free(c->bZ); free(c->RJ); free(c->yJ); free(c->bf);
   free(c);
 }
 
@@ -260,7 +267,13 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   const sd_rule *rule = m->prule[c0];
   double ca[6], cb[6];
   sd_mesh *lm = NULL;
-  double *A = NULL, *b = NULL, *Q = NULL, *X = NULL, *Rb = NULL, *T = NULL;
+  double *A = NULL, *Q = NULL, *X = NULL, *Rb = NULL, *T = NULL;
+  /* the right-hand side once, on the fine nodes: the small meshes need it
+   * on their fine panels only */
+  c->bf = malloc(m->n * sizeof(double));
+  if (!c->bf || (status = sd_assemble_mesh(ctx, m, NULL, c->bf)))
+    goto done;
+  status = SD_ENOMEM;
   /* the direct zone: every fine panel within d_1 */
   size_t pa = c0 - 2 - i0, pb = c0 + i0 + 1; /* its first and last panel */
   c->z0 = m->start[pa];
@@ -288,7 +301,8 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     free(R);
     goto done;
   }
-  status = sd_assemble_mesh(ctx, lm, A, c->bZ);
+  memcpy(c->bZ, c->bf + c->z0, c->nZ * sizeof(double));
+  status = sd_assemble_mesh(ctx, lm, A, NULL);
   if (status) {
     free(R);
     goto done;
@@ -331,8 +345,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   Rb = malloc((size_t)n6 * n6 * sizeof(double));
   T = malloc((size_t)n6 * n4 * sizeof(double));
   A = malloc((size_t)n6 * n6 * sizeof(double));
-  b = malloc(n6 * sizeof(double));
-  if (!X || !Rb || !T || !A || !b) {
+  if (!X || !Rb || !T || !A) {
     status = SD_ENOMEM;
     goto done;
   }
@@ -342,7 +355,10 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
            dp = dist(m, c0, i0 + j + 1);
     double la[6] = {-dp, -d, -dm, 0.0, dm, d}, lb[6] = {-d, -dm, 0.0, dm, d, dp};
     status = SD_ENOMEM;
-    lm = panels_mesh(6, la, lb, n);
+    if (!lm)
+      lm = panels_mesh(6, la, lb, n);
+    else if (sd_mesh_set_panels(lm, la, lb))
+      goto done;
     l->R = c->RJ;  /* R_j, y_j move into the level; new ones for j+1 */
     l->y = c->yJ;
     c->RJ = malloc((size_t)n4 * n4 * sizeof(double));
@@ -358,15 +374,16 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
       free(Sm);
       goto done;
     }
-    status = sd_assemble_mesh(ctx, lm, A, b);
+    status = sd_assemble_mesh(ctx, lm, A, NULL);
     if (status) {
       free(Sm);
       goto done;
     }
+    memcpy(l->bB, c->bf + m->start[c0 - 2 - i0 - j], n * sizeof(double));
+    memcpy(l->bB + n, c->bf + m->start[c0 + i0 + j + 1], n * sizeof(double));
     /* local nodes: B = panels 0 and 5, C = panels 1..4 (in C_j's order) */
 #define BI(r) ((r) < n ? (r) : (r) + n4)
     for (int r = 0; r < n2; r++) {
-      l->bB[r] = b[BI(r)];
       for (int s = 0; s < n4; s++) {
         l->Lbc[(size_t)r * n4 + s] = A[(size_t)BI(r) * n6 + n + s];
         l->Lcb[(size_t)s * n2 + r] = A[(size_t)(n + s) * n6 + BI(r)];
@@ -452,18 +469,36 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
         int dst = r < n ? n4 + r : (r < 5 * n ? r - n : r);
         X[(size_t)q * n6 + dst] = Ql[(size_t)q * n6 + r];
       }
-    /* R_{j+1} = Q_cb R_b P_cb, y_{j+1} = Q_cb y_b */
-    mm(n6, n4, n6, Rb, l->Pcb, 0.0, T);
-    mm(n4, n4, n6, X, T, 0.0, c->RJ);
-    mm(n4, 1, n6, X, yb, 0.0, c->yJ);
+    /* B is a panel of C_{j+1} itself: P_cb and Q_cb are the identity there */
+    for (int r = 0; r < n2; r++)
+      for (int q = 0; q < n4; q++) {
+        int col = r < n ? r : r + n2; /* Bw: column block 0, Bd: block 3 */
+        l->Pcb[(size_t)(n4 + r) * n4 + q] = q == col ? 1.0 : 0.0;
+        X[(size_t)q * n6 + n4 + r] = q == col ? 1.0 : 0.0;
+      }
+    /* R_{j+1} = Q_cb R_b P_cb, y_{j+1} = Q_cb y_b, block by block: the wet
+     * (dry) half of C_j interpolates column block 1 (2) of C_{j+1} */
+    mm_ld(n6, n, n2, Rb, n6, l->Pcb + n, n4, 0.0, T + n, n4);
+    mm_ld(n6, n, n2, Rb + n2, n6, l->Pcb + (size_t)n2 * n4 + n2, n4, 0.0, T + n2, n4);
+    for (int r = 0; r < n6; r++) {
+      memcpy(T + (size_t)r * n4, Rb + (size_t)r * n6 + n4, n * sizeof(double));
+      memcpy(T + (size_t)r * n4 + 3 * n, Rb + (size_t)r * n6 + 5 * n, n * sizeof(double));
+    }
+    memcpy(c->RJ, T + (size_t)n4 * n4, (size_t)n * n4 * sizeof(double));
+    memcpy(c->RJ + (size_t)3 * n * n4, T + (size_t)5 * n * n4, (size_t)n * n4 * sizeof(double));
+    mm_ld(n, n4, n2, X + (size_t)n * n6, n6, T, n4, 0.0, c->RJ + (size_t)n * n4, n4);
+    mm_ld(n, n4, n2, X + (size_t)n2 * n6 + n2, n6, T + (size_t)n2 * n4, n4, 0.0,
+          c->RJ + (size_t)n2 * n4, n4);
+    memcpy(c->yJ, yb + n4, n * sizeof(double));
+    memcpy(c->yJ + 3 * n, yb + 5 * n, n * sizeof(double));
+    mm_ld(n, 1, n2, X + (size_t)n * n6, n6, yb, 1, 0.0, c->yJ + n, 1);
+    mm_ld(n, 1, n2, X + (size_t)n2 * n6 + n2, n6, yb + n2, 1, 0.0, c->yJ + n2, 1);
 #undef BI
-    sd_mesh_free(lm);
-    lm = NULL;
   }
   status = SD_SUCCESS;
 done:
   sd_mesh_free(lm);
-  free(A); free(b); free(Q); free(X); free(Rb); free(T);
+  free(A); free(Q); free(X); free(Rb); free(T);
   return status;
 }
 
@@ -565,8 +600,10 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   corr = malloc(Nc * sizeof(double));
   if (!McC || !RM || !corr)
     goto done;
-  if ((status = sd_assemble_mesh(ctx, cm, A, b)))
+  if ((status = sd_assemble_mesh(ctx, cm, A, NULL)))
     goto done;
+  memcpy(b, c->bf, oc * sizeof(double));
+  memcpy(b + oc + n4, c->bf + m->start[c0 + dJ + 1], (Nc - oc - n4) * sizeof(double));
   /* the C rows: p~_C + R_J M_CO p_O = y_J */
   memcpy(McC, A + oc * Nc, (size_t)n4 * Nc * sizeof(double));
   for (int r = 0; r < n4; r++)

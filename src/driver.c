@@ -229,7 +229,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     if (!mesh[i])
       goto done;
   }
-  sws = sd_system_workspace_alloc(mesh[1]->n + 1); /* + 1: a bordered system */
+  sws = sd_system_workspace_alloc(sd_system_size(scene, mesh[1]));
   if (!sws)
     goto done;
   for (int i = 0; i < 2; i++) {

@@ -53,6 +53,9 @@ int sd_equilibrate(double *Amat, int M, double *rs, double *cs);
 void sd_solution_running_ends(sd_solution *sol);
 /* system.c: dense or sparse for this scene (--assembly auto: cost model) */
 int sd_assembly_choice(const sd_scene *scene, size_t N);
+/* system.c: unknowns of the system a linear solve on this mesh factors
+ * (compressed, or the nodes and a border) */
+size_t sd_system_size(const sd_scene *scene, const sd_mesh *mesh);
 /* sparse.c: drop, factor (UMFPACK), refine against the full matrix */
 int sd_sparse_solve(double *Amat, double *b, int M, double tol,
                     sd_system_workspace *sws, double *rcond, double *corr,

@@ -98,6 +98,19 @@ static size_t graded_distances(double core, size_t ncore, double step_panel,
   return nb;
 }
 
+/* the Gauss nodes and weights of every panel */
+static void place_nodes(sd_mesh *m)
+{
+  for (size_t j = 0; j < m->npanels; j++) {
+    const sd_rule *r = m->prule[j];
+    double half = 0.5 * (m->ub[j] - m->ua[j]), mid = 0.5 * (m->ub[j] + m->ua[j]);
+    for (size_t q = 0; q < r->order; q++) {
+      m->u[m->start[j] + q] = mid + half * r->t[q];
+      m->w[m->start[j] + q] = half * r->w[q];
+    }
+  }
+}
+
 sd_mesh *sd_mesh_alloc_panels(size_t np, const double *ua, const double *ub,
                               const int *order)
 {
@@ -141,15 +154,22 @@ sd_mesh *sd_mesh_alloc_panels(size_t np, const double *ua, const double *ub,
     sd_mesh_free(m);
     return NULL;
   }
-  for (size_t j = 0; j < np; j++) {
-    const sd_rule *r = m->prule[j];
-    double half = 0.5 * (ub[j] - ua[j]), mid = 0.5 * (ub[j] + ua[j]);
-    for (size_t q = 0; q < r->order; q++) {
-      m->u[m->start[j] + q] = mid + half * r->t[q];
-      m->w[m->start[j] + q] = half * r->w[q];
-    }
-  }
+  place_nodes(m);
   return m;
+}
+
+/* new ends for the same panels and orders (the compression's small meshes,
+ * moved from level to level without building their rules again) */
+int sd_mesh_set_panels(sd_mesh *m, const double *ua, const double *ub)
+{
+  for (size_t j = 0; j < m->npanels; j++) {
+    if (!(ub[j] > ua[j]))
+      return SD_EINVAL;
+    m->ua[j] = ua[j];
+    m->ub[j] = ub[j];
+  }
+  place_nodes(m);
+  return SD_SUCCESS;
 }
 
 /* Points a panel needs.  Its error enters the answer in proportion to its

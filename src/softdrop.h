@@ -115,6 +115,8 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *params);
 sd_mesh *sd_mesh_alloc_panels(size_t npanels, const double *ua,
                               const double *ub, const int *order);
 void sd_mesh_free(sd_mesh *mesh);
+/* the same panels and orders with new ends (increasing u) */
+int sd_mesh_set_panels(sd_mesh *mesh, const double *ua, const double *ub);
 
 /* ---- kernel: product-integration weights of one panel for one target X
  * (an offset from the contact line, anywhere on the line). */

@@ -134,8 +134,8 @@ static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *
   double dg[SD_MAX_ORDER], r[SD_MAX_ORDER];
   double X = mesh->u[i], x = 1.0 + X;
   double gs = (X < 0.0 ? jb->k_wet : jb->k_dry) / 1.5;
-  double *row = jb->Amat + (size_t)M * i;
-  for (size_t j = 0; j < np; j++) {
+  double *row = jb->Amat ? jb->Amat + (size_t)M * i : NULL;
+  for (size_t j = 0; jb->Amat && j < np; j++) {
     size_t n = mesh->prule[j]->order, o = mesh->start[j];
     double *a = row + o;
     sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
@@ -144,6 +144,8 @@ static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *
     split_kernel_part(jb->Kmat, (size_t)M * i + o, a, n);
     add_running(mesh, j, pi, X, 1, a, r, ws);
   }
+  if (!jb->b)
+    return status;
   jb->b[i] = sd_line_force_cumulative_axi(X, jb->width);
   if (sg->alpha != 0.0 || jb->scol) {
     /* the split-off singular traction alpha s(r - 1) moves to the right;
@@ -171,8 +173,8 @@ static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
   double X = mesh->u[i], Ximg = -2.0 - X;
   /* the solid tension, and so k = 3 S G / 2, of the side the node is on */
   double k = X < 0.0 ? jb->k_wet : jb->k_dry, kp = k / M_PI;
-  double *row = jb->Amat + (size_t)M * i;
-  for (size_t j = 0; j < np; j++) {
+  double *row = jb->Amat ? jb->Amat + (size_t)M * i : NULL;
+  for (size_t j = 0; jb->Amat && j < np; j++) {
     size_t n = mesh->prule[j]->order, o = mesh->start[j];
     double *a = row + o;
     const double *u = mesh->u + o, *w = mesh->w + o;
@@ -194,6 +196,8 @@ static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
     split_kernel_part(jb->Kmat, (size_t)M * i + o, a, n);
     add_running(mesh, j, pi, X, 0, a, r, ws);
   }
+  if (!jb->b)
+    return SD_SUCCESS;
   int sing = sg->alpha != 0.0 || jb->scol;
   double run = sing ? sd_singular_running(sg, X) : 0.0;
   double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
@@ -213,7 +217,7 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
   rows_job jb = {mesh, axi, k_wet, k_dry, width, sg, Amat, Kmat, b, scol, M};
   long N = (long)mesh->n;
   int status = SD_SUCCESS;
-  int need_q = axi && (sg->alpha != 0.0 || scol);
+  int need_q = axi && b && (sg->alpha != 0.0 || scol);
   gsl_set_error_handler_off(); /* once, before the threads: failures come back as codes */
 #pragma omp parallel if (N > 400)
   {
@@ -240,6 +244,9 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
 }
 
 
+/* Amat or b may be NULL: the rows without the right-hand side (whose
+ * axisymmetric singular part costs a quadrature per row), or the
+ * right-hand side alone */
 int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
                      double *Amat, double *b)
 {
@@ -449,6 +456,35 @@ int sd_continuity_row(const sd_mesh *mesh, double *row)
   return found == 2 ? SD_SUCCESS : SD_EINVAL;
 }
 
+/* A Dirac contact line between unequal tensions: the log coefficient alpha
+ * depends on the running force at the contact line (the jump of k Hilb[p]
+ * is 1 there, k jumping too), so it joins the unknowns, with the
+ * continuity of the smooth part as its equation (a bordered system) */
+static int is_bordered(const sd_scene *scene)
+{
+  double Gw, Gd;
+  sd_scene_tensions(scene, &Gw, &Gd);
+  return scene->width == 0.0 && Gw != Gd;
+}
+
+/* the compression of the graded levels (compress.c) for this scene and
+ * mesh, or NULL: the fine system is solved */
+static sd_compress *compression_for(const sd_scene *scene, const sd_mesh *mesh)
+{
+  if (is_bordered(scene) || scene->nonlinear || scene->compression != SD_COMPRESSION_AUTO ||
+      sd_assembly_choice(scene, mesh->n) != SD_ASSEMBLY_DENSE)
+    return NULL;
+  return sd_compress_alloc(mesh);
+}
+
+size_t sd_system_size(const sd_scene *scene, const sd_mesh *mesh)
+{
+  sd_compress *cz = compression_for(scene, mesh);
+  size_t n = cz ? sd_compress_unknowns(cz) : mesh->n + 1;
+  sd_compress_free(cz);
+  return n;
+}
+
 int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
                     sd_system_workspace *sws)
 {
@@ -456,44 +492,36 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   size_t N = mesh->n;
   double S = scene->softness;
   solution_scene(scene, sol);
-  /* A Dirac contact line between unequal tensions: the log coefficient
-   * alpha depends on the running force at the contact line (the jump of
-   * k Hilb[p] is 1 there, k jumping too), so it joins the unknowns, with
-   * the continuity of the smooth part as its equation (a bordered system) */
-  int bordered = scene->width == 0.0 && sol->G_wet != sol->G_dry;
+  int bordered = is_bordered(scene);
   size_t Nb = N + (bordered ? 1 : 0);
   int M = (int)Nb;
+  sd_compress *cz = compression_for(scene, mesh);
+  size_t need = cz ? sd_compress_unknowns(cz) : Nb;
   sd_system_workspace *own = NULL;
-  if (!sws || sws->nmax < Nb)
-    sws = own = sd_system_workspace_alloc(Nb);
+  if (!sws || sws->nmax < need)
+    sws = own = sd_system_workspace_alloc(need);
   double *scol = bordered ? malloc(N * sizeof(double)) : NULL;
   int status = SD_SUCCESS;
   if (!sws || (bordered && !scol)) {
     status = SD_ENOMEM;
     goto done;
   }
-  sol->unknowns = Nb;
-  if (!bordered && scene->compression == SD_COMPRESSION_AUTO &&
-      sd_assembly_choice(scene, N) == SD_ASSEMBLY_DENSE) {
-    /* the graded levels compressed (compress.c); the traction comes back
-     * on the fine nodes */
-    sd_compress *cz = sd_compress_alloc(mesh);
-    if (cz) {
-      sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
-                             1.5 * S * sol->G_dry, scene->width, &sol->sing};
-      sol->unknowns = sd_compress_unknowns(cz);
-      status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &sol->rcond,
-                                 &sol->seconds_assembly, &sol->seconds_factor);
-      sd_compress_free(cz);
-      sol->nonzeros = sol->unknowns * sol->unknowns;
-      sol->dp[N] = 0.0;
-      for (size_t j = 0; j < N && !status; j++)
-        if (!isfinite(sol->p[j]))
-          status = SD_ENAN;
-      if (!status)
-        sd_solution_running_ends(sol);
-      goto done;
-    }
+  sol->unknowns = need;
+  if (cz) {
+    /* the graded levels compressed; the traction comes back on the fine
+     * nodes */
+    sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
+                           1.5 * S * sol->G_dry, scene->width, &sol->sing};
+    status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &sol->rcond,
+                               &sol->seconds_assembly, &sol->seconds_factor);
+    sol->nonzeros = need * need;
+    sol->dp[N] = 0.0;
+    for (size_t j = 0; j < N && !status; j++)
+      if (!isfinite(sol->p[j]))
+        status = SD_ENAN;
+    if (!status)
+      sd_solution_running_ends(sol);
+    goto done;
   }
   double *Amat = sws->Amat, *b = sws->b;
   if (bordered)
@@ -535,6 +563,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     sol->sing.alpha = b[N];
   sd_solution_running_ends(sol);
 done:
+  sd_compress_free(cz);
   free(scol);
   sd_system_workspace_free(own);
   return status;
