@@ -139,12 +139,13 @@ static void c_panels(double dm, double d, double *a, double *b)
   a[3] = dm;  b[3] = d;
 }
 
-static sd_mesh *panels_mesh(int np, const double *a, const double *b, int n)
+static sd_mesh *panels_mesh(const sd_mesh *donor, int np, const double *a,
+                           const double *b, int n)
 {
   int ord[8];
   for (int i = 0; i < np; i++)
     ord[i] = n;
-  return sd_mesh_alloc_panels(np, a, b, ord);
+  return sd_mesh_alloc_like(donor, np, a, b, ord);
 }
 
 typedef struct {
@@ -285,7 +286,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
       goto done;
     for (size_t j = pa; j <= pb; j++)
       ord[j - pa] = (int)m->prule[j]->order;
-    lm = sd_mesh_alloc_panels(pb - pa + 1, m->ua + pa, m->ub + pa, ord);
+    lm = sd_mesh_alloc_like(m, pb - pa + 1, m->ua + pa, m->ub + pa, ord);
     free(ord);
   }
   if (!lm)
@@ -356,7 +357,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     double la[6] = {-dp, -d, -dm, 0.0, dm, d}, lb[6] = {-d, -dm, 0.0, dm, d, dp};
     status = SD_ENOMEM;
     if (!lm)
-      lm = panels_mesh(6, la, lb, n);
+      lm = panels_mesh(m, 6, la, lb, n);
     else if (sd_mesh_set_panels(lm, la, lb))
       goto done;
     l->R = c->RJ;  /* R_j, y_j move into the level; new ones for j+1 */
@@ -586,7 +587,7 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
     ua[nwet + 4 + j] = m->ua[f]; ub[nwet + 4 + j] = m->ub[f];
     ord[nwet + 4 + j] = (int)m->prule[f]->order;
   }
-  cm = sd_mesh_alloc_panels(ncp, ua, ub, ord);
+  cm = sd_mesh_alloc_like(m, ncp, ua, ub, ord);
   if (!cm)
     goto done;
   size_t Nc = cm->n, oc = cm->start[nwet];

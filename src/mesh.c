@@ -114,6 +114,14 @@ static void place_nodes(sd_mesh *m)
 sd_mesh *sd_mesh_alloc_panels(size_t np, const double *ua, const double *ub,
                               const int *order)
 {
+  return sd_mesh_alloc_like(NULL, np, ua, ub, order);
+}
+
+/* with a donor, its rules serve (the donor must outlive the mesh): a rule
+ * with its near-field tables costs about a millisecond to build */
+sd_mesh *sd_mesh_alloc_like(const sd_mesh *donor, size_t np, const double *ua,
+                            const double *ub, const int *order)
+{
   sd_mesh *m = calloc(1, sizeof *m);
   if (!m)
     return NULL;
@@ -132,6 +140,10 @@ sd_mesh *sd_mesh_alloc_panels(size_t np, const double *ua, const double *ub,
     if (o < 2 || o > SD_MAX_ORDER || !(ub[j] > ua[j])) {
       sd_mesh_free(m);
       return NULL;
+    }
+    if (donor && !m->rules[o] && donor->rules[o]) {
+      m->rules[o] = donor->rules[o];
+      m->borrowed |= 1ull << o;
     }
     if (!m->rules[o] && !(m->rules[o] = sd_rule_alloc(o))) {
       sd_mesh_free(m);
@@ -270,7 +282,8 @@ void sd_mesh_free(sd_mesh *m)
   free(m->start);
   free(m->prule);
   for (int o = 0; o <= SD_MAX_ORDER; o++)
-    sd_rule_free(m->rules[o]);
+    if (!(m->borrowed >> o & 1))
+      sd_rule_free(m->rules[o]);
   free(m);
 }
 

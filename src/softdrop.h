@@ -105,7 +105,8 @@ typedef struct {
   double *u, *w;            /* nodes (offsets) and quadrature weights */
   size_t *start;            /* panel j holds nodes start[j] .. start[j+1]-1 */
   const sd_rule **prule;    /* the rule of each panel */
-  sd_rule *rules[SD_MAX_ORDER + 1]; /* owned, by order */
+  sd_rule *rules[SD_MAX_ORDER + 1]; /* by order; owned unless borrowed */
+  unsigned long long borrowed; /* bit o: rules[o] belongs to a donor mesh */
 } sd_mesh;
 
 /* Mesh parameters that aim at relative accuracy tol. */
@@ -115,6 +116,9 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *params);
 sd_mesh *sd_mesh_alloc_panels(size_t npanels, const double *ua,
                               const double *ub, const int *order);
 void sd_mesh_free(sd_mesh *mesh);
+/* the same, with the rules of donor (which must outlive the mesh) */
+sd_mesh *sd_mesh_alloc_like(const sd_mesh *donor, size_t npanels,
+                            const double *ua, const double *ub, const int *order);
 /* the same panels and orders with new ends (increasing u) */
 int sd_mesh_set_panels(sd_mesh *mesh, const double *ua, const double *ub);
 
