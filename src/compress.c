@@ -259,6 +259,47 @@ size_t sd_compress_unknowns(const sd_compress *c)
   return wet_out + 4 * (size_t)c->n + dry_out;
 }
 
+/* 2D rows of a level from cached weights.  The levels are exact halvings,
+ * so the Cauchy weights Int L_m(y) / (X - y) dy of the six panels at the
+ * six panels' nodes are the same at every level (scale-invariant); the
+ * running-integral weights scale with d; the even image 1/(x + y), smooth
+ * at distance 2, takes the panel's Gauss rule.  H (6n x 6n) and Rn (the
+ * running weights over d) are filled at the first level. */
+static int plane_level_rows(const sd_mesh *lm, const sd_assembly_ctx *ctx,
+                            double d, int fill, double *H, double *Rn,
+                            double *A)
+{
+  size_t N = lm->n, np = lm->npanels;
+  if (fill) {
+    sd_kernel_workspace *ws = sd_kernel_workspace_alloc(lm->order);
+    if (!ws)
+      return SD_ENOMEM;
+    double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
+    for (size_t i = 0; i < N; i++) {
+      double X = lm->u[i];
+      size_t pi = i / lm->prule[0]->order;
+      for (size_t j = 0; j < np; j++) {
+        size_t n = lm->prule[j]->order, o = lm->start[j];
+        sd_kernel_panel_weights(lm, j, X, c, NULL, ws);
+        if (j == pi)
+          sd_kernel_running_weights(lm, j, X, r, ws);
+        for (size_t m = 0; m < n; m++) {
+          H[i * N + o + m] = c[m];
+          Rn[i * N + o + m] = (j < pi ? lm->w[o + m] : (j == pi ? r[m] : 0.0)) / d;
+        }
+      }
+    }
+    sd_kernel_workspace_free(ws);
+  }
+  for (size_t i = 0; i < N; i++) {
+    double X = lm->u[i], kp = (X < 0.0 ? ctx->k_wet : ctx->k_dry) / M_PI;
+    for (size_t q = 0; q < N; q++)
+      A[i * N + q] = kp * (H[i * N + q] + lm->w[q] / (2.0 + X + lm->u[q])) +
+                     d * Rn[i * N + q];
+  }
+  return SD_SUCCESS;
+}
+
 /* the direct zone and the levels: R_j, y_j up to R_J, y_J */
 static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
 {
@@ -269,6 +310,8 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   double ca[6], cb[6];
   sd_mesh *lm = NULL;
   double *A = NULL, *Q = NULL, *X = NULL, *Rb = NULL, *T = NULL;
+  double *H = NULL, *Rn = NULL; /* the 2D level cache */
+  int cached = 0;
   /* the right-hand side once, on the fine nodes: the small meshes need it
    * on their fine panels only */
   c->bf = malloc(m->n * sizeof(double));
@@ -342,6 +385,15 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   sd_mesh_free(lm);
   lm = NULL;
   /* the levels: C_j + B_j, j = 1 .. J-1 */
+  /* 2D: the level rows from cached weights (plane_level_rows) */
+  if (!ctx->axi) {
+    H = malloc((size_t)n6 * n6 * sizeof(double));
+    Rn = malloc((size_t)n6 * n6 * sizeof(double));
+    if (!H || !Rn) {
+      status = SD_ENOMEM;
+      goto done;
+    }
+  }
   X = malloc((size_t)n6 * n6 * sizeof(double));
   Rb = malloc((size_t)n6 * n6 * sizeof(double));
   T = malloc((size_t)n6 * n4 * sizeof(double));
@@ -375,7 +427,12 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
       free(Sm);
       goto done;
     }
-    status = sd_assemble_mesh(ctx, lm, A, NULL);
+    if (H && dm == 0.5 * d && dp == 2.0 * d) {
+      status = plane_level_rows(lm, ctx, d, !cached, H, Rn, A);
+      cached = 1;
+    } else {
+      status = sd_assemble_mesh(ctx, lm, A, NULL);
+    }
     if (status) {
       free(Sm);
       goto done;
@@ -499,7 +556,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   status = SD_SUCCESS;
 done:
   sd_mesh_free(lm);
-  free(A); free(Q); free(X); free(Rb); free(T);
+  free(A); free(Q); free(X); free(Rb); free(T); free(H); free(Rn);
   return status;
 }
 
