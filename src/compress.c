@@ -181,8 +181,8 @@ static int find_levels(const sd_mesh *m, int n, size_t *c0_out, size_t *i0_out)
     c0++;
   if (c0 == 0 || c0 >= np)
     return 0;
-  /* the chain must be mirrored on the wet side, of one order, and leave
-   * panels outside it on both sides */
+  /* the chain (the direct zone's panels included) must be mirrored on the
+   * wet side, of one order, and leave panels outside it on both sides */
   size_t imax = 0;
   int found = 0;
   for (size_t i = 0; c0 + i + 1 < np && i + 2 <= c0; i++) {
@@ -200,10 +200,6 @@ static int find_levels(const sd_mesh *m, int n, size_t *c0_out, size_t *i0_out)
   size_t i0 = imax;
   while (i0 > 0 && dist(m, c0, i0) >= 1.999 * dist(m, c0, i0 - 1))
     i0--;
-  /* the direct zone's panels must be of the order too */
-  for (size_t i = 0; i < i0; i++)
-    if ((int)m->prule[c0 + i]->order != n)
-      return 0;
   *c0_out = c0;
   *i0_out = i0;
   return (int)(imax - i0);
