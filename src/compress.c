@@ -149,9 +149,9 @@ static sd_mesh *panels_mesh(const sd_mesh *donor, int np, const double *a,
 }
 
 typedef struct {
-  double *R, *y;          /* R_j (4n x 4n), y_j (4n) */
+  double *R, *y;          /* R_j (4n x 4n), y_j (4n per right-hand side) */
   double *U, *Lbc, *Lcb;  /* R_j L_CB (4n x 2n), L_BC (2n x 4n), L_CB */
-  double *bB, *Pcb;       /* b on B (2n), P_cb (6n x 4n) */
+  double *bB, *Pcb;       /* b on B (2n per right-hand side), P_cb (6n x 4n) */
   lu_t S;                 /* the Schur complement (2n) */
 } level_t;
 
@@ -161,10 +161,12 @@ struct sd_compress {
   size_t c0, i0;     /* first dry panel; d_j = ub[c0 + i0 + j] */
   level_t *lev;      /* j = 1 .. J-1 */
   lu_t Z;            /* M_1, the direct zone */
+  int nr;            /* right-hand sides: b, and the singular column */
   double *P1, *bZ;   /* P_1 (nZ x 4n), b_1 */
   size_t z0, nZ;     /* fine nodes of the direct zone */
   double *RJ, *yJ;   /* R_J, y_J */
-  double *bf;        /* the right-hand side on the fine nodes */
+  double *bf;        /* the right-hand sides on the fine nodes, one after
+                        the other (N each) */
 };
 
 static double dist(const sd_mesh *m, size_t c0, size_t i)
@@ -205,7 +207,7 @@ static int find_levels(const sd_mesh *m, int n, size_t *c0_out, size_t *i0_out)
   return (int)(imax - i0);
 }
 
-sd_compress *sd_compress_alloc(const sd_mesh *mesh)
+sd_compress *sd_compress_alloc(const sd_mesh *mesh, int bordered)
 {
   if (mesh->npanels < 4)
     return NULL;
@@ -222,6 +224,7 @@ sd_compress *sd_compress_alloc(const sd_mesh *mesh)
   c->J = J;
   c->c0 = c0;
   c->i0 = i0;
+  c->nr = bordered ? 2 : 1;
   c->lev = calloc(J, sizeof(level_t));
   if (!c->lev) {
     free(c);
@@ -310,8 +313,10 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   int cached = 0;
   /* the right-hand side once, on the fine nodes: the small meshes need it
    * on their fine panels only */
-  c->bf = malloc(m->n * sizeof(double));
-  if (!c->bf || (status = sd_assemble_mesh(ctx, m, NULL, c->bf)))
+  int nr = c->nr;
+  size_t N = m->n;
+  c->bf = malloc(nr * N * sizeof(double));
+  if (!c->bf || (status = sd_assemble_rhs(ctx, m, c->bf, nr > 1 ? c->bf + N : NULL)))
     goto done;
   status = SD_ENOMEM;
   /* the direct zone: every fine panel within d_1 */
@@ -331,17 +336,18 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   if (!lm)
     goto done;
   A = malloc((size_t)nZ * nZ * sizeof(double));
-  c->bZ = malloc(nZ * sizeof(double));
+  c->bZ = malloc((size_t)nr * nZ * sizeof(double));
   c->P1 = malloc((size_t)nZ * n4 * sizeof(double));
   Q = malloc((size_t)nZ * n4 * sizeof(double) + (size_t)n6 * n4 * sizeof(double));
-  double *R = malloc((size_t)nZ * (n4 + 1) * sizeof(double));
+  double *R = malloc((size_t)nZ * (n4 + nr) * sizeof(double));
   c->RJ = malloc((size_t)n4 * n4 * sizeof(double));
-  c->yJ = malloc(n4 * sizeof(double));
+  c->yJ = malloc((size_t)nr * n4 * sizeof(double));
   if (!A || !c->bZ || !c->P1 || !Q || !R || !c->RJ || !c->yJ) {
     free(R);
     goto done;
   }
-  memcpy(c->bZ, c->bf + c->z0, c->nZ * sizeof(double));
+  for (int r = 0; r < nr; r++)
+    memcpy(c->bZ + (size_t)r * nZ, c->bf + r * N + c->z0, c->nZ * sizeof(double));
   status = sd_assemble_mesh(ctx, lm, A, NULL);
   if (status) {
     free(R);
@@ -356,26 +362,29 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     goto done;
   }
   /* M_1^-1 [P_1, b_1], then Q_1 of it: R_1 and y_1 */
+  int w = n4 + nr;
   for (int i = 0; i < nZ; i++) {
-    memcpy(R + (size_t)i * (n4 + 1), c->P1 + (size_t)i * n4, n4 * sizeof(double));
-    R[(size_t)i * (n4 + 1) + n4] = c->bZ[i];
+    memcpy(R + (size_t)i * w, c->P1 + (size_t)i * n4, n4 * sizeof(double));
+    for (int r = 0; r < nr; r++)
+      R[(size_t)i * w + n4 + r] = c->bZ[(size_t)r * nZ + i];
   }
-  status = lu_solve(&c->Z, R, n4 + 1);
+  status = lu_solve(&c->Z, R, w);
   if (status) {
     free(R);
     goto done;
   }
-  double *Ry = malloc((size_t)n4 * (n4 + 1) * sizeof(double));
+  double *Ry = malloc((size_t)n4 * w * sizeof(double));
   if (!Ry) {
     free(R);
     status = SD_ENOMEM;
     goto done;
   }
-  mm(n4, n4 + 1, nZ, Q, R, 0.0, Ry);
+  mm(n4, w, nZ, Q, R, 0.0, Ry);
   free(R);
   for (int i = 0; i < n4; i++) {
-    memcpy(c->RJ + (size_t)i * n4, Ry + (size_t)i * (n4 + 1), n4 * sizeof(double));
-    c->yJ[i] = Ry[(size_t)i * (n4 + 1) + n4];
+    memcpy(c->RJ + (size_t)i * n4, Ry + (size_t)i * w, n4 * sizeof(double));
+    for (int r = 0; r < nr; r++)
+      c->yJ[(size_t)r * n4 + i] = Ry[(size_t)i * w + n4 + r];
   }
   free(Ry);
   sd_mesh_free(lm);
@@ -411,11 +420,11 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     l->R = c->RJ;  /* R_j, y_j move into the level; new ones for j+1 */
     l->y = c->yJ;
     c->RJ = malloc((size_t)n4 * n4 * sizeof(double));
-    c->yJ = malloc(n4 * sizeof(double));
+    c->yJ = malloc((size_t)nr * n4 * sizeof(double));
     l->U = malloc((size_t)n4 * n2 * sizeof(double));
     l->Lbc = malloc((size_t)n2 * n4 * sizeof(double));
     l->Lcb = malloc((size_t)n4 * n2 * sizeof(double));
-    l->bB = malloc(n2 * sizeof(double));
+    l->bB = malloc((size_t)nr * n2 * sizeof(double));
     l->Pcb = malloc((size_t)n6 * n4 * sizeof(double));
     double *Sm = malloc((size_t)n2 * n2 * sizeof(double));
     if (!lm || !c->RJ || !c->yJ || !l->U || !l->Lbc || !l->Lcb || !l->bB ||
@@ -433,8 +442,10 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
       free(Sm);
       goto done;
     }
-    memcpy(l->bB, c->bf + m->start[c0 - 2 - i0 - j], n * sizeof(double));
-    memcpy(l->bB + n, c->bf + m->start[c0 + i0 + j + 1], n * sizeof(double));
+    for (int r = 0; r < nr; r++) {
+      memcpy(l->bB + r * n2, c->bf + r * N + m->start[c0 - 2 - i0 - j], n * sizeof(double));
+      memcpy(l->bB + r * n2 + n, c->bf + r * N + m->start[c0 + i0 + j + 1], n * sizeof(double));
+    }
     /* local nodes: B = panels 0 and 5, C = panels 1..4 (in C_j's order) */
 #define BI(r) ((r) < n ? (r) : (r) + n4)
     for (int r = 0; r < n2; r++) {
@@ -491,21 +502,26 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
         Rb[(size_t)(n4 + r) * n6 + n4 + s] = Si[(size_t)r * n2 + s];
     }
     free(tmp); free(Si); free(US);
-    /* y_b: p_B = S^-1 (b_B - L_BC y_j), p~_C = y_j - U p_B */
-    double yb[6 * SD_MAX_ORDER];
-    for (int r = 0; r < n2; r++) {
-      double s = l->bB[r];
-      for (int q = 0; q < n4; q++)
-        s -= l->Lbc[(size_t)r * n4 + q] * l->y[q];
-      yb[n4 + r] = s;
-    }
-    if ((status = lu_solve(&l->S, yb + n4, 1)))
-      goto done;
-    for (int r = 0; r < n4; r++) {
-      double s = l->y[r];
-      for (int q = 0; q < n2; q++)
-        s -= l->U[(size_t)r * n2 + q] * yb[n4 + q];
-      yb[r] = s;
+    /* y_b per right-hand side: p_B = S^-1 (b_B - L_BC y_j),
+     * p~_C = y_j - U p_B */
+    double yb[2][6 * SD_MAX_ORDER];
+    for (int t = 0; t < nr; t++) {
+      const double *yj = l->y + (size_t)t * n4, *bBt = l->bB + (size_t)t * n2;
+      double *y6 = yb[t];
+      for (int r = 0; r < n2; r++) {
+        double s = bBt[r];
+        for (int q = 0; q < n4; q++)
+          s -= l->Lbc[(size_t)r * n4 + q] * yj[q];
+        y6[n4 + r] = s;
+      }
+      if ((status = lu_solve(&l->S, y6 + n4, 1)))
+        goto done;
+      for (int r = 0; r < n4; r++) {
+        double s = yj[r];
+        for (int q = 0; q < n2; q++)
+          s -= l->U[(size_t)r * n2 + q] * y6[n4 + q];
+        y6[r] = s;
+      }
     }
     /* P_cb, Q_cb from C_{j+1} to the local mesh; reorder to C + B */
     double cA[4], cB[4];
@@ -543,10 +559,13 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     mm_ld(n, n4, n2, X + (size_t)n * n6, n6, T, n4, 0.0, c->RJ + (size_t)n * n4, n4);
     mm_ld(n, n4, n2, X + (size_t)n2 * n6 + n2, n6, T + (size_t)n2 * n4, n4, 0.0,
           c->RJ + (size_t)n2 * n4, n4);
-    memcpy(c->yJ, yb + n4, n * sizeof(double));
-    memcpy(c->yJ + 3 * n, yb + 5 * n, n * sizeof(double));
-    mm_ld(n, 1, n2, X + (size_t)n * n6, n6, yb, 1, 0.0, c->yJ + n, 1);
-    mm_ld(n, 1, n2, X + (size_t)n2 * n6 + n2, n6, yb + n2, 1, 0.0, c->yJ + n2, 1);
+    for (int t = 0; t < nr; t++) {
+      double *yJ = c->yJ + (size_t)t * n4, *y6 = yb[t];
+      memcpy(yJ, y6 + n4, n * sizeof(double));
+      memcpy(yJ + 3 * n, y6 + 5 * n, n * sizeof(double));
+      mm_ld(n, 1, n2, X + (size_t)n * n6, n6, y6, 1, 0.0, yJ + n, 1);
+      mm_ld(n, 1, n2, X + (size_t)n2 * n6 + n2, n6, y6 + n2, 1, 0.0, yJ + n2, 1);
+    }
 #undef BI
   }
   status = SD_SUCCESS;
@@ -557,9 +576,10 @@ done:
 }
 
 /* From the field e (on C_J) that the outside makes in zone J, the fine
- * traction of the zone, level by level down to the direct zone; without
- * the right-hand side (with_rhs 0) the same map for a correction. */
-static int reconstruct(const sd_compress *c, const double *eJ, int with_rhs,
+ * traction of the zone for right-hand side t, level by level down to the
+ * direct zone; with t < 0 (no right-hand side) the same map for a
+ * correction. */
+static int reconstruct(const sd_compress *c, const double *eJ, int t,
                        double *p)
 {
   const sd_mesh *m = c->mesh;
@@ -573,13 +593,13 @@ static int reconstruct(const sd_compress *c, const double *eJ, int with_rhs,
     mm(n6, 1, n4, l->Pcb, e, 0.0, pe);
     /* the zone j's compressed answer to the field: y_j - R_j pe_C */
     for (int r = 0; r < n4; r++) {
-      double s = with_rhs ? l->y[r] : 0.0;
+      double s = t >= 0 ? l->y[(size_t)t * n4 + r] : 0.0;
       for (int q = 0; q < n4; q++)
         s -= l->R[(size_t)r * n4 + q] * pe[q];
       yC[r] = s;
     }
     for (int r = 0; r < n2; r++) {
-      double s = (with_rhs ? l->bB[r] : 0.0) - pe[n4 + r];
+      double s = (t >= 0 ? l->bB[(size_t)t * n2 + r] : 0.0) - pe[n4 + r];
       for (int q = 0; q < n4; q++)
         s -= l->Lbc[(size_t)r * n4 + q] * yC[q];
       pB[r] = s;
@@ -600,7 +620,7 @@ static int reconstruct(const sd_compress *c, const double *eJ, int with_rhs,
   int nZ = (int)c->nZ;
   double *z = p + c->z0;
   for (int i = 0; i < nZ; i++) {
-    double s = with_rhs ? c->bZ[i] : 0.0;
+    double s = t >= 0 ? c->bZ[(size_t)t * nZ + i] : 0.0;
     for (int q = 0; q < n4; q++)
       s -= c->P1[(size_t)i * n4 + q] * e[q];
     z[i] = s;
@@ -610,12 +630,12 @@ static int reconstruct(const sd_compress *c, const double *eJ, int with_rhs,
 
 int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
                       sd_system_workspace *sws, double *p, double *dp,
-                      double *rcond, double *seconds_assembly,
+                      double *alpha, double *rcond, double *seconds_assembly,
                       double *seconds_factor)
 {
   const sd_mesh *m = c->mesh;
-  int n = c->n, n4 = 4 * n;
-  size_t c0 = c->c0, dJ = c->i0 + c->J, np = m->npanels;
+  int n = c->n, n4 = 4 * n, nr = c->nr;
+  size_t c0 = c->c0, dJ = c->i0 + c->J, np = m->npanels, N = m->n;
   double t0 = sd_clock();
   int status = compress_levels(c, ctx);
   if (status)
@@ -625,7 +645,7 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   double *ua = malloc(ncp * sizeof(double)), *ub = malloc(ncp * sizeof(double));
   int *ord = malloc(ncp * sizeof(int));
   sd_mesh *cm = NULL;
-  double *McC = NULL, *RM = NULL, *corr = NULL;
+  double *McC = NULL, *RM = NULL, *corr = NULL, *Asave = NULL, *ps = NULL;
   status = SD_ENOMEM;
   if (!ua || !ub || !ord)
     goto done;
@@ -643,7 +663,7 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   cm = sd_mesh_alloc_like(m, ncp, ua, ub, ord);
   if (!cm)
     goto done;
-  size_t Nc = cm->n, oc = cm->start[nwet];
+  size_t Nc = cm->n, oc = cm->start[nwet], odry = m->start[c0 + dJ + 1];
   if (sws->nmax < Nc) {
     status = SD_EINVAL;
     goto done;
@@ -652,12 +672,15 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   McC = malloc((size_t)n4 * Nc * sizeof(double));
   RM = malloc((size_t)n4 * Nc * sizeof(double));
   corr = malloc(Nc * sizeof(double));
-  if (!McC || !RM || !corr)
+  if (nr > 1) {
+    Asave = malloc(Nc * Nc * sizeof(double));
+    ps = malloc(2 * N * sizeof(double)); /* the singular column's solution
+                                            and its correction */
+  }
+  if (!McC || !RM || !corr || (nr > 1 && (!Asave || !ps)))
     goto done;
   if ((status = sd_assemble_mesh(ctx, cm, A, NULL)))
     goto done;
-  memcpy(b, c->bf, oc * sizeof(double));
-  memcpy(b + oc + n4, c->bf + m->start[c0 + dJ + 1], (Nc - oc - n4) * sizeof(double));
   /* the C rows: p~_C + R_J M_CO p_O = y_J */
   memcpy(McC, A + oc * Nc, (size_t)n4 * Nc * sizeof(double));
   for (int r = 0; r < n4; r++)
@@ -669,33 +692,81 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
     memcpy(row, RM + (size_t)r * Nc, Nc * sizeof(double));
     for (int q = 0; q < n4; q++)
       row[oc + q] = r == q ? 1.0 : 0.0;
-    b[oc + r] = c->yJ[r];
   }
+  if (Asave)
+    memcpy(Asave, A, Nc * Nc * sizeof(double));
   *seconds_assembly = sd_clock() - t0;
-  t0 = sd_clock();
-  status = sd_dense_solve(A, b, (int)Nc, sws, rcond, corr);
-  *seconds_factor = sd_clock() - t0;
-  if (status)
-    goto done;
-  /* the outside's field in zone J, then the zone's fine traction */
-  for (int pass = 0; pass < 2; pass++) {
-    const double *x = pass ? corr : b;
-    double *out = pass ? dp : p;
-    double e[4 * SD_MAX_ORDER];
-    for (int r = 0; r < n4; r++) {
-      double s = 0.0;
-      for (size_t q = 0; q < Nc; q++)
-        s += McC[(size_t)r * Nc + q] * x[q];
-      e[r] = s;
-    }
-    memcpy(out, x, oc * sizeof(double));
-    memcpy(out + m->start[c0 + dJ + 1], x + oc + n4, (Nc - oc - n4) * sizeof(double));
-    if ((status = reconstruct(c, e, !pass, out)))
+  *seconds_factor = 0.0;
+  /* one solve per right-hand side (the factors are not kept: the second
+   * solve, for the singular column, refactors a copy) */
+  for (int t = 0; t < nr; t++) {
+    double *pt = t ? ps : p, *dpt = t ? ps + N : dp, rc;
+    const double *bf = c->bf + (size_t)t * N;
+    if (t)
+      memcpy(A, Asave, Nc * Nc * sizeof(double));
+    memcpy(b, bf, oc * sizeof(double));
+    memcpy(b + oc + n4, bf + odry, (Nc - oc - n4) * sizeof(double));
+    memcpy(b + oc, c->yJ + (size_t)t * n4, n4 * sizeof(double));
+    t0 = sd_clock();
+    status = sd_dense_solve(A, b, (int)Nc, sws, &rc, corr);
+    *seconds_factor += sd_clock() - t0;
+    if (status)
       goto done;
+    if (t == 0)
+      *rcond = rc;
+    /* the outside's field in zone J, then the zone's fine traction (and
+     * the same map for the last refinement correction) */
+    for (int pass = 0; pass < 2; pass++) {
+      const double *x = pass ? corr : b;
+      double *out = pass ? dpt : pt;
+      double e[4 * SD_MAX_ORDER];
+      for (int r = 0; r < n4; r++) {
+        double sum = 0.0;
+        for (size_t q = 0; q < Nc; q++)
+          sum += McC[(size_t)r * Nc + q] * x[q];
+        e[r] = sum;
+      }
+      memcpy(out, x, oc * sizeof(double));
+      memcpy(out + odry, x + oc + n4, (Nc - oc - n4) * sizeof(double));
+      if ((status = reconstruct(c, e, pass ? -1 : t, out)))
+        goto done;
+    }
+  }
+  if (nr > 1) {
+    /* M p + alpha s = b with the continuity row k.p = 0 (system.c): by
+     * linearity p = p_b - alpha p_s, alpha = k.p_b / k.p_s; the correction
+     * of alpha follows to first order */
+    double *krow = RM; /* N entries fit: RM holds 4n Nc >= N */
+    if (n4 * Nc < N) {
+      status = SD_EINVAL;
+      goto done;
+    }
+    memset(krow, 0, N * sizeof(double));
+    if ((status = sd_continuity_row(m, krow)))
+      goto done;
+    double kb = 0.0, ks = 0.0, kdb = 0.0, kds = 0.0;
+    for (size_t i = 0; i < N; i++) {
+      kb += krow[i] * p[i];
+      ks += krow[i] * ps[i];
+      kdb += krow[i] * dp[i];
+      kds += krow[i] * ps[N + i];
+    }
+    if (!(ks != 0.0)) {
+      status = SD_ESING;
+      goto done;
+    }
+    double a = kb / ks, da = (kdb - a * kds) / ks;
+    for (size_t i = 0; i < N; i++) {
+      p[i] -= a * ps[i];
+      dp[i] -= a * ps[N + i] + da * ps[i];
+    }
+    dp[N] = da;
+    *alpha = a;
   }
   status = SD_SUCCESS;
 done:
   sd_mesh_free(cm);
   free(ua); free(ub); free(ord); free(McC); free(RM); free(corr);
+  free(Asave); free(ps);
   return status;
 }

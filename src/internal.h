@@ -74,17 +74,20 @@ typedef struct {
 } sd_assembly_ctx;
 int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
                      double *Amat, double *b);
+int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
+                    double *scol);
 
 /* compress.c: the graded levels round the contact line compressed (RCIP);
  * alloc gives NULL when the mesh has no chain of levels worth it */
 typedef struct sd_compress sd_compress;
-sd_compress *sd_compress_alloc(const sd_mesh *mesh);
+sd_compress *sd_compress_alloc(const sd_mesh *mesh, int bordered);
 void sd_compress_free(sd_compress *c);
 size_t sd_compress_unknowns(const sd_compress *c);
-/* solve; p and dp (the last refinement correction) on the fine nodes */
+/* solve; p and dp (the last refinement correction, N + 1 with alpha's)
+ * on the fine nodes; bordered: alpha, the log coefficient */
 int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
                       sd_system_workspace *sws, double *p, double *dp,
-                      double *rcond, double *seconds_assembly,
+                      double *alpha, double *rcond, double *seconds_assembly,
                       double *seconds_factor);
 
 /* driver.c */

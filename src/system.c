@@ -254,6 +254,15 @@ int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
                   Amat, NULL, b, NULL, (int)mesh->n);
 }
 
+/* the right-hand side alone, and with scol (may be NULL) the split-off
+ * singular column per unit alpha of a bordered system */
+int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
+                    double *scol)
+{
+  return assemble(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
+                  NULL, NULL, b, scol, (int)mesh->n);
+}
+
 sd_system_workspace *sd_system_workspace_alloc(size_t nmax)
 {
   sd_system_workspace *w = calloc(1, sizeof *w);
@@ -471,10 +480,10 @@ static int is_bordered(const sd_scene *scene)
  * mesh, or NULL: the fine system is solved */
 static sd_compress *compression_for(const sd_scene *scene, const sd_mesh *mesh)
 {
-  if (is_bordered(scene) || scene->nonlinear || scene->compression != SD_COMPRESSION_AUTO ||
+  if (scene->nonlinear || scene->compression != SD_COMPRESSION_AUTO ||
       sd_assembly_choice(scene, mesh->n) != SD_ASSEMBLY_DENSE)
     return NULL;
-  return sd_compress_alloc(mesh);
+  return sd_compress_alloc(mesh, is_bordered(scene));
 }
 
 size_t sd_system_size(const sd_scene *scene, const sd_mesh *mesh)
@@ -509,13 +518,18 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   sol->unknowns = need;
   if (cz) {
     /* the graded levels compressed; the traction comes back on the fine
-     * nodes */
+     * nodes (bordered: alpha from the continuity of two solutions) */
+    if (bordered)
+      sol->sing.alpha = 0.0; /* b = F; the singular column is a second one */
     sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
                            1.5 * S * sol->G_dry, scene->width, &sol->sing};
-    status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &sol->rcond,
-                               &sol->seconds_assembly, &sol->seconds_factor);
-    sol->nonzeros = need * need;
+    double alpha = 0.0;
     sol->dp[N] = 0.0;
+    status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &alpha, &sol->rcond,
+                               &sol->seconds_assembly, &sol->seconds_factor);
+    if (bordered)
+      sol->sing.alpha = alpha;
+    sol->nonzeros = need * need;
     for (size_t j = 0; j < N && !status; j++)
       if (!isfinite(sol->p[j]))
         status = SD_ENAN;

@@ -7,8 +7,10 @@
  * over orders 8, 12, 16 on one set of breakpoints), and at the orders
  * --tol picks it must stay far below tol: the compressed and the fine
  * solve of one mesh agree on the outputs and on the running force at every
- * panel end (the traction reconstructed level by level), while the
- * compressed system is a fraction of the size.  The compressed answer also meets the
+ * panel end (the traction reconstructed level by level; at A = 0 between
+ * unequal tensions with the log coefficient found from the continuity of
+ * two compressed solutions), while the compressed system is a fraction of
+ * the size.  The compressed answer also meets the
  * independent references (closed form for A = 0, Gaussian convolution for
  * A > 0) on the scenes where it removes the most unknowns. */
 #include <math.h>
@@ -52,10 +54,18 @@ static int compare(sd_scene s, const sd_mesh *m, double *dist, double *dp,
   s.compression = SD_COMPRESSION_OFF;
   st |= sd_solve_on_mesh(&s, m, &b, &sb, NULL);
   if (!st) {
+    /* the whole running force, the split-off part included: between
+     * unequal tensions at A = 0 the log coefficient alpha is solved for,
+     * and it is not determined on its own (it moves by 2e-5 between the
+     * two solves and from -25 to -11 between orders 16 and 20, traded
+     * against the smooth part on the deepest panels), their sum is */
     double pm = 0.0, d = 0.0;
     for (size_t j = 0; j <= m->npanels; j++) {
-      pm = fmax(pm, fabs(sb->P[j]));
-      d = fmax(d, fabs(sa->P[j] - sb->P[j]));
+      double u = j < m->npanels ? m->ua[j] : m->ub[j - 1];
+      double Pa = sa->P[j] + sd_solution_singular_running(sa, u);
+      double Pb = sb->P[j] + sd_solution_singular_running(sb, u);
+      pm = fmax(pm, fabs(Pb));
+      d = fmax(d, fabs(Pa - Pb));
     }
     *dist = distance(&a, b.theta, b.theta_sl, b.theta_sv, b.h0, b.h1);
     *dp = d / pm;
@@ -129,6 +139,8 @@ int main(void)
   agrees(SD_GEOMETRY_2D, 1.0, 0.1, 1e-12, 90.0);
   agrees(SD_GEOMETRY_2D, 1e-3, 0.01, 1e-5, 90.0);
   agrees(SD_GEOMETRY_2D, 1e-2, 0.5, 1e-3, 60.0);
+  agrees(SD_GEOMETRY_2D, 1e-2, 0.5, 0.0, 60.0);   /* bordered: alpha solved for */
+  agrees(SD_GEOMETRY_AXI, 1.0, 0.3, 0.0, 120.0);
   agrees(SD_GEOMETRY_AXI, 1.0, 0.3, 1e-3, 90.0);
   agrees(SD_GEOMETRY_AXI, 1e-2, 0.1, 0.0, 90.0);
 
