@@ -68,10 +68,18 @@ rc=$?
 rc=$?
 [ $rc -eq 0 ] && ok "default scene solves (exit 0)" || bad "default scene: rc=$rc $(cat "$tmp/err")"
 for k in theta theta_sl theta_sv theta_s epsilon h0 h1 F_el F_S F_gamma area \
-         unknowns seconds error_estimate rcond ferr nonzeros geometry softness gamma_ratio width method assembly; do
+         unknowns seconds error_estimate rcond ferr nonzeros nodes geometry softness gamma_ratio width method assembly; do
   grep -q "\"$k\": " "$tmp/j" && ok "json key $k" || bad "json key $k missing"
 done
 grep -qi nan "$tmp/j" && bad "NaN in JSON output" || ok "no NaN in JSON output"
+# --compression: the factored system is smaller than the mesh, or the mesh itself
+num() { sed -n "s/.*\"$1\": \([0-9]*\).*/\1/p" "$2"; }
+"$SOFTDROP" solve --format json --compression off >"$tmp/jo" 2>/dev/null
+if [ "$(num unknowns "$tmp/j")" -lt "$(num nodes "$tmp/j")" ] &&
+   [ "$(num unknowns "$tmp/jo")" -eq "$(num nodes "$tmp/jo")" ]; then
+  ok "--compression auto factors $(num unknowns "$tmp/j") of $(num nodes "$tmp/j") nodes, off all $(num unknowns "$tmp/jo")"
+else bad "--compression: unknowns/nodes $(num unknowns "$tmp/j")/$(num nodes "$tmp/j"), off $(num unknowns "$tmp/jo")/$(num nodes "$tmp/jo")"; fi
+expect_bad "--compression must be auto or off" solve --compression sometimes
 # profile: four columns, the scene in # lines, ridge resolved near x = 1
 nrows=$(grep -vc '^#' "$tmp/p.txt")
 [ "$nrows" -gt 200 ] && ok "profile has $nrows rows" || bad "profile rows: $nrows"

@@ -155,7 +155,11 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
     fprintf(out, "volume          %.12e     drop volume, units of R^3\n", r->volume);
   else
     fprintf(out, "area            %.12e     drop area, units of R^2\n", r->area);
-  fprintf(out, "unknowns        %zu\n", r->unknowns);
+  if (r->nodes > r->unknowns)
+    fprintf(out, "unknowns        %zu     of the factored system (%zu mesh nodes, levels compressed)\n",
+            r->unknowns, r->nodes);
+  else
+    fprintf(out, "unknowns        %zu\n", r->unknowns);
   fprintf(out, "seconds         %.4f\n", r->seconds);
   fprintf(out, "error_estimate  %.2e\n", r->error_estimate);
   fprintf(out, "rcond           %.2e\n", r->rcond);
