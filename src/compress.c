@@ -310,6 +310,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   sd_mesh *lm = NULL;
   double *A = NULL, *Q = NULL, *X = NULL, *Rb = NULL, *T = NULL;
   double *H = NULL, *Rn = NULL; /* the 2D level cache */
+  double *R = NULL, *Ry = NULL;  /* the direct zone's solves */
   int cached = 0;
   /* the right-hand side once, on the fine nodes: the small meshes need it
    * on their fine panels only */
@@ -339,28 +340,21 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   c->bZ = malloc((size_t)nr * nZ * sizeof(double));
   c->P1 = malloc((size_t)nZ * n4 * sizeof(double));
   Q = malloc((size_t)nZ * n4 * sizeof(double) + (size_t)n6 * n4 * sizeof(double));
-  double *R = malloc((size_t)nZ * (n4 + nr) * sizeof(double));
+  R = malloc((size_t)nZ * (n4 + nr) * sizeof(double));
   c->RJ = malloc((size_t)n4 * n4 * sizeof(double));
   c->yJ = malloc((size_t)nr * n4 * sizeof(double));
-  if (!A || !c->bZ || !c->P1 || !Q || !R || !c->RJ || !c->yJ) {
-    free(R);
+  if (!A || !c->bZ || !c->P1 || !Q || !R || !c->RJ || !c->yJ)
     goto done;
-  }
   for (int r = 0; r < nr; r++)
     memcpy(c->bZ + (size_t)r * nZ, c->bf + r * N + c->z0, c->nZ * sizeof(double));
-  status = sd_assemble_mesh(ctx, lm, A, NULL);
-  if (status) {
-    free(R);
+  if ((status = sd_assemble_mesh(ctx, lm, A, NULL)))
     goto done;
-  }
   c_panels(dist(m, c0, i0), dist(m, c0, i0 + 1), ca, cb);
   prolongation(lm, 4, ca, cb, rule, c->P1, Q);
   status = lu_factor(&c->Z, A, nZ);
   A = NULL; /* owned by the factor */
-  if (status) {
-    free(R);
+  if (status)
     goto done;
-  }
   /* M_1^-1 [P_1, b_1], then Q_1 of it: R_1 and y_1 */
   int w = n4 + nr;
   for (int i = 0; i < nZ; i++) {
@@ -368,25 +362,17 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     for (int r = 0; r < nr; r++)
       R[(size_t)i * w + n4 + r] = c->bZ[(size_t)r * nZ + i];
   }
-  status = lu_solve(&c->Z, R, w);
-  if (status) {
-    free(R);
+  if ((status = lu_solve(&c->Z, R, w)))
     goto done;
-  }
-  double *Ry = malloc((size_t)n4 * w * sizeof(double));
-  if (!Ry) {
-    free(R);
-    status = SD_ENOMEM;
+  status = SD_ENOMEM;
+  if (!(Ry = malloc((size_t)n4 * w * sizeof(double))))
     goto done;
-  }
   mm(n4, w, nZ, Q, R, 0.0, Ry);
-  free(R);
   for (int i = 0; i < n4; i++) {
     memcpy(c->RJ + (size_t)i * n4, Ry + (size_t)i * w, n4 * sizeof(double));
     for (int r = 0; r < nr; r++)
       c->yJ[(size_t)r * n4 + i] = Ry[(size_t)i * w + n4 + r];
   }
-  free(Ry);
   sd_mesh_free(lm);
   lm = NULL;
   /* the levels: C_j + B_j, j = 1 .. J-1 */
@@ -572,6 +558,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
 done:
   sd_mesh_free(lm);
   free(A); free(Q); free(X); free(Rb); free(T); free(H); free(Rn);
+  free(R); free(Ry);
   return status;
 }
 
@@ -645,7 +632,7 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   double *ua = malloc(ncp * sizeof(double)), *ub = malloc(ncp * sizeof(double));
   int *ord = malloc(ncp * sizeof(int));
   sd_mesh *cm = NULL;
-  double *McC = NULL, *RM = NULL, *corr = NULL, *Asave = NULL, *ps = NULL;
+  double *McC = NULL, *RM = NULL, *corr = NULL, *ps = NULL, *krow = NULL;
   status = SD_ENOMEM;
   if (!ua || !ub || !ord)
     goto done;
@@ -673,11 +660,11 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   RM = malloc((size_t)n4 * Nc * sizeof(double));
   corr = malloc(Nc * sizeof(double));
   if (nr > 1) {
-    Asave = malloc(Nc * Nc * sizeof(double));
     ps = malloc(2 * N * sizeof(double)); /* the singular column's solution
                                             and its correction */
+    krow = calloc(N, sizeof(double));    /* the continuity row */
   }
-  if (!McC || !RM || !corr || (nr > 1 && (!Asave || !ps)))
+  if (!McC || !RM || !corr || (nr > 1 && (!ps || !krow)))
     goto done;
   if ((status = sd_assemble_mesh(ctx, cm, A, NULL)))
     goto done;
@@ -693,27 +680,22 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
     for (int q = 0; q < n4; q++)
       row[oc + q] = r == q ? 1.0 : 0.0;
   }
-  if (Asave)
-    memcpy(Asave, A, Nc * Nc * sizeof(double));
   *seconds_assembly = sd_clock() - t0;
   *seconds_factor = 0.0;
-  /* one solve per right-hand side (the factors are not kept: the second
-   * solve, for the singular column, refactors a copy) */
+  /* one factorization; the singular column (bordered) is a second
+   * right-hand side for it */
   for (int t = 0; t < nr; t++) {
-    double *pt = t ? ps : p, *dpt = t ? ps + N : dp, rc;
+    double *pt = t ? ps : p, *dpt = t ? ps + N : dp;
     const double *bf = c->bf + (size_t)t * N;
-    if (t)
-      memcpy(A, Asave, Nc * Nc * sizeof(double));
     memcpy(b, bf, oc * sizeof(double));
     memcpy(b + oc + n4, bf + odry, (Nc - oc - n4) * sizeof(double));
     memcpy(b + oc, c->yJ + (size_t)t * n4, n4 * sizeof(double));
     t0 = sd_clock();
-    status = sd_dense_solve(A, b, (int)Nc, sws, &rc, corr);
+    status = t ? sd_dense_resolve(A, b, (int)Nc, sws, corr)
+               : sd_dense_solve(A, b, (int)Nc, sws, rcond, corr);
     *seconds_factor += sd_clock() - t0;
     if (status)
       goto done;
-    if (t == 0)
-      *rcond = rc;
     /* the outside's field in zone J, then the zone's fine traction (and
      * the same map for the last refinement correction) */
     for (int pass = 0; pass < 2; pass++) {
@@ -736,12 +718,6 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
     /* M p + alpha s = b with the continuity row k.p = 0 (system.c): by
      * linearity p = p_b - alpha p_s, alpha = k.p_b / k.p_s; the correction
      * of alpha follows to first order */
-    double *krow = RM; /* N entries fit: RM holds 4n Nc >= N */
-    if (n4 * Nc < N) {
-      status = SD_EINVAL;
-      goto done;
-    }
-    memset(krow, 0, N * sizeof(double));
     if ((status = sd_continuity_row(m, krow)))
       goto done;
     double kb = 0.0, ks = 0.0, kdb = 0.0, kds = 0.0;
@@ -767,6 +743,6 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
 done:
   sd_mesh_free(cm);
   free(ua); free(ub); free(ord); free(McC); free(RM); free(corr);
-  free(Asave); free(ps);
+  free(ps); free(krow);
   return status;
 }

@@ -48,6 +48,9 @@ struct sd_system_workspace {
  * running integrals at the panel ends, the rows in two parts */
 int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
                    double *rcond, double *corr);
+/* another right-hand side for the factors sd_dense_solve left (refined) */
+int sd_dense_resolve(const double *Amat, double *b, int M,
+                     sd_system_workspace *sws, double *corr);
 /* system.c: equilibration in place (A~_ij = cs_i a_ij rs_j), for both paths */
 int sd_equilibrate(double *Amat, int M, double *rs, double *cs);
 void sd_solution_running_ends(sd_solution *sol);

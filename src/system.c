@@ -344,6 +344,42 @@ static void residual_extended(const double *A, size_t N, const double *b,
   }
 }
 
+/* b := A^-1 b with the factors sd_dense_solve left in Amat and sws (the
+ * equilibration, the pivots and the equilibrated copy of A): refine with
+ * the residual of the equilibrated system in long double, y += B~^-T r,
+ * until a correction no longer changes y or the corrections stop halving;
+ * the last correction goes to corr (may be NULL) */
+int sd_dense_resolve(const double *Amat, double *b, int M,
+                     sd_system_workspace *sws, double *corr)
+{
+  int info = 0, one = 1;
+  double *rs = sws->rs, *cs = sws->cs, *d = sws->work, *bc = sws->bcopy;
+  double last = INFINITY;
+  for (int i = 0; i < M; i++)
+    b[i] *= cs[i];
+  memcpy(bc, b, (size_t)M * sizeof(double));
+  dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, b, &M, &info, 1);
+  for (int it = 0; it < 10; it++) {
+    residual_extended(sws->Acopy, (size_t)M, bc, b, d);
+    dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, d, &M, &info, 1);
+    double yn = 0.0, dn = 0.0;
+    for (int j = 0; j < M; j++) {
+      b[j] += d[j];
+      yn = fmax(yn, fabs(b[j]));
+      dn = fmax(dn, fabs(d[j]));
+    }
+    if (!(dn > 1e-16 * yn) || !(dn < 0.5 * last))
+      break;
+    last = dn;
+  }
+  for (int j = 0; j < M; j++) {
+    b[j] *= rs[j];
+    if (corr)
+      corr[j] = rs[j] * d[j];
+  }
+  return SD_SUCCESS;
+}
+
 /* Solve A x = b in place (x in b), A stored by rows (so B = A^T in
  * LAPACK's order, solved with trans T): row and column equilibration
  * (dgeequ), LU (dgetrf), reciprocal condition estimate of the equilibrated
@@ -363,45 +399,17 @@ static void residual_extended(const double *A, size_t N, const double *b,
 int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
                    double *rcond, double *corr)
 {
-  int info = 0, one = 1;
-  double *rs = sws->rs, *cs = sws->cs, *work = sws->work;
-  int *ipiv = sws->ipiv, *iwork = sws->iwork;
-  if (sd_equilibrate(Amat, M, rs, cs))
+  int info = 0;
+  double *work = sws->work;
+  if (sd_equilibrate(Amat, M, sws->rs, sws->cs))
     return SD_ESING;
-  for (int i = 0; i < M; i++)
-    b[i] *= cs[i];
   double anorm = dlange_("1", &M, &M, Amat, &M, work, 1);
-  double *A0 = sws->Acopy, *bc = sws->bcopy, last = INFINITY;
-  memcpy(A0, Amat, (size_t)M * M * sizeof(double));
-  memcpy(bc, b, (size_t)M * sizeof(double));
-  dgetrf_(&M, &M, Amat, &M, ipiv, &info);
+  memcpy(sws->Acopy, Amat, (size_t)M * M * sizeof(double));
+  dgetrf_(&M, &M, Amat, &M, sws->ipiv, &info);
   if (info != 0)
     return SD_ESING;
-  dgecon_("1", &M, Amat, &M, &anorm, rcond, work, iwork, &info, 1);
-  dgetrs_("T", &M, &one, Amat, &M, ipiv, b, &M, &info, 1);
-  /* refine: r = b~ - A~ y row by row of A~ (the rows of A0) in long
-   * double, y += B~^-T r, until a correction no longer changes y or the
-   * corrections stop halving; the last correction is kept */
-  double *d = work; /* dgecon is done with it */
-  for (int it = 0; it < 10; it++) {
-    residual_extended(A0, (size_t)M, bc, b, d);
-    dgetrs_("T", &M, &one, Amat, &M, ipiv, d, &M, &info, 1);
-    double yn = 0.0, dn = 0.0;
-    for (int j = 0; j < M; j++) {
-      b[j] += d[j];
-      yn = fmax(yn, fabs(b[j]));
-      dn = fmax(dn, fabs(d[j]));
-    }
-    if (!(dn > 1e-16 * yn) || !(dn < 0.5 * last))
-      break;
-    last = dn;
-  }
-  for (int j = 0; j < M; j++) {
-    b[j] *= rs[j];
-    if (corr)
-      corr[j] = rs[j] * d[j];
-  }
-  return SD_SUCCESS;
+  dgecon_("1", &M, Amat, &M, &anorm, rcond, work, sws->iwork, &info, 1);
+  return sd_dense_resolve(Amat, b, M, sws, corr); /* dgecon is done with work */
 }
 
 /* the running integral of the smooth part at the panel ends */
@@ -509,37 +517,32 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   sd_system_workspace *own = NULL;
   if (!sws || sws->nmax < need)
     sws = own = sd_system_workspace_alloc(need);
-  double *scol = bordered ? malloc(N * sizeof(double)) : NULL;
+  double *scol = bordered && !cz ? malloc(N * sizeof(double)) : NULL;
   int status = SD_SUCCESS;
-  if (!sws || (bordered && !scol)) {
+  if (!sws || (bordered && !cz && !scol)) {
     status = SD_ENOMEM;
     goto done;
   }
   sol->unknowns = need;
+  if (bordered)
+    sol->sing.alpha = 0.0; /* b = F; alpha is solved for with the traction */
   if (cz) {
     /* the graded levels compressed; the traction comes back on the fine
      * nodes (bordered: alpha from the continuity of two solutions) */
-    if (bordered)
-      sol->sing.alpha = 0.0; /* b = F; the singular column is a second one */
     sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
                            1.5 * S * sol->G_dry, scene->width, &sol->sing};
     double alpha = 0.0;
     sol->dp[N] = 0.0;
     status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &alpha, &sol->rcond,
                                &sol->seconds_assembly, &sol->seconds_factor);
+    if (status)
+      goto done;
     if (bordered)
       sol->sing.alpha = alpha;
     sol->nonzeros = need * need;
-    for (size_t j = 0; j < N && !status; j++)
-      if (!isfinite(sol->p[j]))
-        status = SD_ENAN;
-    if (!status)
-      sd_solution_running_ends(sol);
-    goto done;
+    goto finish;
   }
   double *Amat = sws->Amat, *b = sws->b;
-  if (bordered)
-    sol->sing.alpha = 0.0; /* b = F; the singular part goes to column N */
   double t0 = sd_clock();
   status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
                     &sol->sing, Amat, NULL, b, scol, M);
@@ -566,15 +569,15 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   sol->seconds_factor = sd_clock() - t0;
   if (status)
     goto done;
-  for (size_t j = 0; j < N; j++) {
-    sol->p[j] = b[j];
+  memcpy(sol->p, b, N * sizeof(double));
+  if (bordered)
+    sol->sing.alpha = b[N]; /* column N */
+finish:
+  for (size_t j = 0; j < N; j++)
     if (!isfinite(sol->p[j])) {
       status = SD_ENAN;
       goto done;
     }
-  }
-  if (bordered)
-    sol->sing.alpha = b[N];
   sd_solution_running_ends(sol);
 done:
   sd_compress_free(cz);
