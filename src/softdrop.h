@@ -146,6 +146,18 @@ void sd_ring_less_line(double r, double s, double d, double *Gd, double *Dd);
 /* split-off log singularity of a Dirac contact line (singular.c) */
 typedef struct { double alpha, b; } sd_singular;
 
+/* the floating lens of the Dirac line forces, split off the traction of a
+ * soft solid (lens.c): on when k = 3 S G_wet / 2 >= SD_LENS_MIN_K */
+#define SD_LENS_MIN_K 1.0
+typedef struct {
+  int on;
+  double c_wet, c_dry; /* 1/G on the wet and the dry side */
+  double width;
+  double coef;  /* 2 c_wet / (3 pi S) = 1/(pi k_wet) */
+  double S;
+  double x_trunc; /* where the mesh ends: the traction is cut there */
+} sd_lens;
+
 /* ---- solution: the traction per unit sin(theta), p1 = p / sin(theta),
  * and what is read from it. */
 typedef struct {
@@ -154,6 +166,8 @@ typedef struct {
   double softness, gamma_ratio, width;
   double G_wet, G_dry;  /* solid tensions over gamma under the drop and outside */
   sd_singular sing;    /* p1 = sing.alpha sigma + (smooth part at the nodes) */
+  sd_lens lens;        /* when on, p1 = p0 (the lens) + sing.alpha sigma + smooth part */
+  double height_offset; /* lens on: the free constant of the heights, fixed by the far field */
   double *p;           /* smooth part of p1 at the nodes */
   double *P;           /* running integral of the smooth part at panel starts */
   double rcond;        /* reciprocal condition estimate after equilibration */

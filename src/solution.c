@@ -118,7 +118,7 @@ double sd_solution_running(const sd_solution *sol, size_t j, double u,
   int axi = sol->geometry == SD_GEOMETRY_AXI;
   for (size_t q = 0; q < n; q++)
     s += r[q] * sol->p[m->start[j] + q] * (axi ? 1.0 + m->u[m->start[j] + q] : 1.0);
-  return s + sd_solution_singular_running(sol, u);
+  return s + sd_solution_singular_running(sol, u) + sd_lens_running(&sol->lens, u);
 }
 
 /* h'/sin(theta) from v = (P - F)/G (per unit sin theta): v itself in the
@@ -162,8 +162,40 @@ double sd_solution_slope(const sd_solution *sol, double u)
   return v;
 }
 
+static double height_potential(const sd_solution *sol, double u,
+                               sd_kernel_workspace *ws);
+
 double sd_solution_height(const sd_solution *sol, double u,
                           sd_kernel_workspace *ws)
+{
+  return height_potential(sol, u, ws) - sol->height_offset;
+}
+
+/* For k >> 1 the finite Hilbert transform on [0, L] has a near-null mode
+ * whose log potential is constant on the mesh: only the O(1) running
+ * integral pins it against the O(k) kernel, so the heights come out with a
+ * free additive constant of about eps k ln L times the traction's scale
+ * (1.6e-14, or 7e-7 relative, in h(1) at S = 1e6, c = 0.1; it varies with
+ * the mesh).  h(inf) = 0 fixes it: far out, at x = L/20 = k / sqrt(tol),
+ * the height is known (lens.c, the far field) and tiny, so the difference
+ * there is the constant. */
+void sd_solution_far_offset(sd_solution *sol)
+{
+  sol->height_offset = 0.0;
+  if (!sol->lens.on)
+    return;
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(sol->mesh->order);
+  if (!ws) {
+    sol->height_offset = NAN; /* the heights come out NaN: SD_ENAN */
+    return;
+  }
+  double uf = sol->lens.x_trunc / 20.0 - 1.0;
+  sol->height_offset = height_potential(sol, uf, ws) - sd_lens_far_height(&sol->lens, uf);
+  sd_kernel_workspace_free(ws);
+}
+
+static double height_potential(const sd_solution *sol, double u,
+                               sd_kernel_workspace *ws)
 {
   const sd_mesh *m = sol->mesh;
   double l[SD_MAX_ORDER], limg[SD_MAX_ORDER];
@@ -194,7 +226,7 @@ double sd_solution_height(const sd_solution *sol, double u,
   }
   if (sol->sing.alpha != 0.0)
     s += sol->sing.alpha * sd_singular_potential(&sol->sing, u);
-  return sol->softness * 1.5 / M_PI * s;
+  return sol->softness * 1.5 / M_PI * s + sd_lens_height(&sol->lens, u);
 }
 
 /* G h1'' = p1 - f in 2D, G h1'' = p1 - f - (Q - F)/r^2 axisymmetric:
@@ -212,8 +244,11 @@ static double curvature(double u, void *vp)
   const sd_solution *sol = cp->sol;
   const sd_mesh *m = sol->mesh;
   double p = sd_kernel_interpolate(m, cp->panel, sol->p + m->start[cp->panel], u, cp->ws);
-  if (sol->geometry != SD_GEOMETRY_AXI)
+  if (sol->geometry != SD_GEOMETRY_AXI) {
+    if (sol->lens.on) /* the lens and its split-off log (A > 0) */
+      p += sd_lens_traction_regular(&sol->lens, &sol->sing, u);
     return p - sd_line_force(u, sol->width);
+  }
   double x = 1.0 + u;
   return p - sd_line_force_axi(u, sol->width) -
          (sd_solution_running(sol, cp->panel, u, cp->ws, cp->r) - sd_solution_forcing(sol, u)) /
@@ -289,7 +324,8 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
     size_t j = 0; /* the last wet panel ends at the contact line */
     while (j + 1 < m->npanels && m->ub[j] < 0.0)
       j++;
-    double P1 = sol->P[j + 1] + sd_solution_singular_running(sol, 0.0);
+    double P1 = sol->P[j + 1] + sd_solution_singular_running(sol, 0.0) +
+                sd_lens_running(&sol->lens, 0.0);
     *m_wet = (P1 + 1.0) / sol->G_wet;
     *m_dry = P1 / sol->G_dry;
     *u_wet = *u_dry = 0.0;

@@ -104,6 +104,7 @@ typedef struct {
   int axi;
   double k_wet, k_dry, width;
   const sd_singular *sg;
+  const sd_lens *lens;
   double *Amat, *Kmat, *b, *scol;
   int M;
 } rows_job;
@@ -202,6 +203,8 @@ static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
   double run = sing ? sd_singular_running(sg, X) : 0.0;
   double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
   jb->b[i] = sd_line_force_cumulative(X, jb->width) - sg->alpha * (run + ker);
+  if (jb->lens && jb->lens->on) /* the lens traction, cut at the mesh's end */
+    jb->b[i] -= sd_lens_forcing(jb->lens, X) - k * sd_lens_tail_hilbert(jb->lens, X);
   singular_column(jb, i, run, ker);
   return SD_SUCCESS;
 }
@@ -211,10 +214,10 @@ static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
  * Kmat its running-integral part in scol[0..N-1], its kernel part in
  * scol[N..2N-1] */
 static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
-                    const sd_singular *sg, double *Amat, double *Kmat, double *b,
-                    double *scol, int M)
+                    const sd_singular *sg, const sd_lens *lens, double *Amat,
+                    double *Kmat, double *b, double *scol, int M)
 {
-  rows_job jb = {mesh, axi, k_wet, k_dry, width, sg, Amat, Kmat, b, scol, M};
+  rows_job jb = {mesh, axi, k_wet, k_dry, width, sg, lens, Amat, Kmat, b, scol, M};
   long N = (long)mesh->n;
   int status = SD_SUCCESS;
   int need_q = axi && b && (sg->alpha != 0.0 || scol);
@@ -251,7 +254,7 @@ int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
                      double *Amat, double *b)
 {
   return assemble(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
-                  Amat, NULL, b, NULL, (int)mesh->n);
+                  ctx->lens, Amat, NULL, b, NULL, (int)mesh->n);
 }
 
 /* the right-hand side alone, and with scol (may be NULL) the split-off
@@ -260,7 +263,7 @@ int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
                     double *scol)
 {
   return assemble(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
-                  NULL, NULL, b, scol, (int)mesh->n);
+                  ctx->lens, NULL, NULL, b, scol, (int)mesh->n);
 }
 
 sd_system_workspace *sd_system_workspace_alloc(size_t nmax)
@@ -423,6 +426,7 @@ void sd_solution_running_ends(sd_solution *sol)
       s += mesh->w[m] * sol->p[m] * (sol->geometry == SD_GEOMETRY_AXI ? 1.0 + mesh->u[m] : 1.0);
     sol->P[j + 1] = sol->P[j] + s;
   }
+  sd_solution_far_offset(sol);
 }
 
 static void solution_scene(const sd_scene *scene, sd_solution *sol)
@@ -433,6 +437,13 @@ static void solution_scene(const sd_scene *scene, sd_solution *sol)
   sol->gamma_ratio = scene->gamma_ratio;
   sol->width = scene->width;
   sd_singular_set(&sol->sing, scene->softness, scene->gamma_ratio, scene->width);
+  sd_lens_set(&sol->lens, scene, 1.0 + sol->mesh->ub[sol->mesh->npanels - 1]);
+  if (sol->lens.on) {
+    /* the lens carries the log singularity of a Dirac contact line; for
+     * A > 0 the split-off function, on the force's width, takes it back */
+    sol->sing.alpha = scene->width > 0.0 ? sol->lens.coef : 0.0;
+    sol->sing.b = scene->width > 0.0 ? scene->width : sol->sing.b;
+  }
 }
 
 /* The two parts of the rows apart (R: running integral, K: kernel) and the
@@ -448,7 +459,7 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
   if (scol)
     sol->sing.alpha = 0.0; /* F without the singular part; alpha is solved */
   return assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
-                  1.5 * S * sol->G_dry, scene->width, &sol->sing, R, K, F,
+                  1.5 * S * sol->G_dry, scene->width, &sol->sing, &sol->lens, R, K, F,
                   scol, (int)mesh->n);
 }
 
@@ -530,7 +541,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     /* the graded levels compressed; the traction comes back on the fine
      * nodes (bordered: alpha from the continuity of two solutions) */
     sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
-                           1.5 * S * sol->G_dry, scene->width, &sol->sing};
+                           1.5 * S * sol->G_dry, scene->width, &sol->sing, &sol->lens};
     double alpha = 0.0;
     sol->dp[N] = 0.0;
     status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &alpha, &sol->rcond,
@@ -545,7 +556,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   double *Amat = sws->Amat, *b = sws->b;
   double t0 = sd_clock();
   status = assemble(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
-                    &sol->sing, Amat, NULL, b, scol, M);
+                    &sol->sing, &sol->lens, Amat, NULL, b, scol, M);
   if (!status && bordered) {
     for (size_t i = 0; i < N; i++)
       Amat[Nb * i + N] = scol[i];
