@@ -149,6 +149,7 @@ typedef struct { double alpha, b; } sd_singular;
 /* the floating lens of the Dirac line forces, split off the traction of a
  * soft solid (lens.c): on when k = 3 S G_wet / 2 >= SD_LENS_MIN_K */
 #define SD_LENS_MIN_K 1.0
+#define SD_LENS_OFFSET_K 300.0 /* k from which the far field fixes the heights' constant */
 typedef struct {
   int on;
   double c_wet, c_dry; /* 1/G on the wet and the dry side */

@@ -182,7 +182,11 @@ double sd_solution_height(const sd_solution *sol, double u,
 void sd_solution_far_offset(sd_solution *sol)
 {
   sol->height_offset = 0.0;
-  if (!sol->lens.on)
+  /* below k = 300 the constant is smaller than what reading the far
+   * potential costs (measured at c = 1, tol 1e-10: h(1) 1e-13 relative
+   * without it at k = 1.5 .. 150, 6e-13 with it at k = 1.5; from k = 1500
+   * on 1.2e-13 with it against 1.9e-12 without) */
+  if (!sol->lens.on || 1.5 * sol->softness * sol->G_dry < SD_LENS_OFFSET_K)
     return;
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(sol->mesh->order);
   if (!ws) {
