@@ -283,8 +283,12 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
     double uprev = a, gprev = curvature(a, &cp);
     for (int s = 0; s <= ns; s++) {
       double us = s == ns ? b : a + (b - a) * s / ns;
-      double val = sign * c * (sd_solution_running(sol, j, us, ws, r) -
-                               sd_solution_forcing(sol, us)) / (axi ? 1.0 + us : 1.0);
+      /* on the axis (r = 0) the slope is zero by symmetry: G r h1' = Q - F
+       * is 0/0 there, and its rounding gave +-inf (A = 0.1) */
+      double val = axi && 1.0 + us == 0.0
+                       ? 0.0
+                       : sign * c * (sd_solution_running(sol, j, us, ws, r) -
+                                     sd_solution_forcing(sol, us)) / (axi ? 1.0 + us : 1.0);
       if (val > *best) {
         *best = val;
         *ubest = us;
