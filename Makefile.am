@@ -60,7 +60,7 @@ tests_fuzz_regress_LDADD = $(SD_LIBS)
 
 TESTS = tests/example tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh
 TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/speed.gp
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/speed.gp
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = softdrop.pc
@@ -71,7 +71,10 @@ softdrop.1: src/softdrop$(EXEEXT) $(srcdir)/man/gen.sh
 	$(SHELL) $(srcdir)/man/gen.sh ./src/softdrop$(EXEEXT) $(PACKAGE_VERSION) > $@
 
 # speed against error (README): make bench writes bench/accuracy.tsv
-EXTRA_PROGRAMS = bench/accuracy bench/speed bench/sparsity
+EXTRA_PROGRAMS = bench/accuracy bench/speed bench/sparsity bench/coverage
+bench_coverage_SOURCES = bench/coverage.c tests/reference.c tests/soft_reference.c tests/reference.h
+bench_coverage_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
+bench_coverage_LDADD = $(SD_LIBS)
 bench_speed_SOURCES = bench/speed.c tests/reference.c tests/reference.h
 bench_speed_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_speed_LDADD = $(SD_LIBS)
@@ -83,8 +86,9 @@ bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_accuracy_LDADD = $(SD_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS) softdrop.1
 
-bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/sparsity$(EXEEXT)
+bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/sparsity$(EXEEXT) bench/coverage$(EXEEXT)
 	@mkdir -p bench
+	./bench/coverage$(EXEEXT) | tee bench/coverage.tsv
 	./bench/accuracy$(EXEEXT) | tee bench/accuracy.tsv
 	./bench/speed$(EXEEXT) | tee bench/speed.tsv
 	./bench/speed$(EXEEXT) --gibbs | tee bench/gibbs.tsv

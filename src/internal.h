@@ -95,12 +95,12 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
                       double *seconds_factor);
 
 /* lens.c: the floating lens (Dirac line forces) split off the traction of
- * a soft solid: its traction p0, running integral P0, height, and
- * P0 + k Hilb[p0] (what it takes off the right-hand side), at x = 1 + u */
+ * a soft solid: the running integral P0 of its traction, its height (with
+ * the tail beyond the mesh taken off), and P0 + k Hilb[p0] (what it takes
+ * off the right-hand side), at x = 1 + u */
 void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc);
 /* Hilb[p0 1{|x| > L}], the cut tail's Hilbert transform at x = 1 + u < L */
 double sd_lens_tail_hilbert(const sd_lens *lens, double u);
-double sd_lens_traction(const sd_lens *lens, double u);
 double sd_lens_running(const sd_lens *lens, double u);
 double sd_lens_height(const sd_lens *lens, double u);
 double sd_lens_forcing(const sd_lens *lens, double u);
@@ -108,8 +108,6 @@ double sd_lens_forcing(const sd_lens *lens, double u);
 double sd_lens_far_height(const sd_lens *lens, double u);
 /* solution.c: fix the heights' free constant from the far field (lens on) */
 void sd_solution_far_offset(sd_solution *sol);
-/* p0 + alpha s_A without the two logs cancelling (alpha = coef, A > 0) */
-double sd_lens_traction_regular(const sd_lens *lens, const sd_singular *sg, double u);
 
 /* driver.c */
 double sd_clock(void); /* monotonic seconds */

@@ -16,12 +16,15 @@
  * with S (3/2pi) Int ln(1/|x-y|) p0 = l exactly (both decay, and their
  * slopes agree: -(3S/2) Hilb[p0] = -c_w F0), and k Hilb[p0] = F0, the
  * running force of the Dirac line forces (zero outside the drop, so this
- * holds for unequal tensions too).  The solve then looks for p - p0 (and,
- * for A > 0, p - p0 - coef s_A: p0's log singularity at the contact line
- * taken back by the split-off function of singular.c on the force's own
- * width), whose right-hand side is F - F0 - P0: every term of it and of
- * the heights is of the size of the answer.  For k < 1 the lens is not
- * the leading part (h ~ S there) and the split is off.
+ * holds for unequal tensions too).  The solve then looks for p - p0, whose
+ * right-hand side is -P0 (F = F0): every term of it and of the heights is
+ * of the size of the answer, and p0 carries the log singularity of the
+ * traction at the contact line that singular.c splits off otherwise.  For
+ * k < 1 the lens is not the leading part (h ~ S there) and the split is
+ * off.  A > 0 keeps the traction whole: the Dirac lens left p - p0 with
+ * p0's log and u ln|u| at the contact line, which its mesh (graded to
+ * sqrt(tol) there) does not resolve (h(1) 1e-8 .. 4e-2 relative at
+ * S = 0.1 .. 1e8, A = 1e-6, ten times worse than without the split).
  */
 #include <math.h>
 #include <gsl/gsl_sf_expint.h>
@@ -35,7 +38,8 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
   sd_scene_tensions(scene, &Gw, &Gd);
   double S = scene->softness;
   lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K && !scene->nonlinear &&
-             scene->geometry == SD_GEOMETRY_2D;
+             scene->geometry == SD_GEOMETRY_2D &&
+             scene->width == 0.0;
   lens->c_wet = 1.0 / Gw;
   lens->c_dry = 1.0 / Gd;
   lens->width = scene->width;
@@ -67,15 +71,6 @@ static void lens_parts(double u, double *a, double *b)
   double lam = u == 0.0 ? INFINITY : log((2.0 + u) / fabs(u));
   *a = x * lam - 2.0;
   *b = u == 0.0 ? -2.0 : u * (2.0 + u) * lam - 2.0 * x;
-}
-
-double sd_lens_traction(const sd_lens *lens, double u)
-{
-  if (!lens->on)
-    return 0.0;
-  double a, b;
-  lens_parts(u, &a, &b);
-  return lens->coef * a;
 }
 
 double sd_lens_running(const sd_lens *lens, double u)
@@ -124,22 +119,6 @@ double sd_lens_forcing(const sd_lens *lens, double u)
   if (!lens->on)
     return 0.0;
   return sd_lens_running(lens, u) + (u < 0.0 ? -(1.0 + u) : 0.0);
-}
-
-/* p0 + coef s_A, the lens traction with its log singularity taken back by
- * the split-off function of width b (A > 0), finite at the contact line:
- * near it the two logs are combined by hand */
-double sd_lens_traction_regular(const sd_lens *lens, const sd_singular *sg, double u)
-{
-  if (!lens->on)
-    return 0.0;
-  double b = sg->b, x = 1.0 + u, v = 2.0 + u;
-  if (fabs(u) >= 0.5)
-    return sd_lens_traction(lens, u) + sg->alpha * sd_singular_value(sg, u);
-  double ulog = u == 0.0 ? 0.0 : u * log(fabs(u));
-  double s_near = -0.5 * log(u * u + b * b) + 0.5 * b * b / (u * u + b * b);
-  double s_image = -0.5 * log1p(b * b / (v * v)) + 0.5 * b * b / (v * v + b * b);
-  return lens->coef * (x * log(v) - ulog - 2.0) + sg->alpha * (s_near + s_image);
 }
 
 /* The far field of the whole solution, per unit sin theta, at x >> k:

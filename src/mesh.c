@@ -23,8 +23,12 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   double t = tol < 1e-14 ? 1e-14 : tol;
   /* measured against the closed forms (README, accuracy table): the
    * heights, small differences of O(1) running forces amplified by ln L,
-   * set the order; the angles converge much sooner */
-  p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 1e-7 ? 18 : (t < 1e-5 ? 14 : 10)));
+   * set the order; the angles converge much sooner.  Not below 16: the
+   * estimate is the difference from order n - 2, which at orders 10 and 14
+   * stood 25 to 40 times above the error of the reported order and above
+   * tol itself (S = 1, A = 1e-5: 4e-4 at order 10 and tol 1e-4; S = 100:
+   * 0.11), so that loose tolerances exited 1 where 1e-6 passed */
+  p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 1e-7 ? 18 : 16));
   p->ratio = 2.0;
   p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
   /* A = 0: the first panel, over min(k, 1).  Measured over c in {0.01,

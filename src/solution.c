@@ -248,11 +248,8 @@ static double curvature(double u, void *vp)
   const sd_solution *sol = cp->sol;
   const sd_mesh *m = sol->mesh;
   double p = sd_kernel_interpolate(m, cp->panel, sol->p + m->start[cp->panel], u, cp->ws);
-  if (sol->geometry != SD_GEOMETRY_AXI) {
-    if (sol->lens.on) /* the lens and its split-off log (A > 0) */
-      p += sd_lens_traction_regular(&sol->lens, &sol->sing, u);
+  if (sol->geometry != SD_GEOMETRY_AXI)
     return p - sd_line_force(u, sol->width);
-  }
   double x = 1.0 + u;
   return p - sd_line_force_axi(u, sol->width) -
          (sd_solution_running(sol, cp->panel, u, cp->ws, cp->r) - sd_solution_forcing(sol, u)) /

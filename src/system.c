@@ -438,12 +438,8 @@ static void solution_scene(const sd_scene *scene, sd_solution *sol)
   sol->width = scene->width;
   sd_singular_set(&sol->sing, scene->softness, scene->gamma_ratio, scene->width);
   sd_lens_set(&sol->lens, scene, 1.0 + sol->mesh->ub[sol->mesh->npanels - 1]);
-  if (sol->lens.on) {
-    /* the lens carries the log singularity of a Dirac contact line; for
-     * A > 0 the split-off function, on the force's width, takes it back */
-    sol->sing.alpha = scene->width > 0.0 ? sol->lens.coef : 0.0;
-    sol->sing.b = scene->width > 0.0 ? scene->width : sol->sing.b;
-  }
+  if (sol->lens.on)
+    sol->sing.alpha = 0.0; /* the lens carries the contact line's log */
 }
 
 /* The two parts of the rows apart (R: running integral, K: kernel) and the

@@ -22,4 +22,15 @@ void ref_scene(double S, double c, double A, struct ref_values *v);
 /* rounding bounds of the two height references (absolute) */
 double ref_dirac_height_unc(double S, double c, double x);
 double ref_gauss_height_unc(double S, double c, double A, double u);
+
+/* any S, 2D (soft_reference.c): the floating lens in closed form plus its
+ * elastic correction by quadrature, cancellation-free for k = 3S/(2c) >= 1;
+ * h1 = h/sin(theta) and h1' (side -1: x -> 1-, +1: x -> 1+) at x >= 0;
+ * a GSL status (the value is still the best estimate) */
+int ref_soft_height(double S, double c, double A, double x, double *h1);
+int ref_soft_slope(double S, double c, double A, double x, int side, double *m);
+/* the A = 0 closed form of this file in __float128 (quad_reference.c), for
+ * k >= 10 (NaN below) */
+double ref_quad_height(double S, double c, double x);
+double ref_quad_slope(double S, double c, double x, int side);
 #endif

@@ -1,0 +1,141 @@
+/* coverage.c: the advertised range scanned as a new user would (make bench).
+ *
+ * S = 1e-12 .. 1e8 every decade, c in {1e-3, 1e-2, 0.1, 0.5, 1}, A in {0,
+ * 1e-12, 1e-9, 1e-6, 1e-3, 0.1}: 630 scenes per geometry, solved at the
+ * default --tol 1e-8 (2D and axisymmetric) and at --tol 1e-10 (2D).  Table
+ * 1 counts by decade of S the scenes whose status is ok, tol (estimate
+ * above --tol, exit 1) or failed.  Table 2 holds, for the 2D scenes, the
+ * estimate against the true error of h(0) and h(1) (relative) and, for
+ * A = 0, of theta_SL and theta_SV (radians), against references that share
+ * no code with the solver: for k = 3 S / (2 c) >= 1 the split into the
+ * floating lens and its elastic correction by quadrature
+ * (tests/soft_reference.c), below it the closed form in Si/Ci (A = 0) or
+ * the Gaussian convolution (A > 0) of tests/reference.c.  A true error
+ * above the estimate is an optimistic estimate; "x10" counts estimates more
+ * than ten times above a true error that is above 1e-13 (the references'
+ * floor).  --quick: c = 0.1 and A in {0, 1e-6} only.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "softdrop.h"
+#include "reference.h"
+
+#define NS 21
+#define FLOOR 1e-13
+
+struct tally { int ok, tol, fail; };
+
+static double now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+/* true errors of one 2D result; returns 0 when no reference could be had */
+static int true_error(double S, double c, double A, const sd_result *r, double *e)
+{
+  double k = 1.5 * S / c, h0, h1, mw = NAN, md = NAN;
+  int st = 0;
+  if (k >= 1.0) {
+    st |= ref_soft_height(S, c, A, 0.0, &h0);
+    st |= ref_soft_height(S, c, A, 1.0, &h1);
+    if (A == 0.0) {
+      st |= ref_soft_slope(S, c, 0.0, 1.0, -1, &mw);
+      st |= ref_soft_slope(S, c, 0.0, 1.0, 1, &md);
+    }
+  } else if (A == 0.0) {
+    h0 = ref_dirac_height(S, c, 0.0);
+    h1 = ref_dirac_height(S, c, 1.0);
+    mw = ref_dirac_slope(S, c, 1.0, -1);
+    md = ref_dirac_slope(S, c, 1.0, 1);
+  } else {
+    h0 = ref_gauss_height(S, c, A, -1.0);
+    h1 = ref_gauss_height(S, c, A, 0.0);
+  }
+  (void)st; /* the quadrature's status is often EROUND at its 3e-15 request */
+  if (!isfinite(h0) || !isfinite(h1))
+    return 0;
+  double s = sin(r->theta);
+  *e = fmax(fabs(r->h0 - s * h0) / fabs(s * h0), fabs(r->h1 - s * h1) / fabs(s * h1));
+  if (A == 0.0) {
+    /* the reference's angles from its own slopes */
+    double th = ref_theta(c, mw, md), st2 = sin(th);
+    *e = fmax(*e, fabs(r->theta - th));
+    *e = fmax(*e, fabs(r->theta_sl - atan(st2 * mw)));
+    *e = fmax(*e, fabs(r->theta_sv + atan(st2 * md)));
+  }
+  return 1;
+}
+
+int main(int argc, char **argv)
+{
+  int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+  double cs_all[] = {1e-3, 1e-2, 0.1, 0.5, 1.0}, As_all[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.1};
+  double cs_q[] = {0.1}, As_q[] = {0.0, 1e-6};
+  double *cs = quick ? cs_q : cs_all, *As = quick ? As_q : As_all;
+  int nc = quick ? 1 : 5, na = quick ? 2 : 6;
+  struct tally t[3][NS];
+  memset(t, 0, sizeof t);
+  double wall[3] = {0, 0, 0};
+  int optimistic = 0, loose = 0, compared = 0;
+  double worst_ratio = 0.0; /* true / estimate */
+  printf("# scene\tgeometry\ttol\tS\tc\tA\tstatus\testimate\ttrue_error\tunknowns\tseconds\n");
+  for (int run = 0; run < 3; run++) {
+    double t0 = now();
+    for (int is = 0; is < NS; is++)
+      for (int ic = 0; ic < nc; ic++)
+        for (int ia = 0; ia < na; ia++) {
+          sd_scene sc;
+          sd_scene_set_default(&sc);
+          sc.geometry = run == 1 ? SD_GEOMETRY_AXI : SD_GEOMETRY_2D;
+          sc.tol = run == 2 ? 1e-10 : 1e-8;
+          sc.softness = pow(10.0, is - 12);
+          sc.gamma_ratio = cs[ic];
+          sc.width = As[ia];
+          sd_result r;
+          int st = sd_solve_scene(&sc, &r);
+          struct tally *ty = &t[run][is];
+          if (st == SD_SUCCESS) ty->ok++;
+          else if (st == SD_ETOL) ty->tol++;
+          else ty->fail++;
+          double e = NAN;
+          if (run != 1 && (st == SD_SUCCESS || st == SD_ETOL) &&
+              true_error(sc.softness, sc.gamma_ratio, sc.width, &r, &e)) {
+            compared++;
+            if (e > r.error_estimate) {
+              optimistic++;
+              if (e / r.error_estimate > worst_ratio) worst_ratio = e / r.error_estimate;
+            }
+            if (e > FLOOR && r.error_estimate > 10.0 * e) loose++;
+          }
+          printf("scene\t%s\t%g\t%g\t%g\t%g\t%s\t%.3g\t%.3g\t%zu\t%.3f\n",
+                 run == 1 ? "axi" : "2d", sc.tol, sc.softness, sc.gamma_ratio, sc.width,
+                 st == SD_SUCCESS ? "ok" : (st == SD_ETOL ? "tol" : "failed"),
+                 r.error_estimate, e, r.unknowns, r.seconds);
+          fflush(stdout);
+        }
+    wall[run] = now() - t0;
+  }
+  printf("\n# by decade of S: ok / tol / failed\n# S\t2d tol 1e-8\taxi tol 1e-8\t2d tol 1e-10\n");
+  struct tally sum[3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (int is = 0; is < NS; is++) {
+    printf("1e%d", is - 12);
+    for (int run = 0; run < 3; run++) {
+      printf("\t%d / %d / %d", t[run][is].ok, t[run][is].tol, t[run][is].fail);
+      sum[run].ok += t[run][is].ok; sum[run].tol += t[run][is].tol; sum[run].fail += t[run][is].fail;
+    }
+    printf("\n");
+  }
+  printf("all");
+  for (int run = 0; run < 3; run++)
+    printf("\t%d / %d / %d", sum[run].ok, sum[run].tol, sum[run].fail);
+  printf("\nwall [s]\t%.0f\t%.0f\t%.0f\n", wall[0], wall[1], wall[2]);
+  printf("\n# 2D estimates against the true error (%d scenes compared): below it %d "
+         "(worst true/estimate %.2g), more than 10 times above a true error > %.0e: %d\n",
+         compared, optimistic, worst_ratio, FLOOR, loose);
+  return 0;
+}
