@@ -103,7 +103,10 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc);
 double sd_lens_tail_hilbert(const sd_lens *lens, double u);
 double sd_lens_running(const sd_lens *lens, double u);
 double sd_lens_height(const sd_lens *lens, double u);
-double sd_lens_forcing(const sd_lens *lens, double u);
+double sd_lens_forcing(const sd_lens *lens, double u, double k);
+/* p0 itself (curvature: the slope extrema for A > 0) */
+double sd_lens_traction(const sd_lens *lens, double u);
+void sd_lens_free(sd_lens *lens);
 /* the far field of the whole solution (x >> k), per unit sin theta */
 double sd_lens_far_height(const sd_lens *lens, double u);
 /* solution.c: fix the heights' free constant from the far field (lens on) */

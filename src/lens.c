@@ -21,30 +21,73 @@
  * of the size of the answer, and p0 carries the log singularity of the
  * traction at the contact line that singular.c splits off otherwise.  For
  * k < 1 the lens is not the leading part (h ~ S there) and the split is
- * off.  A > 0 keeps the traction whole: the Dirac lens left p - p0 with
- * p0's log and u ln|u| at the contact line, which its mesh (graded to
- * sqrt(tol) there) does not resolve (h(1) 1e-8 .. 4e-2 relative at
- * S = 0.1 .. 1e8, A = 1e-6, ten times worse than without the split).
+ * off.
+ *
+ * For A > 0 the lens of the Gaussian line forces differs from the Dirac one
+ * by D(x) = -(c_w s/2) (ierfc(|x-1|/s) + ierfc(|x+1|/s)), s = sqrt(2) A,
+ * whose Hilbert transforms are fixed functions of t = (x -+ 1)/s:
+ *     E(t) = (1/pi) PV Int erfc(|y|) sgn(y) / (t - y) dy
+ *          = (4/pi) Int_|t|^inf (F(v) - 1/(2v)) dv,
+ *     H(t) = (1/pi) PV Int ierfc(|y|) / (t - y) dy = -Int_0^t E
+ *          = -t E(t) - (4/pi) Int_0^t (v F(v) - 1/2) dv,
+ * F Dawson's integral (the Hilbert transform of exp(-y^2) is (2/sqrt(pi))
+ * F), so p0 += coef (pi/2) (E((x-1)/s) + E((x+1)/s)) and P0 -= coef (pi s/2)
+ * (H((x-1)/s) + H((x+1)/s)).  E carries (2/pi) ln|t|, which takes back the
+ * log of the Dirac p0: what is left at the contact line is the u ln|u| of
+ * the pressure step, which the true traction has too.
  */
 #include <math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_dawson.h>
+#include <gsl/gsl_sf_erf.h>
 #include <gsl/gsl_sf_expint.h>
 #include "softdrop.h"
 #include "internal.h"
 
+static void dawson_tails(double t, double *pole, double *moment);
+static double dawson_less_pole(double v, void *p);
+static double pieces(double (*f)(double, void *), double a, double b,
+                     const gsl_integration_glfixed_table *tab);
+#define LENS_FAR_T 20.0
+
 void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
 {
   lens->x_trunc = x_trunc;
+  lens->failed = 0;
   double Gw, Gd;
   sd_scene_tensions(scene, &Gw, &Gd);
   double S = scene->softness;
   lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K && !scene->nonlinear &&
-             scene->geometry == SD_GEOMETRY_2D &&
-             scene->width == 0.0;
+             scene->geometry == SD_GEOMETRY_2D;
   lens->c_wet = 1.0 / Gw;
   lens->c_dry = 1.0 / Gd;
   lens->width = scene->width;
   lens->coef = lens->on ? 2.0 / (3.0 * M_PI * S * Gw) : 0.0;
   lens->S = S;
+  /* p0 = coef (2/3 + A^2) / x^2 far out (the tail cut at the mesh's end) */
+  lens->tail = 1.0 + 1.5 * scene->width * scene->width;
+  lens->gl = NULL;
+  lens->pole_1 = 0.0;
+  if (lens->on && scene->width > 0.0) {
+    /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
+    lens->gl = gsl_integration_glfixed_table_alloc(20);
+    if (!lens->gl) {
+      lens->on = 0; /* the solve reports SD_ENOMEM */
+      lens->failed = 1;
+      return;
+    }
+    double pole, mom;
+    dawson_tails(LENS_FAR_T, &pole, &mom);
+    lens->pole_1 = pieces(dawson_less_pole, 1.0, LENS_FAR_T, lens->gl) + pole;
+  }
+}
+
+void sd_lens_free(sd_lens *lens)
+{
+  if (lens->gl)
+    gsl_integration_glfixed_table_free(lens->gl);
+  lens->gl = NULL;
 }
 
 /* x lam - 2 and (x^2 - 1) lam - 2x at x = 1 + u >= 0; beyond x = 2 by their
@@ -73,13 +116,136 @@ static void lens_parts(double u, double *a, double *b)
   *b = u == 0.0 ? -2.0 : u * (2.0 + u) * lam - 2.0 * x;
 }
 
+/* ---- the Gaussian's part (A > 0): E and H of the header, by 20-point
+ * Gauss-Legendre on unit pieces up to v = 20 and the asymptotic series of
+ * Dawson's integral, F(v) = sum (2n-1)!! / (2^(n+1) v^(2n+1)), n >= 0,
+ * beyond (its terms fall below 1e-17 before they turn) */
+
+static double dawson_less_pole(double v, void *p)
+{
+  (void)p;
+  return gsl_sf_dawson(v) - 0.5 / v;
+}
+
+static double dawson_moment(double v, void *p)
+{
+  (void)p;
+  return v * gsl_sf_dawson(v) - 0.5;
+}
+
+static double dawson_fn(double v, void *p)
+{
+  (void)p;
+  return gsl_sf_dawson(v);
+}
+
+static double pieces(double (*f)(double, void *), double a, double b,
+                     const gsl_integration_glfixed_table *tab)
+{
+  gsl_function F = {f, NULL};
+  int n = (int)ceil(b - a);
+  if (n < 1) n = 1;
+  double h = (b - a) / n, s = 0.0;
+  for (int i = 0; i < n; i++)
+    s += gsl_integration_glfixed(&F, a + i * h, a + (i + 1) * h, tab);
+  return s;
+}
+
+/* Int_t^inf (F - 1/(2v)) and Int_t^inf (v F - 1/2) for t >= 20 */
+static void dawson_tails(double t, double *pole, double *moment)
+{
+  double t2 = t * t, term = 1.0, sp = 0.0, sm = 0.0, pw = 1.0;
+  for (int n = 1; n < 30; n++) {
+    term *= (2.0 * n - 1.0) / 2.0; /* (2n-1)!! / 2^n */
+    pw *= t2;
+    sp += 0.5 * term / (2.0 * n * pw);
+    sm += 0.5 * term * t / ((2.0 * n - 1.0) * pw);
+  }
+  *pole = sp;
+  *moment = sm;
+}
+
+/* R(t) = E(t) - (2/pi) ln t and E(t), t > 0 (R is finite at 0) */
+static void hat_E(const sd_lens *lens, double t, double *R, double *E)
+{
+  double pole, mom;
+  if (t >= LENS_FAR_T) {
+    dawson_tails(t, &pole, &mom);
+    *E = 4.0 / M_PI * pole;
+    *R = *E - 2.0 / M_PI * log(t);
+  } else if (t >= 1.0) {
+    dawson_tails(LENS_FAR_T, &pole, &mom);
+    *E = 4.0 / M_PI * (pieces(dawson_less_pole, t, LENS_FAR_T, lens->gl) + pole);
+    *R = *E - 2.0 / M_PI * log(t);
+  } else { /* Int_t^1 (F - 1/(2v)) = Int_t^1 F + (ln t)/2 */
+    *R = 4.0 / M_PI * (pieces(dawson_fn, t, 1.0, lens->gl) + lens->pole_1);
+    *E = t > 0.0 ? *R + 2.0 / M_PI * log(t) : -INFINITY;
+  }
+}
+
+/* H(t), odd; beyond t = 5 from the tail, Int_0^inf (v F - 1/2) being 0 */
+static double hat_H(const sd_lens *lens, double t)
+{
+  if (t == 0.0)
+    return 0.0;
+  double a = fabs(t), R, E, pole, mom, h;
+  hat_E(lens, a, &R, &E);
+  if (a <= 5.0) {
+    h = -a * E - 4.0 / M_PI * pieces(dawson_moment, 0.0, a, lens->gl);
+  } else if (a < LENS_FAR_T) {
+    dawson_tails(LENS_FAR_T, &pole, &mom);
+    h = -a * E + 4.0 / M_PI * (pieces(dawson_moment, a, LENS_FAR_T, lens->gl) + mom);
+  } else {
+    dawson_tails(a, &pole, &mom);
+    h = -a * E + 4.0 / M_PI * mom;
+  }
+  return t < 0.0 ? -h : h;
+}
+
+/* Int_z^inf erfc, z >= 0 (its size, not its digits, matters beyond z = 3) */
+static double ierfc(double z)
+{
+  return z > 27.0 ? 0.0 : exp(-z * z) / sqrt(M_PI) - z * gsl_sf_erfc(z);
+}
+
 double sd_lens_running(const sd_lens *lens, double u)
 {
   if (!lens->on)
     return 0.0;
   double a, b;
   lens_parts(u, &a, &b);
-  return 0.5 * lens->coef * b;
+  double P = 0.5 * lens->coef * b;
+  if (lens->width > 0.0) {
+    double s = M_SQRT2 * lens->width;
+    P -= lens->coef * 0.5 * M_PI * s * (hat_H(lens, u / s) + hat_H(lens, (2.0 + u) / s));
+  }
+  return P;
+}
+
+/* p0 at x = 1 + u: coef (x lam - 2), plus the Gaussian's part for A > 0,
+ * whose log is taken against the Dirac one by hand near the contact line */
+double sd_lens_traction(const sd_lens *lens, double u)
+{
+  if (!lens->on)
+    return 0.0;
+  double x = 1.0 + u;
+  if (lens->width == 0.0 || fabs(u) > 1.0) {
+    double a, b;
+    lens_parts(u, &a, &b);
+    double p = lens->coef * a;
+    if (lens->width > 0.0) {
+      double s = M_SQRT2 * lens->width, R1, E1, R2, E2;
+      hat_E(lens, fabs(u) / s, &R1, &E1);
+      hat_E(lens, (2.0 + u) / s, &R2, &E2);
+      p += lens->coef * 0.5 * M_PI * (E1 + E2);
+    }
+    return p;
+  }
+  double s = M_SQRT2 * lens->width, R1, E1, R2, E2;
+  hat_E(lens, fabs(u) / s, &R1, &E1);
+  hat_E(lens, (2.0 + u) / s, &R2, &E2);
+  double ulog = u == 0.0 ? 0.0 : u * log(fabs(u));
+  return lens->coef * (x * log(2.0 + u) - ulog - log(s) - 2.0 + 0.5 * M_PI * (R1 + E2));
 }
 
 /* The mesh ends at x = L and the traction is taken as zero beyond, as
@@ -99,8 +265,12 @@ double sd_lens_height(const sd_lens *lens, double u)
   double L = lens->x_trunc, z = (1.0 + u) / L;
   double J = z < 1e-4 ? -z * z / 3.0
                       : ((1.0 + z) * log1p(z) - (1.0 - z) * log1p(-z)) / z - 2.0;
-  double cut = -lens->S * lens->coef / (M_PI * L) * (2.0 * log(L) + 2.0 + J);
+  double cut = -lens->S * lens->coef * lens->tail / (M_PI * L) * (2.0 * log(L) + 2.0 + J);
   double l = u < 0.0 ? 0.5 * lens->c_wet * u * (2.0 + u) : 0.0;
+  if (lens->width > 0.0) {
+    double s = M_SQRT2 * lens->width;
+    l -= 0.5 * lens->c_wet * s * (ierfc(fabs(u) / s) + ierfc((2.0 + u) / s));
+  }
   return l - cut;
 }
 
@@ -110,15 +280,17 @@ double sd_lens_tail_hilbert(const sd_lens *lens, double u)
     return 0.0;
   double L = lens->x_trunc, z = (1.0 + u) / L, z2 = z * z;
   double g = z < 1e-4 ? -(1.0 + 0.5 * z2) : log1p(-z2) / z2;
-  return 2.0 * lens->coef / (3.0 * M_PI * L * L) * g;
+  return 2.0 * lens->coef * lens->tail / (3.0 * M_PI * L * L) * g;
 }
 
-/* what the lens takes off the right-hand side, P0 + k Hilb[p0] = P0 + F0 */
-double sd_lens_forcing(const sd_lens *lens, double u)
+/* what the lens takes off the right-hand side of a row with k:
+ * P0 + k Hilb[p0] = P0 + (k / k_w) F, F the running line force */
+double sd_lens_forcing(const sd_lens *lens, double u, double k)
 {
   if (!lens->on)
     return 0.0;
-  return sd_lens_running(lens, u) + (u < 0.0 ? -(1.0 + u) : 0.0);
+  return sd_lens_running(lens, u) +
+         k * M_PI * lens->coef * sd_line_force_cumulative(u, lens->width);
 }
 
 /* The far field of the whole solution, per unit sin theta, at x >> k:

@@ -157,6 +157,10 @@ typedef struct {
   double coef;  /* 2 c_wet / (3 pi S) = 1/(pi k_wet) */
   double S;
   double x_trunc; /* where the mesh ends: the traction is cut there */
+  double tail;    /* 1 + 3 A^2 / 2: the far traction's factor */
+  double pole_1;  /* A > 0: a constant of the Gaussian's part */
+  void *gl;       /* A > 0: the Gauss-Legendre table (sd_lens_free) */
+  int failed;     /* allocation failed */
 } sd_lens;
 
 /* ---- solution: the traction per unit sin(theta), p1 = p / sin(theta),

@@ -249,7 +249,7 @@ static double curvature(double u, void *vp)
   const sd_mesh *m = sol->mesh;
   double p = sd_kernel_interpolate(m, cp->panel, sol->p + m->start[cp->panel], u, cp->ws);
   if (sol->geometry != SD_GEOMETRY_AXI)
-    return p - sd_line_force(u, sol->width);
+    return p + sd_lens_traction(&sol->lens, u) - sd_line_force(u, sol->width);
   double x = 1.0 + u;
   return p - sd_line_force_axi(u, sol->width) -
          (sd_solution_running(sol, cp->panel, u, cp->ws, cp->r) - sd_solution_forcing(sol, u)) /

@@ -50,6 +50,7 @@ void sd_solution_free(sd_solution *s)
 {
   if (!s)
     return;
+  sd_lens_free(&s->lens);
   free(s->p);
   free(s->P);
   free(s->dp);
@@ -204,7 +205,7 @@ static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
   double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
   jb->b[i] = sd_line_force_cumulative(X, jb->width) - sg->alpha * (run + ker);
   if (jb->lens && jb->lens->on) /* the lens traction, cut at the mesh's end */
-    jb->b[i] -= sd_lens_forcing(jb->lens, X) - k * sd_lens_tail_hilbert(jb->lens, X);
+    jb->b[i] -= sd_lens_forcing(jb->lens, X, k) - k * sd_lens_tail_hilbert(jb->lens, X);
   singular_column(jb, i, run, ker);
   return SD_SUCCESS;
 }
@@ -437,6 +438,7 @@ static void solution_scene(const sd_scene *scene, sd_solution *sol)
   sol->gamma_ratio = scene->gamma_ratio;
   sol->width = scene->width;
   sd_singular_set(&sol->sing, scene->softness, scene->gamma_ratio, scene->width);
+  sd_lens_free(&sol->lens);
   sd_lens_set(&sol->lens, scene, 1.0 + sol->mesh->ub[sol->mesh->npanels - 1]);
   if (sol->lens.on)
     sol->sing.alpha = 0.0; /* the lens carries the contact line's log */
@@ -451,6 +453,8 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
 {
   const sd_mesh *mesh = sol->mesh;
   solution_scene(scene, sol);
+  if (sol->lens.failed)
+    return SD_ENOMEM;
   double S = scene->softness;
   if (scol)
     sol->sing.alpha = 0.0; /* F without the singular part; alpha is solved */
@@ -516,6 +520,8 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   size_t N = mesh->n;
   double S = scene->softness;
   solution_scene(scene, sol);
+  if (sol->lens.failed)
+    return SD_ENOMEM;
   int bordered = is_bordered(scene);
   size_t Nb = N + (bordered ? 1 : 0);
   int M = (int)Nb;
