@@ -204,16 +204,6 @@ static double order_difference(const sd_result *coarse, const sd_result *fine)
   return fmax(sd_result_distance(coarse, fine), 1e-15);
 }
 
-/* the scenes whose heights take their constant from the far field */
-static int soft_far_field(const sd_scene *scene)
-{
-  sd_lens lens;
-  double Gw, Gd;
-  sd_lens_set(&lens, scene, 1.0);
-  sd_scene_tensions(scene, &Gw, &Gd);
-  return lens.on && 1.5 * scene->softness * Gd >= SD_LENS_OFFSET_K;
-}
-
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
                         sd_solution **sol_out, sd_mesh **mesh_out)
 {
@@ -225,7 +215,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     res->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }
-  sd_mesh *mesh[2] = {NULL, NULL}, *far = NULL;
+  sd_mesh *mesh[2] = {NULL, NULL};
   sd_result r[2];
   sd_solution *sol = NULL;
   sd_system_workspace *sws = NULL;
@@ -239,23 +229,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     if (!mesh[i])
       goto done;
   }
-  if (soft_far_field(scene)) {
-    /* a soft solid (lens.c): what is left of the heights' free constant
-     * after the far field fixed it varies with the mesh without falling
-     * with the order (S = 1e6, c = 0.1, tol 1e-10: 5e-9, 5e-9, 2e-8 in h(1)
-     * at orders 18, 20, 22), so two orders can agree by chance (the
-     * estimate was 25 times below the true error at S = 1e6, tol 1e-8):
-     * a solve on a mesh truncated four times farther out samples it */
-    sd_mesh_params par;
-    sd_mesh_params_for_tol(scene->tol, &par);
-    par.extent *= 4.0;
-    if (!(far = sd_mesh_alloc(scene, &par)))
-      goto done;
-  }
-  size_t need = sd_system_size(scene, mesh[1]);
-  if (far && sd_system_size(scene, far) > need)
-    need = sd_system_size(scene, far);
-  sws = sd_system_workspace_alloc(need);
+  sws = sd_system_workspace_alloc(sd_system_size(scene, mesh[1]));
   if (!sws)
     goto done;
   for (int i = 0; i < 2; i++) {
@@ -286,12 +260,15 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
-  if (far) {
-    sd_result rs;
-    status = sd_solve_on_mesh(scene, far, &rs, NULL, sws);
-    if (status)
-      goto done;
-    double e = sd_result_distance(&r[1], &rs);
+  if (sol->height_offset != 0.0 && res->h1 != 0.0) {
+    /* a soft solid (lens.c, solution.c): what is left of the heights' free
+     * constant after the far field fixed it varies with the mesh and not
+     * with the order, so two orders can agree by chance (the difference
+     * was 25 times below the true error at S = 1e6, c = 0.1, tol 1e-8).
+     * Measured over orders 18 .. 22 and S = 1e4 .. 1e8 (c = 0.1, A = 0),
+     * it stayed between 1/160 and 1/35 of the constant taken off: a tenth
+     * of the constant is the estimate */
+    double e = 0.1 * fabs(sol->height_offset * sin(res->theta) / res->h1);
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
@@ -305,7 +282,6 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
     status = SD_ETOL;
 done:
   sd_system_workspace_free(sws);
-  sd_mesh_free(far);
   sd_mesh_free(mesh[0]);
   if (sol) {
     *sol_out = sol;
