@@ -35,11 +35,22 @@ typedef struct {
   int nt;
   int part;    /* tail: 0 non-oscillatory, 1 cosine, 2 sine */
   int squared; /* the response squared (elastic energy) */
+  int soft;    /* the elastic correction to the lens only (see soft_lens) */
+  int outer;   /* soft, small k: the terms are ft(k) times 1, J0(k) or -k J1(k) */
+  double scale; /* of the integral, for the absolute tolerances */
 } hk;
 
+/* For k_el = 3 S G / 2 >= 1 the response 3S/(2 + 3 S G k) splits into the
+ * floating lens 1/(G k), whose profile is a closed form (axisymmetric
+ * G (h'' + h'/r) = -f: h = c Int_r^inf F(s)/s ds), and the correction
+ * -2 / (G k (2 + 3 S G k)), O(1/k_el), which alone is integrated: whole,
+ * the integral cancelled the lens's O(c) down to h(1) ~ c^2/S (1e-5
+ * relative at S = 1e6).  Near k = 0 the traction transform ft = e J0 -
+ * 2 J1/k ~ -k^2/8 cancels, so there it comes from its series. */
 static double amplitude(const hk *h, const term *t, double k)
 {
-  double a = t->c * 3.0 * h->S / (2.0 + 3.0 * h->S * h->G * k);
+  double a = h->soft ? -t->c * 2.0 / (h->G * k * (2.0 + 3.0 * h->S * h->G * k))
+                     : t->c * 3.0 * h->S / (2.0 + 3.0 * h->S * h->G * k);
   if (h->squared)
     a *= 2.0 / (2.0 + 3.0 * h->S * h->G * k);
   if (t->gauss)
@@ -55,9 +66,26 @@ static double bessel_j(int n, double k)
   return n == 0 ? gsl_sf_bessel_J0(k) : gsl_sf_bessel_J1(k);
 }
 
+/* e J0(k) - 2 J1(k)/k for small k: (e - 1) J0 + sum_{m>=1} (-1)^m m
+ * (k/2)^2m / ((m!)^2 (m+1)) */
+static double ft_small(double k, double A)
+{
+  double q = 0.25 * k * k, t = 1.0, s = 0.0;
+  for (int m = 1; m < 20; m++) {
+    t *= -q / ((double)m * m);
+    s += t * m / (m + 1.0);
+  }
+  return expm1(-0.5 * A * A * k * k) * gsl_sf_bessel_J0(k) + s;
+}
+
 static double head(double k, void *vp)
 {
   const hk *h = vp;
+  if (h->soft && k < 0.1) {
+    double g = h->outer == 0 ? 1.0 : (h->outer == 1 ? gsl_sf_bessel_J0(k) : -k * gsl_sf_bessel_J1(k));
+    term one = {1.0, 0, 0, 0, -1};
+    return amplitude(h, &one, k) * g * ft_small(k, h->A);
+  }
   double s = 0.0;
   for (int i = 0; i < h->nt; i++) {
     const term *t = &h->t[i];
@@ -123,12 +151,12 @@ static int integrate(hk *h, int omega, double *value)
   int status = SD_ENOMEM;
   if (!w || !cw || !tc || !ts)
     goto done;
-  double eps = 1e-16 * h->S, sum = 0.0, r, e;
+  double eps = 1e-16 * h->scale, sum = 0.0, r, e;
   gsl_function F = {head, h};
   status = SD_SUCCESS;
   for (int n = 0; n < 200; n++) {
     if (gsl_integration_qag(&F, n * M_PI, (n + 1) * M_PI, eps, 1e-14, 1000,
-                            GSL_INTEG_GAUSS61, w, &r, &e) && e > 1e-12 * h->S)
+                            GSL_INTEG_GAUSS61, w, &r, &e) && e > 1e-12 * h->scale)
       status = SD_ETOL;
     sum += r;
   }
@@ -141,28 +169,28 @@ static int integrate(hk *h, int omega, double *value)
   for (double b; a < K1; a = b) {
     b = fmin(4.0 * a, K1);
     h->part = 0;
-    if (gsl_integration_qag(&T, a, b, eps, 1e-13, 1000, GSL_INTEG_GAUSS61, w, &r, &e) && e > 1e-12 * h->S)
+    if (gsl_integration_qag(&T, a, b, eps, 1e-13, 1000, GSL_INTEG_GAUSS61, w, &r, &e) && e > 1e-12 * h->scale)
       status = SD_ETOL;
     sum += r;
     for (int part = 1; part <= 2; part++) {
       gsl_integration_qawo_table *t = part == 1 ? tc : ts;
       gsl_integration_qawo_table_set_length(t, b - a);
       h->part = part;
-      if (gsl_integration_qawo(&T, a, eps, 1e-13, 1000, w, t, &r, &e) && e > 1e-12 * h->S)
+      if (gsl_integration_qawo(&T, a, eps, 1e-13, 1000, w, t, &r, &e) && e > 1e-12 * h->scale)
         status = SD_ETOL;
       sum += r;
     }
   }
   h->part = 0;
-  if (gsl_integration_qagiu(&T, a, eps, 1e-13, 1000, w, &r, &e) && e > 1e-12 * h->S)
+  if (gsl_integration_qagiu(&T, a, eps, 1e-13, 1000, w, &r, &e) && e > 1e-12 * h->scale)
     status = SD_ETOL;
   sum += r;
   h->part = 1;
-  if (gsl_integration_qawf(&T, a, eps, 1000, w, cw, tc, &r, &e) && e > 1e-12 * h->S)
+  if (gsl_integration_qawf(&T, a, eps, 1000, w, cw, tc, &r, &e) && e > 1e-12 * h->scale)
     status = SD_ETOL;
   sum += r;
   h->part = 2;
-  if (gsl_integration_qawf(&T, a, eps, 1000, w, cw, ts, &r, &e) && e > 1e-12 * h->S)
+  if (gsl_integration_qawf(&T, a, eps, 1000, w, cw, ts, &r, &e) && e > 1e-12 * h->scale)
     status = SD_ETOL;
   sum += r;
   *value = sum;
@@ -181,8 +209,41 @@ static int hk_scene(const sd_scene *scene, int squared, hk *h)
   sd_scene_tensions(scene, &G_wet, &G_dry);
   if (G_wet != G_dry || scene->softness <= 0.0)
     return SD_EINVAL;
-  *h = (hk){scene->softness, G_wet, scene->width, NULL, 0, 0, squared};
+  *h = (hk){scene->softness, G_wet, scene->width, NULL, 0, 0, squared, 0, 0, scene->softness};
+  if (!squared && 1.5 * scene->softness * G_wet >= 1.0) {
+    h->soft = 1;
+    h->scale = 1.0 / (1.5 * scene->softness * G_wet * G_wet);
+  }
   return SD_SUCCESS;
+}
+
+static double lens_integrand(double u, void *vp)
+{
+  const double *A = vp;
+  return sd_line_force_cumulative_axi(u, *A) / (1.0 + u);
+}
+
+/* the lens per unit c: Int_r^inf F(s)/s ds at r = 0 and r = 1 (F = 0
+ * beyond the ring's reach), by QAG on pieces split at the ring */
+static int soft_lens(double A, double *l0, double *l1, gsl_integration_workspace *w)
+{
+  if (A == 0.0) {
+    *l0 = -0.5;
+    *l1 = 0.0;
+    return SD_SUCCESS;
+  }
+  gsl_function F = {lens_integrand, &A};
+  double reach = 12.0 * A, lo = fmax(-1.0, -reach), pts[3] = {lo, 0.0, reach}, r, e, part[2];
+  int status = SD_SUCCESS;
+  for (int i = 0; i < 2; i++) {
+    if (gsl_integration_qag(&F, pts[i], pts[i + 1], 0.0, 1e-13, 1000, GSL_INTEG_GAUSS61, w, &r, &e))
+      status = SD_ETOL;
+    part[i] = r;
+  }
+  *l1 = part[1];
+  /* below the ring's reach F = -s^2: Int_0^(1+lo) -s ds */
+  *l0 = part[0] + part[1] - 0.5 * (1.0 + lo) * (1.0 + lo);
+  return status;
 }
 
 int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
@@ -198,13 +259,24 @@ int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
   const term t1[] = {{1.0, gauss, 0, 0, 0}, {-2.0, 0, -1, 1, 0}};
   const term t2[] = {{-1.0, gauss, 1, 0, 1}, {2.0, 0, 0, 1, 1}};
   int status = SD_SUCCESS, st;
-  h.t = t0; h.nt = 2;
+  h.t = t0; h.nt = 2; h.outer = 0;
   if ((st = integrate(&h, 1, h0))) status = st;
-  h.t = t1;
+  h.t = t1; h.outer = 1;
   if ((st = integrate(&h, 2, h1))) status = st;
   double mean = 0.0;
-  h.t = t2;
+  h.t = t2; h.outer = 2;
   if ((st = integrate(&h, 2, &mean))) status = st;
+  if (h.soft) {
+    /* the lens: heights and the slope -c F(1) (A = 0: c/2 between the sides) */
+    double l0 = 0.0, l1 = 0.0;
+    gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+    if (!w || (st = soft_lens(scene->width, &l0, &l1, w)))
+      status = w ? st : SD_ENOMEM;
+    gsl_integration_workspace_free(w);
+    *h0 += l0 / h.G;
+    *h1 += l1 / h.G;
+    mean += (scene->width > 0.0 ? -sd_line_force_cumulative_axi(0.0, scene->width) : 0.5) / h.G;
+  }
   /* one-sided slopes (A = 0) or the slope at r = 1 itself (A > 0) */
   double half_jump = scene->width > 0.0 ? 0.0 : 0.5 / h.G;
   *m_wet = mean + half_jump;

@@ -40,6 +40,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_dawson.h>
+#include <gsl/gsl_sf_ellint.h>
 #include <gsl/gsl_sf_erf.h>
 #include <gsl/gsl_sf_expint.h>
 #include "softdrop.h"
@@ -58,8 +59,9 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
   double Gw, Gd;
   sd_scene_tensions(scene, &Gw, &Gd);
   double S = scene->softness;
+  lens->axi = scene->geometry == SD_GEOMETRY_AXI;
   lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K && !scene->nonlinear &&
-             scene->geometry == SD_GEOMETRY_2D;
+             (!lens->axi || scene->width == 0.0);
   lens->c_wet = 1.0 / Gw;
   lens->c_dry = 1.0 / Gd;
   lens->width = scene->width;
@@ -208,10 +210,65 @@ static double ierfc(double z)
   return z > 27.0 ? 0.0 : exp(-z * z) / sqrt(M_PI) - z * gsl_sf_erfc(z);
 }
 
+/* ---- the axisymmetric lens (A = 0): the same l(r) = (c_w/2)(r^2 - 1) on
+ * r < 1, whose traction has the Hankel transform -(2 c_w/(3S)) J2(q)/q, so
+ * that (Weber-Schafheitlin) Q0 = Int_0^r p0 s ds
+ *   = -(c_w r^2 / (3S)) 2F1(3/2, -1/2; 2; r^2)          r < 1,
+ *   = -(c_w / (12 S r)) 2F1(3/2, 1/2; 3; 1/r^2)         r > 1,
+ * and by Euler's integral in complete elliptic integrals of parameter m:
+ *   2F1(3/2, -1/2; 2; m) = 4 ((2m - 1) E + (1 - m) K) / (3 pi m),
+ *   2F1(3/2, 1/2; 3; m)  = 16 ((2 - m) E - 2 (1 - m) K) / (3 pi m^2),
+ * their power series below m = 0.1 (both cancel there).  The ring
+ * potential of p0 is l (checked against the solved traction: Q agrees with
+ * Q0 to O(1/k), 3e-6 at S = 1e4, c = 0.1). */
+static double hyper_a(double m, double one_m)
+{
+  if (m < 0.1) { /* (3/2)_n (-1/2)_n / ((2)_n n!) m^n */
+    double t = 1.0, s = 1.0;
+    for (int n = 0; n < 40; n++) {
+      t *= (1.5 + n) * (-0.5 + n) / ((2.0 + n) * (1.0 + n)) * m;
+      s += t;
+      if (fabs(t) < 1e-18) break;
+    }
+    return s;
+  }
+  double k = sqrt(m), K = gsl_sf_ellint_Kcomp(k, GSL_PREC_DOUBLE);
+  double E = gsl_sf_ellint_Ecomp(k, GSL_PREC_DOUBLE);
+  return 4.0 * ((2.0 * m - 1.0) * E + one_m * K) / (3.0 * M_PI * m);
+}
+
+static double hyper_b(double m, double one_m)
+{
+  if (m < 0.1) { /* (3/2)_n (1/2)_n / ((3)_n n!) m^n */
+    double t = 1.0, s = 1.0;
+    for (int n = 0; n < 40; n++) {
+      t *= (1.5 + n) * (0.5 + n) / ((3.0 + n) * (1.0 + n)) * m;
+      s += t;
+      if (t < 1e-18) break;
+    }
+    return s;
+  }
+  double k = sqrt(m), K = gsl_sf_ellint_Kcomp(k, GSL_PREC_DOUBLE);
+  double E = gsl_sf_ellint_Ecomp(k, GSL_PREC_DOUBLE);
+  return 16.0 * ((2.0 - m) * E - 2.0 * one_m * K) / (3.0 * M_PI * m * m);
+}
+
+static double axi_running(const sd_lens *lens, double u)
+{
+  double r = 1.0 + u, cs = lens->c_wet / lens->S;
+  if (u == 0.0)
+    return -4.0 * cs / (9.0 * M_PI);
+  if (u < 0.0)
+    return -cs * r * r / 3.0 * hyper_a(r * r, -u * (2.0 + u));
+  return -cs / (12.0 * r) * hyper_b(1.0 / (r * r), u * (2.0 + u) / (r * r));
+}
+
 double sd_lens_running(const sd_lens *lens, double u)
 {
   if (!lens->on)
     return 0.0;
+  if (lens->axi)
+    return axi_running(lens, u);
   double a, b;
   lens_parts(u, &a, &b);
   double P = 0.5 * lens->coef * b;
@@ -262,6 +319,8 @@ double sd_lens_height(const sd_lens *lens, double u)
 {
   if (!lens->on)
     return 0.0;
+  if (lens->axi) /* the cut tail's potential is O(k / L^2) relative: nil */
+    return u < 0.0 ? 0.5 * lens->c_wet * u * (2.0 + u) : 0.0;
   double L = lens->x_trunc, z = (1.0 + u) / L;
   double J = z < 1e-4 ? -z * z / 3.0
                       : ((1.0 + z) * log1p(z) - (1.0 - z) * log1p(-z)) / z - 2.0;
@@ -276,7 +335,7 @@ double sd_lens_height(const sd_lens *lens, double u)
 
 double sd_lens_tail_hilbert(const sd_lens *lens, double u)
 {
-  if (!lens->on)
+  if (!lens->on || lens->axi)
     return 0.0;
   double L = lens->x_trunc, z = (1.0 + u) / L, z2 = z * z;
   double g = z < 1e-4 ? -(1.0 + 0.5 * z2) : log1p(-z2) / z2;
@@ -290,7 +349,9 @@ double sd_lens_forcing(const sd_lens *lens, double u, double k)
   if (!lens->on)
     return 0.0;
   return sd_lens_running(lens, u) +
-         k * M_PI * lens->coef * sd_line_force_cumulative(u, lens->width);
+         k * M_PI * lens->coef *
+             (lens->axi ? sd_line_force_cumulative_axi(u, 0.0)
+                        : sd_line_force_cumulative(u, lens->width));
 }
 
 /* The far field of the whole solution, per unit sin theta, at x >> k:
@@ -320,6 +381,10 @@ double sd_lens_far_height(const sd_lens *lens, double u)
 {
   if (!lens->on)
     return 0.0;
+  if (lens->axi) { /* the Hankel transform near q = 0: h1 = 3 S / (16 r^3) */
+    double r = 1.0 + u;
+    return 3.0 * lens->S / (16.0 * r * r * r);
+  }
   double eps = 2.0 * lens->c_dry / (3.0 * lens->S);
   return 2.0 * lens->c_dry * eps / (3.0 * M_PI) * (1.0 + 1.5 * lens->width * lens->width) *
          aux_g(eps * (1.0 + u));

@@ -151,7 +151,7 @@ typedef struct { double alpha, b; } sd_singular;
 #define SD_LENS_MIN_K 1.0
 #define SD_LENS_OFFSET_K 300.0 /* k from which the far field fixes the heights' constant */
 typedef struct {
-  int on;
+  int on, axi;
   double c_wet, c_dry; /* 1/G on the wet and the dry side */
   double width;
   double coef;  /* 2 c_wet / (3 pi S) = 1/(pi k_wet) */

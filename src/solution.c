@@ -219,7 +219,7 @@ static double height_potential(const sd_solution *sol, double u,
       gsl_integration_workspace_free(qw);
       s += sol->sing.alpha * G;
     }
-    return sol->softness * s;
+    return sol->softness * s + sd_lens_height(&sol->lens, u);
   }
   for (size_t j = 0; j < m->npanels; j++) {
     sd_kernel_panel_weights(m, j, u, NULL, l, ws);

@@ -160,6 +160,8 @@ static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *
     jb->b[i] -= sg->alpha * (run + ker);
     singular_column(jb, i, run, ker);
   }
+  if (jb->lens && jb->lens->on)
+    jb->b[i] -= sd_lens_forcing(jb->lens, X, 1.5 * gs);
   return status;
 }
 
