@@ -221,6 +221,22 @@ static double ierfc(double z)
  * their power series below m = 0.1 (both cancel there).  The ring
  * potential of p0 is l (checked against the solved traction: Q agrees with
  * Q0 to O(1/k), 3e-6 at S = 1e4, c = 0.1). */
+/* K(m) and E(m); near m = 1 (where sqrt(m) rounds to 1 and GSL refuses)
+ * from the logarithmic expansions in m1 = 1 - m (A & S 17.3.34, 17.3.36),
+ * good to m1^3 ln(1/m1) */
+static void elliptic(double m, double one_m, double *K, double *E)
+{
+  if (one_m < 1e-6) {
+    double L = log(4.0 / sqrt(one_m));
+    *K = L + 0.25 * one_m * (L - 1.0) + 9.0 / 64.0 * one_m * one_m * (L - 7.0 / 6.0);
+    *E = 1.0 + 0.5 * one_m * (L - 0.5) + 3.0 / 16.0 * one_m * one_m * (L - 13.0 / 12.0);
+    return;
+  }
+  double k = sqrt(m);
+  *K = gsl_sf_ellint_Kcomp(k, GSL_PREC_DOUBLE);
+  *E = gsl_sf_ellint_Ecomp(k, GSL_PREC_DOUBLE);
+}
+
 static double hyper_a(double m, double one_m)
 {
   if (m < 0.1) { /* (3/2)_n (-1/2)_n / ((2)_n n!) m^n */
@@ -232,8 +248,8 @@ static double hyper_a(double m, double one_m)
     }
     return s;
   }
-  double k = sqrt(m), K = gsl_sf_ellint_Kcomp(k, GSL_PREC_DOUBLE);
-  double E = gsl_sf_ellint_Ecomp(k, GSL_PREC_DOUBLE);
+  double K, E;
+  elliptic(m, one_m, &K, &E);
   return 4.0 * ((2.0 * m - 1.0) * E + one_m * K) / (3.0 * M_PI * m);
 }
 
@@ -248,8 +264,8 @@ static double hyper_b(double m, double one_m)
     }
     return s;
   }
-  double k = sqrt(m), K = gsl_sf_ellint_Kcomp(k, GSL_PREC_DOUBLE);
-  double E = gsl_sf_ellint_Ecomp(k, GSL_PREC_DOUBLE);
+  double K, E;
+  elliptic(m, one_m, &K, &E);
   return 16.0 * ((2.0 - m) * E - 2.0 * one_m * K) / (3.0 * M_PI * m * m);
 }
 
