@@ -328,7 +328,8 @@ double sd_lens_traction(const sd_lens *lens, double u)
  *   S (3/2pi) Int_L^inf p0 (ln 1/|x-y| + ln 1/(x+y)) dy
  *       = -(S coef / (pi L)) (2 ln L + 2 + J(z)),
  *   J(z) = Int_0^1 ln(1 - z^2 s^2) ds = ((1+z) ln(1+z) - (1-z) ln(1-z))/z - 2,
- *   Hilb[p0 1{|y| > L}](x) = (2 coef / (3 pi L^2)) ln(1 - z^2) / z^2.
+ *   Hilb[p0 1{|y| > L}](x) = (2x/pi) Int_L^inf p0 / (x^2 - y^2) dy
+ *       = -(4 coef / (3 pi L^2)) (atanh(z)/z - 1) / z.
  * Left uncut, the tail's force -P0(L) ~ 1/(k L) shifted every height by
  * about S P0(L) ln L (1e-6 relative at S = 100, c = 0.1). */
 double sd_lens_height(const sd_lens *lens, double u)
@@ -354,8 +355,10 @@ double sd_lens_tail_hilbert(const sd_lens *lens, double u)
   if (!lens->on || lens->axi)
     return 0.0;
   double L = lens->x_trunc, z = (1.0 + u) / L, z2 = z * z;
-  double g = z < 1e-4 ? -(1.0 + 0.5 * z2) : log1p(-z2) / z2;
-  return 2.0 * lens->coef * lens->tail / (3.0 * M_PI * L * L) * g;
+  /* (atanh(z)/z - 1)/z, odd in x like every Hilbert transform of an even
+   * function */
+  double g = z < 1e-3 ? z / 3.0 + z * z2 / 5.0 + z * z2 * z2 / 7.0 : (atanh(z) / z - 1.0) / z;
+  return -4.0 * lens->coef * lens->tail / (3.0 * M_PI * L * L) * g;
 }
 
 /* what the lens takes off the right-hand side of a row with k:
