@@ -242,6 +242,12 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
   }
   *res = r[1];
   res->error_estimate = order_difference(&r[0], &r[1]);
+  /* A = 0: the grading at the contact line, which the order does not
+   * change, sets part of the error: the order difference was up to 1.45
+   * times below the true error of h(0) (S <= 1e-4, c = 0.1, tol 1e-8 and
+   * 1e-10, against the closed form; bench/coverage), so it counts twice */
+  if (scene->width == 0.0)
+    res->error_estimate *= 2.0;
   if (scene->young_deg != 90.0) {
     /* unequal tensions: the grading depth, not the order, sets the error
      * (it falls like depth^0.6): a solve 1000 times shallower bounds it, its
