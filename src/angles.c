@@ -39,8 +39,20 @@ int sd_theta_solve(double gamma_ratio, double m_wet, double m_dry, double *theta
   return sd_theta_solve_tensions(1.0 / gamma_ratio, 1.0 / gamma_ratio, m_wet, m_dry, theta);
 }
 
+static int theta_solve(double G_wet, double G_dry, double m_wet,
+                       double m_dry, double *theta);
+
 int sd_theta_solve_tensions(double G_wet, double G_dry, double m_wet,
                             double m_dry, double *theta)
+{
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  int status = theta_solve(G_wet, G_dry, m_wet, m_dry, theta);
+  gsl_set_error_handler(old);
+  return status;
+}
+
+static int theta_solve(double G_wet, double G_dry, double m_wet,
+                       double m_dry, double *theta)
 {
   struct neumann q = {G_wet, G_dry, m_wet, m_dry};
   if (!isfinite(m_wet) || !isfinite(m_dry))
@@ -52,7 +64,6 @@ int sd_theta_solve_tensions(double G_wet, double G_dry, double m_wet,
     return SD_SUCCESS;
   }
   double lo = fm < 0.0 ? 0.0 : mid, hi = fm < 0.0 ? mid : M_PI;
-  gsl_set_error_handler_off();
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs)
     return SD_ENOMEM;

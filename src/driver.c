@@ -106,6 +106,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   double t0 = sd_clock();
   if (sol_out)
     *sol_out = NULL;
+  sd_result_reset(res);
   if (scene->softness == 0.0) {
     rigid_result(scene, res);
     res->seconds = sd_clock() - t0;
@@ -204,8 +205,10 @@ static double order_difference(const sd_result *coarse, const sd_result *fine)
   return fmax(sd_result_distance(coarse, fine), 1e-15);
 }
 
-int sd_solve_scene_keep(const sd_scene *scene, sd_result *res,
-                        sd_solution **sol_out, sd_mesh **mesh_out)
+/* the real-space method at fixed R on a scene already checked
+ * (solve.c: sd_solve_scene_keep) */
+int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
+                      sd_solution **sol_out, sd_mesh **mesh_out)
 {
   double t0 = sd_clock();
   *sol_out = NULL;
@@ -278,15 +281,5 @@ done:
     sd_mesh_free(mesh[1]);
   }
   res->seconds = sd_clock() - t0;
-  return status;
-}
-
-int sd_solve_scene(const sd_scene *scene, sd_result *res)
-{
-  sd_solution *sol;
-  sd_mesh *mesh;
-  int status = sd_solve_scene_keep(scene, res, &sol, &mesh);
-  sd_solution_free(sol);
-  sd_mesh_free(mesh);
   return status;
 }

@@ -95,6 +95,17 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
 
 /* driver.c */
 double sd_clock(void); /* monotonic seconds */
+/* the real-space solve at fixed R of a checked scene (sd_solve_scene_keep
+ * without the checks and the dispatch) */
+int sd_solve_bie_keep(const sd_scene *scene, sd_result *result,
+                      sd_solution **sol, sd_mesh **mesh);
+/* solve.c: every field of result to "not computed" (NaN numbers, zero
+ * counts and times, no stage, an empty message) */
+void sd_result_reset(sd_result *result);
+/* solve.c: sd_scene_check and sd_scene_supported into result->message */
+int sd_scene_validate(const sd_scene *scene, sd_result *result);
+/* solve.c: the message of a status other than SD_SUCCESS, unless one is set */
+void sd_result_describe(const sd_scene *scene, int status, sd_result *result);
 
 /* singular.c: the split-off log singularity of a Dirac contact line */
 void sd_singular_set(sd_singular *sg, double softness, double gamma_ratio,

@@ -301,13 +301,15 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     /* Brent's method (GSL) on the bracket, as for the linear theta */
     struct theta_fn tf = {&w, SD_SUCCESS};
     gsl_function Fn = {theta_residual, &tf};
-    gsl_set_error_handler_off();
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
     gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     if (!rs) {
+      gsl_set_error_handler(old);
       status = SD_ENOMEM;
       goto done;
     }
-    gsl_root_fsolver_set(rs, &Fn, fmin(ta, tb), fmax(ta, tb));
+    if (gsl_root_fsolver_set(rs, &Fn, fmin(ta, tb), fmax(ta, tb)) != GSL_SUCCESS)
+      tf.status = SD_EMAXITER;
     /* stopped when two iterates agree: the bracket of Brent's method can
      * stay wide on one side, and each evaluation is a Newton solve */
     double prev = fmax(ta, tb);
@@ -323,6 +325,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
       prev = root;
     }
     gsl_root_fsolver_free(rs);
+    gsl_set_error_handler(old);
     if (tf.status)
       status = tf.status;
   } else {

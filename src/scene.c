@@ -42,6 +42,15 @@ void sd_scene_set_default(sd_scene *s)
 
 int sd_scene_check(const sd_scene *s, char *msg, size_t msglen)
 {
+  if (s->geometry != SD_GEOMETRY_2D && s->geometry != SD_GEOMETRY_AXI)
+    FAIL("--geometry must be 2d or axi, got %d", (int)s->geometry);
+  if (s->method != SD_METHOD_BIE && s->method != SD_METHOD_FFT)
+    FAIL("--method must be bie or fft, got %d", (int)s->method);
+  if (s->assembly != SD_ASSEMBLY_AUTO && s->assembly != SD_ASSEMBLY_DENSE &&
+      s->assembly != SD_ASSEMBLY_SPARSE)
+    FAIL("--assembly must be dense, sparse or auto, got %d", (int)s->assembly);
+  if (s->compression != SD_COMPRESSION_AUTO && s->compression != SD_COMPRESSION_OFF)
+    FAIL("--compression must be auto or off, got %d", (int)s->compression);
   if (!isfinite(s->softness) || !(s->softness == 0.0 ||
       (s->softness >= 1e-12 && s->softness <= 1e8)))
     FAIL("--softness must be 0 or in [1e-12, 1e8], got %g", s->softness);
@@ -59,6 +68,25 @@ int sd_scene_check(const sd_scene *s, char *msg, size_t msglen)
   if (!(gw > 0.0) || !(gd > 0.0))
     FAIL("--young %g with --gamma-ratio %g makes a solid tension non-positive: need |cos(young)| < 2/gamma-ratio", s->young_deg, s->gamma_ratio);
   return SD_SUCCESS;
+}
+
+/* the combinations the methods cannot do (the CLI's messages, exit 2) */
+int sd_scene_supported(const sd_scene *s, char *msg, size_t msglen)
+{
+  const char *what = NULL;
+  if (s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT)
+    what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";
+  else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)
+    what = "--young other than 90 with --method fft (the Fourier method needs equal solid tensions)";
+  else if (s->nonlinear && s->method == SD_METHOD_FFT)
+    what = "--nonlinear with --method fft (the Fourier method is linear)";
+  else if (s->fixed_volume && s->method == SD_METHOD_FFT)
+    what = "--fixed-volume with --method fft";
+  if (!what)
+    return SD_SUCCESS;
+  if (msg)
+    snprintf(msg, msglen, "%s is not available in this version of softdrop (allowed now: --young and --nonlinear with --method bie)", what);
+  return SD_ENOTIMPL;
 }
 
 void sd_scene_tensions(const sd_scene *s, double *G_wet, double *G_dry)

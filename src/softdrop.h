@@ -29,6 +29,9 @@ enum {
 
 const char *sd_strerror(int status);
 
+/* room for the one-line message of sd_result */
+#define SD_MESSAGE_MAX 320
+
 typedef enum { SD_GEOMETRY_2D = 0, SD_GEOMETRY_AXI = 1 } sd_geometry;
 typedef enum { SD_METHOD_BIE = 0, SD_METHOD_FFT = 1 } sd_method;
 typedef enum {
@@ -63,6 +66,10 @@ void sd_scene_tensions(const sd_scene *scene, double *G_wet, double *G_dry);
 /* Checks ranges; on failure writes a one-line message naming the option
  * and its allowed range into msg and returns SD_EINVAL. */
 int sd_scene_check(const sd_scene *scene, char *msg, size_t msglen);
+/* Checks that the combination of options is implemented (--method fft is
+ * 2D, equal solid tensions, linear and at fixed R); on failure writes a
+ * one-line message into msg and returns SD_ENOTIMPL. */
+int sd_scene_supported(const sd_scene *scene, char *msg, size_t msglen);
 
 /* ---- panel rule: Gauss-Legendre nodes of one order with the Legendre
  * projection that turns node values into coefficients. */
@@ -236,13 +243,33 @@ typedef struct {
   /* --nonlinear: Newton steps of the first solve and in all */
   int newton_iterations, newton_total;
   const char *stage; /* on failure: the stage where it happened, else NULL */
+  /* one line saying what went wrong (bad input: the option and its range,
+   * as the command line prints it; a failed solve: the error and its
+   * stage; SD_ETOL: the estimate against tol); empty on success */
+  char message[SD_MESSAGE_MAX];
 } sd_result;
 
-/* The full driver: mesh from tol, solve, second mesh for the error
- * estimate.  Returns SD_ETOL when the estimate exceeds tol (result valid). */
+/* Every entry point that fills an sd_result sets all of its fields: the
+ * numbers it does not compute are NaN (the fixed-volume ones outside
+ * --fixed-volume, area or volume for the other geometry, the scene's
+ * numbers after a failure), counts and times 0.
+ *
+ * GSL's error handler is switched off inside every library call (its
+ * failures come back as status codes) and the caller's handler is
+ * restored before the call returns.  GSL keeps one handler for the whole
+ * process: a program that calls the library from several threads at once
+ * switches the handler off itself beforehand. */
+
+/* The full driver: validates the scene (SD_EINVAL, SD_ENOTIMPL, with
+ * result->message), then solves it by the method and at the fixed R or
+ * volume the scene asks for: the real-space method (mesh from tol, solve,
+ * second mesh for the error estimate), sd_solve_fixed_volume, or
+ * sd_fft_solve_scene on the automatic grid with the far field subtracted.
+ * Returns SD_ETOL when the estimate exceeds tol (result valid). */
 int sd_solve_scene(const sd_scene *scene, sd_result *result);
 /* The drop of fixed volume: softness and width of the scene are S0 =
- * gamma/(E R0) and a/R0; the result is the scene at the R found (2D). */
+ * gamma/(E R0) and a/R0; the result is the scene at the R found (the
+ * scene's fixed_volume flag is implied). */
 int sd_solve_fixed_volume(const sd_scene *scene, sd_result *result);
 /* the same, keeping the solution of the drop found (lengths in units of R;
  * the caller frees both) */
@@ -255,7 +282,8 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *result,
 double sd_result_distance(const sd_result *a, const sd_result *b);
 
 /* The same, keeping the reported solution, its mesh and rule for profiles
- * (the caller frees both; NULL for a rigid solid). */
+ * (the caller frees both; NULL for a rigid solid); SD_ENOTIMPL for
+ * --method fft, whose solution is a grid. */
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
                         sd_solution **sol, sd_mesh **mesh);
 
@@ -296,7 +324,9 @@ int sd_fft_solve_grid_slopes(const sd_scene *scene, size_t n, double L,
                              int far_field, int grid_extrema,
                              sd_result *result);
 /* solve on the grid (n, L), with the error estimate from (n/2, L) and
- * (n/2, L/2); SD_ETOL when it exceeds tol */
+ * (n/2, L/2); SD_ETOL when it exceeds tol.  Validates the scene like
+ * sd_solve_scene (its method field is implied); SD_EINVAL for an odd n or
+ * n < 32 */
 int sd_fft_solve_scene(const sd_scene *scene, int far_field, size_t n,
                        double L, sd_result *result);
 /* bytes this machine can give (70% of the free physical memory) */

@@ -176,11 +176,13 @@ double sd_solution_height(const sd_solution *sol, double u,
     }
     if (sol->sing.alpha != 0.0) {
       double G = NAN;
-      gsl_set_error_handler_off();
+      gsl_error_handler_t *old = gsl_set_error_handler_off();
       gsl_integration_workspace *qw = gsl_integration_workspace_alloc(1000);
-      if (qw)
-        sd_singular_transforms_axi(&sol->sing, u, &G, NULL, qw);
+      /* a failed quadrature makes the height NaN (the callers' SD_ENAN) */
+      if (qw && sd_singular_transforms_axi(&sol->sing, u, &G, NULL, qw) != SD_SUCCESS)
+        G = NAN;
       gsl_integration_workspace_free(qw);
+      gsl_set_error_handler(old);
       s += sol->sing.alpha * G;
     }
     return sol->softness * s;
@@ -295,7 +297,7 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
     *u_wet = *u_dry = 0.0;
     return isfinite(P1) ? SD_SUCCESS : SD_ENAN;
   }
-  gsl_set_error_handler_off();
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
   double *r = malloc(m->order * sizeof(double));
   int status = SD_ENOMEM;
@@ -306,5 +308,6 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
   }
   free(r);
   sd_kernel_workspace_free(ws);
+  gsl_set_error_handler(old);
   return status;
 }

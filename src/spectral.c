@@ -23,7 +23,10 @@
  * grid values of h' round the grid extremum.
  */
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 #include <fftw3.h>
@@ -124,7 +127,10 @@ static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
     fftw_free(out);
     return SD_ENOMEM;
   }
-  fftw_plan plan = fftw_plan_dft_c2r_1d((int)n, in, out, FFTW_ESTIMATE);
+  /* the 64-bit interface: n may exceed INT_MAX */
+  fftw_iodim64 dim = {(ptrdiff_t)n, 1, 1};
+  fftw_plan plan = n > (size_t)PTRDIFF_MAX ? NULL
+                 : fftw_plan_guru64_dft_c2r(1, &dim, 0, NULL, in, out, FFTW_ESTIMATE);
   if (!plan) {
     fftw_free(in);
     fftw_free(out);
@@ -215,6 +221,18 @@ static double refine_extremum(const struct grid_values *g, size_t j0, double sig
   return -sign * best;
 }
 
+/* a grid the method can use: n a multiple of 4 (the estimate's grids have
+ * n/2 points, each even), at least 64, and a positive period */
+static int grid_ok(size_t n, double L, sd_result *r)
+{
+  if (n >= 64 && n % 4 == 0 && isfinite(L) && L > 0.0)
+    return SD_SUCCESS;
+  snprintf(r->message, sizeof r->message,
+           "--grid N must be a multiple of 4 and at least 64 and --period L positive, got N = %zu, L = %g",
+           n, L);
+  return SD_EINVAL;
+}
+
 /* one grid: the numbers of sd_result that the Fourier method gives */
 int sd_fft_solve_grid(const sd_scene *sc, size_t n, double L, int far_field,
                     sd_result *r)
@@ -224,17 +242,34 @@ int sd_fft_solve_grid(const sd_scene *sc, size_t n, double L, int far_field,
 
 /* grid_extrema = 1 (A = 0 only): the paper's reading, the extrema of h' on
  * the grid, which converge to the Gibbs overshoot; kept for comparison */
+static int grid_slopes(const sd_scene *sc, size_t n, double L,
+                       int far_field, int grid_extrema, sd_result *r);
+
 int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
                              int far_field, int grid_extrema, sd_result *r)
 {
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  sd_result_reset(r);
+  int st = grid_ok(n, L, r);
+  if (!st)
+    st = grid_slopes(sc, n, L, far_field, grid_extrema, r);
+  gsl_set_error_handler(old);
+  return st;
+}
+
+static int grid_slopes(const sd_scene *sc, size_t n, double L,
+                       int far_field, int grid_extrema, sd_result *r)
+{
   double t0 = sd_clock();
   struct grid_values g = {0, 0, 0, NULL, NULL};
+  r->stage = "FFT of the transform on the grid";
   int st = grid_solve(sc, n, L, far_field, &g);
   if (st) {
     free(g.h);
     free(g.dh);
     return st;
   }
+  r->stage = "Neumann condition for theta";
   size_t i1 = (size_t)llround(1.0 / g.dx), half = n / 2;
   double c = sc->gamma_ratio, mw, md;
   if (sc->width == 0.0 && grid_extrema) {
@@ -283,7 +318,9 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
     r->F_S = 2.0 * fs / c;
     r->F_gamma = 2.0 * r->theta / s;
     r->area = (r->theta - s * cos(r->theta)) / (s * s) + 2.0 * ar;
-    r->unknowns = n;
+    r->unknowns = r->nodes = n;
+    r->nonzeros = 0;
+    r->stage = NULL;
     r->rcond = 1.0;
     r->ferr = 0.0;
     r->u_wet = r->u_dry = 0.0;
@@ -295,24 +332,49 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
   return st;
 }
 
+static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
+                     sd_result *r);
+
 int sd_fft_solve_scene(const sd_scene *sc, int far_field, size_t n, double L,
                        sd_result *r)
 {
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  sd_result_reset(r);
+  sd_scene s = *sc;
+  s.method = SD_METHOD_FFT;
+  int st = sd_scene_validate(&s, r);
+  if (!st)
+    st = grid_ok(n, L, r);
+  if (!st)
+    st = fft_scene(sc, far_field, n, L, r);
+  sd_result_describe(sc, st, r);
+  gsl_set_error_handler(old);
+  return st;
+}
+
+static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
+                     sd_result *r)
+{
   double t0 = sd_clock();
   if (sc->softness == 0.0) {
-    memset(r, 0, sizeof *r);
     r->theta = 0.5 * M_PI;
+    r->theta_sl = r->theta_sv = r->epsilon = 0.0;
     r->theta_s = M_PI;
+    r->h0 = r->h1 = r->F_el = r->F_S = 0.0;
     r->F_gamma = M_PI;
     r->area = 0.5 * M_PI;
+    r->error_estimate = r->ferr = 0.0;
+    r->rcond = 1.0;
+    r->u_wet = r->u_dry = 0.0;
+    r->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }
   sd_result rdx, rL;
-  int st = sd_fft_solve_grid(sc, n, L, far_field, r);
+  int st = grid_slopes(sc, n, L, far_field, 0, r);
   if (!st)
-    st = sd_fft_solve_grid(sc, n / 2, L, far_field, &rdx); /* dx doubled */
+    st = grid_slopes(sc, n / 2, L, far_field, 0, &rdx); /* dx doubled */
   if (!st)
-    st = sd_fft_solve_grid(sc, n / 2, L / 2, far_field, &rL); /* period halved */
+    st = grid_slopes(sc, n / 2, L / 2, far_field, 0, &rL); /* period halved */
   if (st)
     return st;
   /* dx: spectral (A > 0) or first order (A = 0): the difference itself;
@@ -348,12 +410,20 @@ static double amp_f(double q, void *vp)
   return a->slope ? q * v : v;
 }
 
+/* a quadrature that reports failure with an error estimate above 1e-8 S
+ * (the scale of h1) fails the point value */
+static void quad_status(int st, double e, double S, int *status)
+{
+  if (st && !(fabs(e) <= 1e-8 * S) && !*status)
+    *status = st == GSL_ENOMEM ? SD_ENOMEM : SD_ETOL;
+}
+
 static double qawf_term(struct amp *a, double omega, int sine, double q0,
                         gsl_integration_workspace *w, gsl_integration_workspace *cw,
-                        gsl_integration_qawo_table **tab)
+                        gsl_integration_qawo_table **tab, int *status)
 {
   gsl_function F = {amp_f, a};
-  double r = 0.0, e;
+  double r = 0.0, e = 0.0;
   if (omega == 0.0) {
     if (sine)
       return 0.0;
@@ -369,32 +439,43 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
           pts[np++] = b[i] / a->A;
       if (np == 1)
         pts[np++] = 40.0 / a->A + q0;
-      gsl_integration_qagp(&F, pts, np, 0.0, 1e-13, 2000, w, &r, &e);
+      quad_status(gsl_integration_qagp(&F, pts, np, 0.0, 1e-13, 2000, w, &r, &e), e, a->S, status);
       return r;
     }
-    gsl_integration_qagiu(&F, q0, 0.0, 1e-13, 2000, w, &r, &e);
+    quad_status(gsl_integration_qagiu(&F, q0, 0.0, 1e-13, 2000, w, &r, &e), e, a->S, status);
     return r;
   }
   if (*tab)
     gsl_integration_qawo_table_set(*tab, omega, 1.0, sine ? GSL_INTEG_SINE : GSL_INTEG_COSINE);
   else
     *tab = gsl_integration_qawo_table_alloc(omega, 1.0, sine ? GSL_INTEG_SINE : GSL_INTEG_COSINE, 60);
-  gsl_integration_qawf(&F, q0, 1e-15, 2000, w, cw, *tab, &r, &e);
+  if (!*tab) {
+    *status = SD_ENOMEM;
+    return NAN;
+  }
+  quad_status(gsl_integration_qawf(&F, q0, 1e-15, 2000, w, cw, *tab, &r, &e), e, a->S, status);
   return r;
 }
 
 /* (1/pi) Int_0^inf F(q) cos(qx) dq, or the slope (x = 1: the mean of the
  * two sides when A = 0) */
-static double point_value(double S, double k, double A, double x, int slope)
+static double point_value(double S, double k, double A, double x, int slope,
+                          int *status)
 {
-  gsl_set_error_handler_off();
   gsl_integration_workspace *w = gsl_integration_workspace_alloc(2000);
   gsl_integration_workspace *cw = gsl_integration_workspace_alloc(2000);
   gsl_integration_qawo_table *tab = NULL;
+  if (!w || !cw) {
+    gsl_integration_workspace_free(w);
+    gsl_integration_workspace_free(cw);
+    *status = SD_ENOMEM;
+    return NAN;
+  }
   double q0 = 2.0 * M_PI, r, e;
   struct pv p = {S, k, A, x, slope};
   gsl_function Ff = {pv_full, &p};
-  gsl_integration_qag(&Ff, 0.0, q0, 1e-16, 1e-14, 2000, GSL_INTEG_GAUSS61, w, &r, &e);
+  quad_status(gsl_integration_qag(&Ff, 0.0, q0, 1e-16, 1e-14, 2000, GSL_INTEG_GAUSS61, w, &r, &e),
+              e, S, status);
   double total = r;
   double om[2] = {1.0 + x, fabs(1.0 - x)};
   double sg1 = (1.0 - x) < 0.0 ? -1.0 : 1.0;
@@ -402,14 +483,14 @@ static double point_value(double S, double k, double A, double x, int slope)
     double o = om[t], s1 = t == 0 ? 1.0 : sg1;
     struct amp ag = {S, k, A, 0, slope}, as = {S, k, A, 1, slope};
     if (!slope) {
-      total += 0.5 * qawf_term(&ag, o, 0, q0, w, cw, &tab);
-      total -= 0.5 * s1 * qawf_term(&as, o, 1, q0, w, cw, &tab);
+      total += 0.5 * qawf_term(&ag, o, 0, q0, w, cw, &tab, status);
+      total -= 0.5 * s1 * qawf_term(&as, o, 1, q0, w, cw, &tab, status);
     } else {
       /* -q F sin(qx): sin(qx) cos(q) = [sin(q(x+1)) + sin(q(x-1))]/2,
        * sin(qx) sin(q) = [cos(q(x-1)) - cos(q(x+1))]/2 */
       double sx = t == 0 ? 1.0 : -sg1; /* sin(q(x-1)) = -sgn(1-x) sin(q|1-x|) */
-      total -= 0.5 * sx * qawf_term(&ag, o, 1, q0, w, cw, &tab);
-      total += 0.5 * (t == 0 ? -1.0 : 1.0) * qawf_term(&as, o, 0, q0, w, cw, &tab);
+      total -= 0.5 * sx * qawf_term(&ag, o, 1, q0, w, cw, &tab, status);
+      total += 0.5 * (t == 0 ? -1.0 : 1.0) * qawf_term(&as, o, 0, q0, w, cw, &tab, status);
     }
   }
   if (tab)
@@ -423,14 +504,24 @@ int sd_fourier_point_values(const sd_scene *sc, double *h0, double *h1,
                             double *m_wet, double *m_dry)
 {
   double S = sc->softness, k = 1.5 * S / sc->gamma_ratio, A = sc->width;
-  *h0 = point_value(S, k, A, 0.0, 0);
-  *h1 = point_value(S, k, A, 1.0, 0);
+  *h0 = *h1 = *m_wet = *m_dry = NAN;
+  char msg[SD_MESSAGE_MAX];
+  if (sd_scene_check(sc, msg, sizeof msg))
+    return SD_EINVAL;
+  if (sc->geometry != SD_GEOMETRY_2D || sc->young_deg != 90.0 || S == 0.0)
+    return SD_EINVAL; /* the transform of the 2D drop, one solid tension, S > 0 */
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  int status = SD_SUCCESS;
+  *h0 = point_value(S, k, A, 0.0, 0, &status);
+  *h1 = point_value(S, k, A, 1.0, 0, &status);
   if (A == 0.0) {
-    double mean = point_value(S, k, A, 1.0, 1);
+    double mean = point_value(S, k, A, 1.0, 1, &status);
     *m_wet = mean + 0.5 * sc->gamma_ratio;
     *m_dry = mean - 0.5 * sc->gamma_ratio;
-  } else {
-    *m_wet = *m_dry = NAN; /* slope extrema need the profile: not a point value */
   }
+  /* A > 0: slope extrema need the profile, not a point value (NaN) */
+  gsl_set_error_handler(old);
+  if (status)
+    return status;
   return isfinite(*h0) && isfinite(*h1) ? SD_SUCCESS : SD_ENAN;
 }

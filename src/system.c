@@ -218,7 +218,9 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
   long N = (long)mesh->n;
   int status = SD_SUCCESS;
   int need_q = axi && b && (sg->alpha != 0.0 || scol);
-  gsl_set_error_handler_off(); /* once, before the threads: failures come back as codes */
+  /* once, before the threads: failures come back as codes; the caller's
+   * handler is back when the rows are done */
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
 #pragma omp parallel if (N > 400)
   {
     sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
@@ -240,6 +242,7 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
       gsl_integration_workspace_free(qw);
     sd_kernel_workspace_free(ws);
   }
+  gsl_set_error_handler(old);
   return status;
 }
 
@@ -359,9 +362,13 @@ int sd_dense_resolve(const double *Amat, double *b, int M,
     b[i] *= cs[i];
   memcpy(bc, b, (size_t)M * sizeof(double));
   dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, b, &M, &info, 1);
+  if (info != 0)
+    return SD_EINVAL; /* an argument LAPACK refused: a bug, not the system */
   for (int it = 0; it < 10; it++) {
     residual_extended(sws->Acopy, (size_t)M, bc, b, d);
     dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, d, &M, &info, 1);
+    if (info != 0)
+      return SD_EINVAL;
     double yn = 0.0, dn = 0.0;
     for (int j = 0; j < M; j++) {
       b[j] += d[j];
@@ -409,6 +416,8 @@ int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
   if (info != 0)
     return SD_ESING;
   dgecon_("1", &M, Amat, &M, &anorm, rcond, work, sws->iwork, &info, 1);
+  if (info != 0 || !(*rcond > 0.0))
+    return SD_ESING; /* refused, or exactly singular in the estimate */
   return sd_dense_resolve(Amat, b, M, sws, corr); /* dgecon is done with work */
 }
 

@@ -16,6 +16,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include "softdrop.h"
+#include "internal.h"
 
 struct vol { const sd_scene *s0; sd_result r; int status; };
 
@@ -32,7 +33,12 @@ static double volume_residual(double rho, void *vp)
 {
   struct vol *v = vp;
   sd_scene s = scaled(v->s0, rho);
-  int st = sd_solve_scene(&s, &v->r);
+  /* unchecked: S0/rho and A0/rho may leave the ranges of a scene at R0 */
+  sd_solution *sol = NULL;
+  sd_mesh *mesh = NULL;
+  int st = sd_solve_bie_keep(&s, &v->r, &sol, &mesh);
+  sd_solution_free(sol);
+  sd_mesh_free(mesh);
   if (st != SD_SUCCESS && st != SD_ETOL)
     v->status = st;
   if (v->s0->geometry == SD_GEOMETRY_AXI)
@@ -45,11 +51,9 @@ int sd_solve_fixed_volume(const sd_scene *scene, sd_result *res)
   return sd_solve_fixed_volume_keep(scene, res, NULL, NULL);
 }
 
-int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
-                               sd_solution **sol, sd_mesh **mesh)
+static int fixed_volume(const sd_scene *scene, sd_result *res,
+                        sd_solution **sol, sd_mesh **mesh)
 {
-  if (sol) *sol = NULL;
-  if (mesh) *mesh = NULL;
   struct vol v;
   memset(&v, 0, sizeof v);
   v.s0 = scene;
@@ -57,15 +61,22 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
   gsl_function F = {volume_residual, &v};
   double lo = 0.5, hi = 1.5;
   double flo = volume_residual(lo, &v), fhi = volume_residual(hi, &v);
-  if (v.status)
+  if (v.status) {
+    res->stage = v.r.stage;
     return v.status;
+  }
+  res->stage = "bracket of R/R0 for the fixed volume";
   if (!(flo < 0.0 && fhi > 0.0))
     return SD_EMAXITER;
-  gsl_set_error_handler_off();
+  res->stage = "allocation";
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs)
     return SD_ENOMEM;
-  gsl_root_fsolver_set(rs, &F, lo, hi);
+  res->stage = "Brent iteration on R/R0 for the fixed volume";
+  if (gsl_root_fsolver_set(rs, &F, lo, hi) != GSL_SUCCESS) {
+    gsl_root_fsolver_free(rs);
+    return v.status ? v.status : SD_EMAXITER;
+  }
   int status = SD_EMAXITER;
   double rho = 1.0;
   for (int it = 0; it < 100; it++) {
@@ -80,16 +91,25 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
     }
   }
   gsl_root_fsolver_free(rs);
-  if (v.status)
+  if (v.status) {
+    res->stage = v.r.stage;
     return v.status;
+  }
   if (status)
     return status;
   sd_scene s = scaled(scene, rho);
+  sd_solution *ks = NULL;
+  sd_mesh *km = NULL;
+  status = sd_solve_bie_keep(&s, res, &ks, &km);
   if (sol && mesh) {
-    status = sd_solve_scene_keep(&s, res, sol, mesh);
+    *sol = ks;
+    *mesh = km;
   } else {
-    status = sd_solve_scene(&s, res);
+    sd_solution_free(ks);
+    sd_mesh_free(km);
   }
+  if (status != SD_SUCCESS && status != SD_ETOL)
+    return status;
   int axi = scene->geometry == SD_GEOMETRY_AXI;
   double scale = axi ? rho * rho : rho;
   res->R_over_R0 = rho;
@@ -97,5 +117,22 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
   res->dF_S = scale * res->F_S;
   res->dF_gamma = scale * res->F_gamma - (axi ? 2.0 * M_PI : M_PI);
   res->dF_total = res->dF_el + res->dF_S + res->dF_gamma;
+  return status;
+}
+
+int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
+                               sd_solution **sol, sd_mesh **mesh)
+{
+  if (sol) *sol = NULL;
+  if (mesh) *mesh = NULL;
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  sd_result_reset(res);
+  sd_scene s0 = *scene;
+  s0.fixed_volume = 1;
+  int status = sd_scene_validate(&s0, res);
+  if (!status)
+    status = fixed_volume(scene, res, sol, mesh);
+  sd_result_describe(scene, status, res);
+  gsl_set_error_handler(old);
   return status;
 }

@@ -28,6 +28,8 @@ int cli_bench(int argc, char **argv, int first)
     return EXIT_INPUT;
   }
   sd_scene sc = o.scene;
+  sc.method = SD_METHOD_BIE; /* the Fourier rows are run on their own below */
+  sc.fixed_volume = 0;
   sd_result ref;
   sc.tol = 1e-12;
   int st = sd_solve_scene(&sc, &ref);

@@ -120,18 +120,6 @@ void cli_usage(FILE *out, const char *command)
 
 int cli_not_yet(const cli_options *o, char *err, size_t len)
 {
-  const sd_scene *s = &o->scene;
-  const char *what = NULL;
-  if (s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT)
-    what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";
-  else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)
-    what = "--young other than 90 with --method fft (the Fourier method needs equal solid tensions)";
-  else if (s->nonlinear && s->method == SD_METHOD_FFT)
-    what = "--nonlinear with --method fft (the Fourier method is linear)";
-  else if (s->fixed_volume && s->method == SD_METHOD_FFT) what = "--fixed-volume with --method fft";
-  if (!what)
-    return 0;
-  snprintf(err, len, "%s is not available in this version of softdrop (allowed now: --young and --nonlinear with --method bie)", what);
-  return 1;
+  return sd_scene_supported(&o->scene, err, len) != SD_SUCCESS;
 }
 

@@ -133,6 +133,10 @@ int cli_validate(int argc, char **argv, int first)
   if (done)
     return rc0;
   char msg[1024];
+  /* the real-space column is the real-space method at the given R,
+   * whatever --method and --fixed-volume say */
+  o.scene.method = SD_METHOD_BIE;
+  o.scene.fixed_volume = 0;
   if (against)
     return against_file(&o, against);
   if (o.scene.young_deg != 90.0 || o.scene.nonlinear) {

@@ -1,0 +1,111 @@
+/* solve.c: the entry points that take a whole scene.  Each validates the
+ * scene (sd_scene_check, sd_scene_supported), sets every field of the
+ * result, dispatches on the scene's method and fixed_volume, writes a
+ * one-line message for anything but success, and runs with GSL's error
+ * handler off, restoring the caller's on return. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include "softdrop.h"
+#include "internal.h"
+
+void sd_result_reset(sd_result *r)
+{
+  memset(r, 0, sizeof *r);
+  r->theta = r->theta_sl = r->theta_sv = r->theta_s = r->epsilon = NAN;
+  r->h0 = r->h1 = NAN;
+  r->F_el = r->F_S = r->F_gamma = r->area = r->volume = NAN;
+  r->error_estimate = r->rcond = r->ferr = NAN;
+  r->u_wet = r->u_dry = NAN;
+  r->R_over_R0 = r->dF_el = r->dF_S = r->dF_gamma = r->dF_total = NAN;
+  r->stage = NULL;
+  r->message[0] = '\0';
+}
+
+int sd_scene_validate(const sd_scene *scene, sd_result *r)
+{
+  int st = sd_scene_check(scene, r->message, sizeof r->message);
+  if (!st)
+    st = sd_scene_supported(scene, r->message, sizeof r->message);
+  return st;
+}
+
+/* the message of a solve that did not simply succeed (the command line's
+ * texts, without its "softdrop: " and "warning: ") */
+void sd_result_describe(const sd_scene *scene, int status, sd_result *r)
+{
+  if (status == SD_SUCCESS || r->message[0])
+    return;
+  if (status == SD_ETOL && r->ferr > scene->tol)
+    snprintf(r->message, sizeof r->message,
+             "the rounding of the linear solve alone costs an estimated %.2e (ferr; rcond %.2e), "
+             "above --tol %.2e: this tolerance is out of reach in double precision",
+             r->ferr, r->rcond, scene->tol);
+  else if (status == SD_ETOL)
+    snprintf(r->message, sizeof r->message, "error estimate %.2e exceeds --tol %.2e",
+             r->error_estimate, scene->tol);
+  else
+    snprintf(r->message, sizeof r->message, "solve failed: %s%s%s", sd_strerror(status),
+             r->stage ? ", in the " : "", r->stage ? r->stage : "");
+}
+
+/* --method fft on the automatic grid, far field subtracted */
+static int solve_fft_auto(const sd_scene *scene, sd_result *r)
+{
+  size_t n;
+  double L;
+  sd_fft_grid_for_tol(scene, 1, &n, &L);
+  double need = 1.5 * sd_fft_memory(n) + 16.0 * (n / 2 + 1), have = sd_memory_available();
+  if (need > have) {
+    snprintf(r->message, sizeof r->message,
+             "--method fft: the grid needs N = 2^%.0f points (%.3g GB) for --tol %g, more than the %.3g GB free here",
+             log2((double)n), need / 1e9, scene->tol, have / 1e9);
+    r->stage = "allocation";
+    return SD_ENOMEM;
+  }
+  return sd_fft_solve_scene(scene, 1, n, L, r);
+}
+
+static int solve_any(const sd_scene *scene, sd_result *r, sd_solution **sol,
+                     sd_mesh **mesh)
+{
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  sd_result_reset(r);
+  int st = sd_scene_validate(scene, r);
+  if (st) {
+  } else if (scene->method == SD_METHOD_FFT && sol) {
+    st = SD_ENOTIMPL;
+    snprintf(r->message, sizeof r->message,
+             "--method fft keeps no solution on a mesh (a profile is written by --method bie only)");
+  } else if (scene->method == SD_METHOD_FFT) {
+    st = solve_fft_auto(scene, r);
+  } else if (scene->fixed_volume) {
+    st = sol ? sd_solve_fixed_volume_keep(scene, r, sol, mesh)
+             : sd_solve_fixed_volume(scene, r);
+  } else if (sol) {
+    st = sd_solve_bie_keep(scene, r, sol, mesh);
+  } else {
+    sd_solution *s = NULL;
+    sd_mesh *m = NULL;
+    st = sd_solve_bie_keep(scene, r, &s, &m);
+    sd_solution_free(s);
+    sd_mesh_free(m);
+  }
+  sd_result_describe(scene, st, r);
+  gsl_set_error_handler(old);
+  return st;
+}
+
+int sd_solve_scene(const sd_scene *scene, sd_result *result)
+{
+  return solve_any(scene, result, NULL, NULL);
+}
+
+int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
+                        sd_solution **sol, sd_mesh **mesh)
+{
+  *sol = NULL;
+  *mesh = NULL;
+  return solve_any(scene, result, sol, mesh);
+}
