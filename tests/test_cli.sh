@@ -179,7 +179,8 @@ awk '!/^#/ { print $1, $2, $3 }' "$tmp/mine.prof" >"$tmp/mine3.prof"
 "$SOFTDROP" validate --width 1e-3 --softness 1e-2 --against "$tmp/mine3.prof" >"$tmp/va" 2>&1
 rc=$?
 maxd=$(awk '/^max \|h - h_bie\|  / { print $5 }' "$tmp/va")
-[ $rc -eq 0 ] && awk -v d="$maxd" 'BEGIN { exit !(d + 0 < 1e-12) }' &&
+# an empty or non-numeric field is a failure, not a zero
+[ $rc -eq 0 ] && awk -v d="$maxd" 'BEGIN { exit !(d ~ /^[-+]?[0-9.]+([eE][-+]?[0-9]+)?$/ && d + 0 < 1e-12) }' &&
   ok "validate --against its own profile: max difference $maxd" || bad "validate --against: rc=$rc $(cat "$tmp/va")"
 
 # the axisymmetric drop reports volume, not area; validate compares with Hankel

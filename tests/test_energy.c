@@ -45,6 +45,15 @@ static double tail_amp(double q, void *vp)
   return -pre / q;
 }
 
+/* a quadrature that says it failed, with an error estimate that matters
+ * (above 1e-12 of the integral), fails the reference */
+static int quad_bad;
+static void quad_check(int st, double r, double e)
+{
+  if (st && !(e <= 1e-12 * fabs(r)))
+    quad_bad++;
+}
+
 static double transform_integral(double S, double k, int which)
 {
   gsl_set_error_handler_off();
@@ -53,7 +62,7 @@ static double transform_integral(double S, double k, int which)
   gsl_function F = {integrand, &p};
   double Q = 400.0 * M_PI, total = 0.0, r, e;
   for (double a = 0.0; a < Q; a += 20.0 * M_PI) {
-    gsl_integration_qag(&F, a, a + 20.0 * M_PI, 0.0, 1e-13, 5000, GSL_INTEG_GAUSS61, w, &r, &e);
+    quad_check(gsl_integration_qag(&F, a, a + 20.0 * M_PI, 0.0, 1e-13, 5000, GSL_INTEG_GAUSS61, w, &r, &e), r, e);
     total += r;
   }
   /* tail: fhat^2 = 4 [1/2 + 1/(2q^2) + cos 2q (1/2 - 1/(2q^2)) - sin(2q)/q]:
@@ -65,9 +74,9 @@ static double transform_integral(double S, double k, int which)
     struct tailp tp = {S, k, which, part};
     gsl_function T = {tail_amp, &tp};
     if (part == 0)
-      gsl_integration_qagiu(&T, Q, 0.0, 1e-13, 5000, w, &r, &e);
+      quad_check(gsl_integration_qagiu(&T, Q, 0.0, 1e-13, 5000, w, &r, &e), r, e);
     else
-      gsl_integration_qawf(&T, Q, 1e-18, 5000, w, cw, part == 1 ? tc : ts, &r, &e);
+      quad_check(gsl_integration_qawf(&T, Q, 1e-18, 5000, w, cw, part == 1 ? tc : ts, &r, &e), r, e);
     total += r;
   }
   gsl_integration_qawo_table_free(tc);
@@ -92,10 +101,11 @@ static void fixed_volume(sd_geometry geometry, double tol)
     int st = sd_solve_fixed_volume(&sc, &r);
     check_true(st == SD_SUCCESS || st == SD_ETOL, "%s fixed volume S0=%g: status %d, R/R0 = %.10f", g, S0s[i], st, r.R_over_R0);
     double rho = r.R_over_R0;
+    /* the equation volume.c solves */
     if (axi)
-      check_close(rho * rho * rho * r.volume, 2 * M_PI / 3, 10 * tol, 0, "axi fixed volume S0=%g: (R/R0)^3 volume = 2 pi/3", S0s[i]);
+      check_sanity(fabs(rho * rho * rho * r.volume - 2 * M_PI / 3) <= 10 * tol * 2 * M_PI / 3, "axi fixed volume S0=%g: (R/R0)^3 volume = 2 pi/3", S0s[i]);
     else
-      check_close(rho * rho * r.area, M_PI / 2, 10 * tol, 0, "2D fixed volume S0=%g: (R/R0)^2 area = pi/2", S0s[i]);
+      check_sanity(fabs(rho * rho * r.area - M_PI / 2) <= 10 * tol * M_PI / 2, "2D fixed volume S0=%g: (R/R0)^2 area = pi/2", S0s[i]);
     fel[i] = r.dF_el; fs[i] = r.dF_S; fg[i] = r.dF_gamma; ft[i] = r.dF_total;
   }
   int rises = 1, falls = 1, faster = 1;
@@ -120,17 +130,21 @@ int main(void)
       double S = Ss[i], c = cs[j], k = 1.5 * S / c;
       sd_scene sc = test_scene(SD_GEOMETRY_2D, S, c, 0.0, 1e-10);
       sd_result r;
-      sd_solve_scene(&sc, &r);
+      int st = sd_solve_scene(&sc, &r);
+      check_true(st == SD_SUCCESS || (st == SD_ETOL && r.error_estimate < 1e-8),
+                 "S=%g c=%g A=0 tol 1e-10: status %d, estimate %.1e (below the 1e-9 asked of F_el)", S, c, st, r.error_estimate);
       double s = sin(r.theta);
+      quad_bad = 0;
       double Fel = s * s / (2.0 * M_PI) * transform_integral(S, k, 0);
       check_close(r.F_el, Fel, 1e-9, 1e-16, "F_el (Parseval), S=%g c=%g", S, c);
       double quad = 0.5 / c * s * s / M_PI * transform_integral(S, k, 1);
+      check_true(quad_bad == 0, "S=%g c=%g: the transform integrals' quadratures succeed (%d failed)", S, c, quad_bad);
       double m = tan(r.theta_sl);
       check_true(r.F_S < quad && r.F_S > quad * (1.0 - 0.25 * m * m * 1.01),
                  "F_S = %.12e below its quadratic form %.12e by at most max(h')^2/4 = %.2e (S=%g c=%g)",
                  r.F_S, quad, 0.25 * m * m, S, c);
       double th = r.theta;
-      check_close(r.F_gamma, 2.0 * th / sin(th), 1e-15, 0, "F_gamma = 2 theta / sin theta");
+      check_sanity(fabs(r.F_gamma - 2.0 * th / sin(th)) <= 1e-15 * r.F_gamma, "F_gamma = 2 theta / sin theta");
       /* theta itself against the closed form, which the liquid terms use */
       double mw = ref_dirac_slope(S, c, 1.0, -1), md = ref_dirac_slope(S, c, 1.0, 1);
       double tr = ref_theta(c, mw, md);
@@ -143,7 +157,8 @@ int main(void)
     for (int i = 0; i < 4; i++) {
       sd_scene sc = test_scene(SD_GEOMETRY_2D, Sp[i], 0.1, 0.0, 1e-6);
       sd_result r;
-      sd_solve_scene(&sc, &r);
+      int st = sd_solve_scene(&sc, &r);
+      check_true(st == SD_SUCCESS || st == SD_ETOL, "S=%g: status %d", Sp[i], st);
       h[i] = r.h1 / fabs(log(Sp[i]));
     }
     double p_small = log(h[1] / h[0]) / log(Sp[1] / Sp[0]);
@@ -155,7 +170,8 @@ int main(void)
     for (int i = 0; i < 2; i++) {
       sd_scene sc = test_scene(SD_GEOMETRY_AXI, Sp[2 + i], 0.1, 0.0, 1e-6);
       sd_result r;
-      sd_solve_scene(&sc, &r);
+      int st = sd_solve_scene(&sc, &r);
+      check_true(st == SD_SUCCESS || st == SD_ETOL, "axi S=%g: status %d", Sp[2 + i], st);
       ha[i] = r.h1;
     }
     double p_axi = log(ha[1] / ha[0]) / log(Sp[3] / Sp[2]);

@@ -2,7 +2,8 @@
  * S = 1e-12 and 1e8, c = 1e-3 and 1, S/A from 1e-3 to 1e9, and colliding
  * scales (A = 3SG/2).  Each must give finite numbers and either meet --tol
  * (checked against the closed form or the Gaussian convolution where those
- * keep their digits) or say SD_ETOL with an estimate above --tol. */
+ * keep their digits, within the estimate when it says SD_ETOL); a scene
+ * without a reference is counted as skipped. */
 #include <stdlib.h>
 #include "softdrop.h"
 #include "reference.h"
@@ -23,25 +24,42 @@ static void hard_in(sd_geometry g, double S, double c, double A, double tol)
   int finite = 1;
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
     finite &= isfinite(v[i]);
-  int honest = st == SD_SUCCESS ? r.error_estimate <= tol : (st == SD_ETOL && r.error_estimate > tol);
-  check_true(finite && honest, "%sS=%g c=%g A=%g tol=%g: status %d, estimate %.2e, N %zu, finite %d",
-             axi ? "axi " : "", S, c, A, tol, st, r.error_estimate, r.unknowns, finite);
-  if (st != SD_SUCCESS)
+  const char *gn = axi ? "axi " : "";
+  check_true((st == SD_SUCCESS || st == SD_ETOL) && finite,
+             "%sS=%g c=%g A=%g tol=%g: status %d, estimate %.2e, N %zu, finite %d", gn, S, c, A, tol,
+             st, r.error_estimate, r.unknowns, finite);
+  /* the status is defined by the estimate against tol */
+  check_sanity(st == SD_SUCCESS ? r.error_estimate <= tol : (st == SD_ETOL && r.error_estimate > tol),
+               "%sS=%g c=%g A=%g: status %d agrees with estimate %.2e vs tol %g", gn, S, c, A, st,
+               r.error_estimate, tol);
+  if (st != SD_SUCCESS && st != SD_ETOL)
     return;
+  /* within tol, or within the estimate when tol was out of reach: an
+   * estimate must bound the true error */
+  double allow = 10 * fmax(tol, st == SD_ETOL ? r.error_estimate : 0.0);
   if (axi) {
-    if (S > 1e2 || S < 1e-6 || (A > 0.0 && A < 1e-3))
+    if (S > 1e2 || S < 1e-6 || (A > 0.0 && A < 1e-3)) {
+      check_skip("%sS=%g c=%g A=%g: no Hankel reference (it keeps its digits for 1e-6 <= S <= 100 and A = 0 or A >= 1e-3)",
+                 gn, S, c, A);
       return;
+    }
     double h0, h1, mw, md, s = sin(r.theta);
-    if (sd_hankel_point_values(&sc, &h0, &h1, &mw, &md) == SD_SUCCESS)
-      check_close(r.h1, s * h1, 10 * tol, 1e-14, "  axi h(1) against the Hankel transform");
+    int hs = sd_hankel_point_values(&sc, &h0, &h1, &mw, &md);
+    check_true(hs == SD_SUCCESS, "  axi S=%g c=%g A=%g: the Hankel reference itself succeeds (status %d)", S, c, A, hs);
+    if (hs == SD_SUCCESS)
+      check_close(r.h1, s * h1, allow, 1e-14, "  axi h(1) against the Hankel transform");
     return;
   }
-  if (1.5 * S / c > 1e3 || S * 1e4 < 1e-12)
-    return; /* the references lose digits there (or h is below 1e-12 anyway) */
+  if (1.5 * S / c > 1e3 || S * 1e4 < 1e-12) {
+    check_skip("S=%g c=%g A=%g: no 2D reference (the closed form and the Gaussian convolution lose digits for 3S/2c > 1e3; h below 1e-12 for S < 1e-16)",
+               S, c, A);
+    return;
+  }
   struct ref_values f;
   ref_scene(S, c, A, &f);
-  check_close(r.theta_sl, f.theta_sl, 0, 10 * tol + 1e-14, "  theta_SL against the reference");
-  check_close(r.h1, f.h1, 10 * tol, 1e-14, "  h(1) against the reference");
+  check_true(isfinite(f.theta_sl) && isfinite(f.h1), "  S=%g c=%g A=%g: the reference itself is finite", S, c, A);
+  check_close(r.theta_sl, f.theta_sl, 0, allow + 1e-14, "  theta_SL against the reference");
+  check_close(r.h1, f.h1, allow, 1e-14, "  h(1) against the reference");
 }
 
 static void hard(double S, double c, double A, double tol) { hard_in(SD_GEOMETRY_2D, S, c, A, tol); }

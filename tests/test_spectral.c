@@ -26,7 +26,8 @@ int main(void)
       double S = Ss[i], c = cs[j];
       sd_scene s = scene(S, c, 0.0, 1e-10);
       double h0, h1, mw, md;
-      sd_fourier_point_values(&s, &h0, &h1, &mw, &md);
+      int ps = sd_fourier_point_values(&s, &h0, &h1, &mw, &md);
+      check_true(ps == SD_SUCCESS, "QAWF point values, S=%g c=%g, A=0: status %d", S, c, ps);
       double u0 = ref_dirac_height_unc(S, c, 0.0), u1 = ref_dirac_height_unc(S, c, 1.0);
       check_close(h0, ref_dirac_height(S, c, 0.0), 1e-11, u0 + 1e-15, "QAWF h(0), S=%g c=%g, A=0", S, c);
       check_close(h1, ref_dirac_height(S, c, 1.0), 1e-11, u1 + 1e-15, "QAWF h(1), S=%g c=%g, A=0", S, c);
@@ -37,7 +38,8 @@ int main(void)
     double S = 1e-3, c = 0.1, A = 1e-3;
     sd_scene s = scene(S, c, A, 1e-10);
     double h0, h1, mw, md;
-    sd_fourier_point_values(&s, &h0, &h1, &mw, &md);
+    int ps = sd_fourier_point_values(&s, &h0, &h1, &mw, &md);
+    check_true(ps == SD_SUCCESS, "QAWF point values, A=1e-3: status %d", ps);
     check_close(h0, ref_gauss_height(S, c, A, -1.0), 1e-9, 1e-15, "QAWF h(0), A=1e-3");
     check_close(h1, ref_gauss_height(S, c, A, 0.0), 1e-9, 1e-15, "QAWF h(1), A=1e-3");
   }
@@ -74,7 +76,8 @@ int main(void)
         double L = 4.0 * (1 << i);
         size_t n = (size_t)(2 * L * 512);
         sd_result r;
-        sd_fft_solve_scene(&s, ff, n, L, &r);
+        int st = sd_fft_solve_scene(&s, ff, n, L, &r);
+        check_true(st == SD_SUCCESS || st == SD_ETOL, "FFT %s, L = %g: status %d", ff ? "far field subtracted" : "plain", L, st);
         err[ff][i] = fabs(r.h1 - h1);
       }
     double p_plain = log2(err[0][1] / err[0][2]), p_sub = log2(err[1][0] / err[1][1]);
