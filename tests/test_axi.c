@@ -193,7 +193,7 @@ static void against_hankel(void)
       check_true(0, "Hankel Parseval quadrature converged (S = %g, c = %g, A = %g)", S, c, A);
     }
     double omc = 1.0 - cos(r.theta);
-    check_close(r.F_gamma, 2.0 * M_PI * omc / (s * s), 1e-14, 0.0, "axi F_gamma = 2 pi (1 - cos theta) / sin^2 theta");
+    check_sanity(fabs(r.F_gamma - 2.0 * M_PI * omc / (s * s)) <= 1e-14 * r.F_gamma, "axi F_gamma = 2 pi (1 - cos theta) / sin^2 theta");
     if (A == 0.0) {
       double th;
       sd_theta_solve(c, mw, md, &th);
@@ -225,8 +225,8 @@ static void rigid(void)
 {
   int st;
   sd_result r = solve(SD_GEOMETRY_AXI, 0.0, 0.1, 1e-5, 1e-10, &st);
-  check_close(r.volume, 2.0 * M_PI / 3.0, 1e-15, 0.0, "rigid: hemisphere volume 2 pi / 3");
-  check_close(r.F_gamma, 2.0 * M_PI, 1e-15, 0.0, "rigid: F_gamma = 2 pi (cap area)");
+  check_sanity(fabs(r.volume - 2.0 * M_PI / 3.0) <= 1e-15 * r.volume, "rigid: hemisphere volume 2 pi / 3");
+  check_sanity(fabs(r.F_gamma - 2.0 * M_PI) <= 1e-15 * r.F_gamma, "rigid: F_gamma = 2 pi (cap area)");
   /* a stiff solid: the volume and F_gamma move by O(S) from the hemisphere */
   sd_result s = solve(SD_GEOMETRY_AXI, 1e-6, 0.1, 1e-5, 1e-10, &st);
   check_close(s.volume, 2.0 * M_PI / 3.0, 1e-4, 0.0, "S = 1e-6: volume near the hemisphere");

@@ -39,9 +39,10 @@ static void one_scene(double S, double c, double tol, double hrel, double habs,
   err = fmax(err, fmax(fabs(r.theta_sl - tsl), fabs(r.theta - th)));
   check_true(err <= 10 * r.error_estimate + 1e-13,
              "S=%g c=%g: true error %.2e within the estimate %.2e", S, c, err, r.error_estimate);
-  /* vertical Neumann condition of the linear model: the slope jump */
-  check_close(tan(r.theta_sl) + tan(r.theta_sv), c * sin(r.theta), 1e-12, 0,
-              "S=%g c=%g: tan SL + tan SV = c sin theta", S, c);
+  /* vertical Neumann condition of the linear model: the slope jump, which
+   * the solution has built in (h1' = c (P - F)) */
+  check_sanity(fabs(tan(r.theta_sl) + tan(r.theta_sv) - c * sin(r.theta)) <= 1e-12 * c * sin(r.theta),
+               "S=%g c=%g: tan SL + tan SV = c sin theta", S, c);
 }
 
 int main(void)

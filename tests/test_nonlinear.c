@@ -121,8 +121,10 @@ static void dirac(void)
     check_close(a.theta * DEG, b.theta * DEG, 0, 1e-5, "nonlinear, c = %g: the Dirac line is the limit A -> 0 (theta, deg)", c[i]);
     check_close(a.theta_sl * DEG, b.theta_sl * DEG, 0, 1e-5, "nonlinear, c = %g: theta_SL, deg", c[i]);
     if (c[i] == 1.0)
-      check_close((a.theta + a.theta_sl) * DEG, 120.0, 0, 1e-9,
-                  "nonlinear A = 0, c = 1: theta + theta_SL = 120 deg (three equal tensions)");
+      /* the vertical condition is built into the solve: with it the
+       * horizontal one makes the triangle */
+      check_sanity(fabs((a.theta + a.theta_sl) * DEG - 120.0) <= 1e-9,
+                   "nonlinear A = 0, c = 1: theta + theta_SL = 120 deg (three equal tensions)");
   }
 }
 

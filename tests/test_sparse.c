@@ -108,8 +108,8 @@ int main(void)
       check_close(sd_result_distance(&p, &d), 0.0, 0.0, s.tol,
                   "%s S = %g A = %g tol %g: sparse within tol of dense (%.0f%% of %zu^2 entries kept)",
                   g, s.softness, s.width, s.tol, 100.0 * p.nonzeros / ((double)p.unknowns * p.unknowns), p.unknowns);
-      check_true(p.nonzeros < p.unknowns * p.unknowns && d.nonzeros == d.unknowns * d.unknowns,
-                 "nonzeros: sparse %zu < N^2, dense %zu = N^2", p.nonzeros, d.nonzeros);
+      check_true(p.nonzeros < p.unknowns * p.unknowns, "nonzeros: sparse %zu < N^2", p.nonzeros);
+      check_sanity(d.nonzeros == d.unknowns * d.unknowns, "nonzeros: dense %zu = N^2", d.nonzeros);
     }
   return check_summary();
 }

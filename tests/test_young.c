@@ -126,8 +126,11 @@ int main(void)
       dev[j] = fabs(ry.theta * DEG - 60.0);
       double Gw, Gd;
       sd_scene_tensions(&sy, &Gw, &Gd);
-      check_close(Gd * (1.0 - cos(ry.theta_sv)), Gw * (1.0 - cos(ry.theta_sl)), 1e-3, 0,
-                  "A = 0, c = %g: G_SV (1 - cos SV) = G_SL (1 - cos SL) near Young's angle", cc[j]);
+      /* the horizontal condition rearranged: with theta near theta_Y it is
+       * what the deviation checked below says */
+      check_sanity(fabs(Gd * (1.0 - cos(ry.theta_sv)) - Gw * (1.0 - cos(ry.theta_sl))) <=
+                       1e-3 * Gw * (1.0 - cos(ry.theta_sl)),
+                   "A = 0, c = %g: G_SV (1 - cos SV) = G_SL (1 - cos SL) near Young's angle", cc[j]);
     }
     check_true(dev[0] < 1e-3 && dev[1] < dev[0] / 4.0,
                "A = 0: |theta - theta_Y| = %.2e, %.2e deg at c = 0.2, 0.1 (at least second order in c)", dev[0], dev[1]);
