@@ -125,8 +125,10 @@ static double gauss_conv(double v0, double k, double A, int deriv)
   if (v0 > lo && v0 < hi) pts[np++] = v0;
   pts[np++] = hi;
   for (size_t i = 0; i + 1 < np; i++) {
-    gsl_integration_qag(&F, pts[i], pts[i + 1], 1e-16, 1e-13, 2000,
-                        GSL_INTEG_GAUSS61, ws, &r, &e);
+    int st = gsl_integration_qag(&F, pts[i], pts[i + 1], 1e-16, 1e-13, 2000,
+                                 GSL_INTEG_GAUSS61, ws, &r, &e);
+    if (st && !(e <= 1e-13 * fabs(r) + 1e-300))
+      return NAN; /* a failed reference fails the check that reads it */
     total += r;
   }
   return total;
