@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <gsl/gsl_errno.h>
 #include "cli.h"
 
 static int cmd_solve(int argc, char **argv, int first)
@@ -82,6 +83,10 @@ static int dispatch(int argc, char **argv);
 /* a full disk or a closed pipe must not pass for success */
 int main(int argc, char **argv)
 {
+  /* GSL's failures come back as status codes; the handler is one for the
+   * process, so it is switched off once here, before a sweep's threads
+   * (each library call saves and restores it) */
+  gsl_set_error_handler_off();
   int rc = dispatch(argc, argv);
   if (fflush(stdout) != 0 || ferror(stdout)) {
     fprintf(stderr, "softdrop: cannot write the standard output: %s\n", strerror(errno ? errno : EIO));
