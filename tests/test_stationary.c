@@ -34,13 +34,17 @@
  * Neumann condition with the cosines to second order in the slopes.  The
  * library reports the state of cos(theta) = G_SV cos(theta_SV) -
  * G_SL cos(theta_SL) with the exact cosines (MODEL.md), so its state is
- * stationary only up to the quartic terms, G t^4 ~ c^3 (t ~ c sin(theta)).
+ * stationary only up to the quartic terms: there dE/drho must be
+ *     2 [G_SV (cos(theta_SV) - 1 + t_SV^2/2) - G_SL (cos(theta_SL) - 1 + t_SL^2/2)]
+ *   = (3/4) (G_SV t_SV^4 - G_SL t_SL^4) + O(t^6),   G t^4 ~ c^3 (t ~ c sin(theta)),
+ * a number of the reported slopes alone, while the left side is the
+ * energy of neighbouring states and knows nothing of the Neumann condition.
  * Checked here, with dE/drho by central differences of E(rho) over five
  * relaxed solves (rho = 1 +- delta, 1 +- 2 delta), Richardson-extrapolated:
  *  - the difference quotient converges like delta^2;
- *  - dE/drho equals the bracket above evaluated with the reported angles,
- *    to 1e-8 of the terms' own derivatives (measured 1e-10 or better), in
- *    2D and axisymmetric, with equal and unequal tensions;
+ *  - dE/drho equals that quartic remainder, to 1e-8 of the terms' own
+ *    derivatives (measured 1e-10 or better), in 2D and axisymmetric, with
+ *    equal and unequal tensions;
  *  - |dE/drho| falls like c^3 (measured order 2.85 from c = 0.2 to 0.1,
  *    2.93 from 0.1 to 0.05), the terms' derivatives like c^0.7.
  * --nonlinear uses the exact root and the exact Neumann conditions, so its
@@ -155,9 +159,12 @@ static struct stationarity linear_family(sd_scene sc, double delta)
     out.scale = fmax(out.scale, fabs((T[3][j] - T[1][j]) / (2 * delta)));
   double Gw, Gd;
   sd_scene_tensions(&sc, &Gw, &Gd);
+  /* the quartic remainder of the cosines at the reported slopes alone: what
+   * dE/drho must be if cos(theta) = G_SV cos(theta_SV) - G_SL cos(theta_SL)
+   * holds (the identity below with cos(theta) replaced by it) */
   double a = tan(out.r.theta_sv), b = tan(out.r.theta_sl);
-  out.predicted = (axi ? 2 * M_PI : 2.0) *
-                  (cos(out.r.theta) - Gd * (1 - 0.5 * a * a) + Gw * (1 - 0.5 * b * b));
+  out.predicted = (axi ? 2 * M_PI : 2.0) * (Gd * (cos(out.r.theta_sv) - 1 + 0.5 * a * a) -
+                                            Gw * (cos(out.r.theta_sl) - 1 + 0.5 * b * b));
   return out;
 }
 
@@ -177,8 +184,8 @@ static double linear_case(sd_geometry g, double S, double c, double young, doubl
   check_close(q, 4.0, 0, 0.2, "%s S=%g c=%g theta_Y=%g: dE/drho %.6e (delta = 1e-3), %.6e (2 delta): "
               "errors in the ratio 4 of O(delta^2)", gn, S, c, young, st.dE1, st.dE2);
   check_close(st.dE, st.predicted, 0, 1e-8 * st.scale,
-              "%s S=%g c=%g theta_Y=%g: dE/drho of the relaxed family = the second-order Neumann "
-              "balance at the reported angles (terms' derivatives up to %.2e)", gn, S, c, young, st.scale);
+              "%s S=%g c=%g theta_Y=%g: dE/drho of the relaxed family = the quartic remainder of "
+              "the Neumann cosines at the reported slopes (terms' derivatives up to %.2e)", gn, S, c, young, st.scale);
   printf("      stationarity: |dE/drho| = %.3e, %.2e of the terms' derivatives\n", fabs(st.dE),
          fabs(st.dE) / st.scale);
   return fabs(st.dE);
