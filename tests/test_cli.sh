@@ -165,6 +165,7 @@ rc=$?
   ok "--method fft solves (exit $rc)" || bad "--method fft: rc=$rc $(cat "$tmp/fe")"
 expect_bad "largest grid that fits" --method fft --width 1e-11 --tol 1e-10
 expect_bad "whole number of points" --method fft --grid 1000 --period 3
+expect_bad "multiple of 4" --method fft --grid 18 --period 1
 expect_bad "--profile" --method fft --profile "$tmp/prof.txt"
 "$SOFTDROP" validate --softness 1e-3 --width 1e-2 --tol 1e-6 >"$tmp/v" 2>"$tmp/ve"
 rc=$?

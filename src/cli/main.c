@@ -39,6 +39,13 @@ static int cmd_solve(int argc, char **argv, int first)
       status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh);
     }
   }
+  if ((status == SD_EINVAL || status == SD_ENOTIMPL) && r.message[0]) {
+    /* input the library refused (e.g. a --grid the Fourier method cannot use) */
+    fprintf(stderr, "softdrop: %s\n", r.message);
+    sd_solution_free(sol);
+    sd_mesh_free(mesh);
+    return EXIT_INPUT;
+  }
   if (status != SD_SUCCESS && status != SD_ETOL) {
     fprintf(stderr, "softdrop: solve failed: %s%s%s\n", sd_strerror(status),
             r.stage ? ", in the " : "", r.stage ? r.stage : "");
