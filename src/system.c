@@ -363,12 +363,12 @@ int sd_dense_resolve(const double *Amat, double *b, int M,
   memcpy(bc, b, (size_t)M * sizeof(double));
   dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, b, &M, &info, 1);
   if (info != 0)
-    return SD_EINVAL; /* an argument LAPACK refused: a bug, not the system */
+    return SD_ESING; /* LAPACK refused the factors: the solve failed */
   for (int it = 0; it < 10; it++) {
     residual_extended(sws->Acopy, (size_t)M, bc, b, d);
     dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, d, &M, &info, 1);
     if (info != 0)
-      return SD_EINVAL;
+      return SD_ESING;
     double yn = 0.0, dn = 0.0;
     for (int j = 0; j < M; j++) {
       b[j] += d[j];

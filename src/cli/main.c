@@ -39,8 +39,9 @@ static int cmd_solve(int argc, char **argv, int first)
       status = sd_solve_scene_keep(&o.scene, &r, &sol, &mesh);
     }
   }
-  if ((status == SD_EINVAL || status == SD_ENOTIMPL) && r.message[0]) {
-    /* input the library refused (e.g. a --grid the Fourier method cannot use) */
+  if ((status == SD_EINVAL || status == SD_ENOTIMPL) && !r.stage && r.message[0]) {
+    /* input the library refused before solving (e.g. a --grid the Fourier
+     * method cannot use); a failure inside a solve names its stage */
     fprintf(stderr, "softdrop: %s\n", r.message);
     sd_solution_free(sol);
     sd_mesh_free(mesh);
