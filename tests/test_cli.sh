@@ -5,9 +5,10 @@
 SOFTDROP=${SOFTDROP:-./src/softdrop}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
+pass=0 fail=0 skip=0
 ok() { pass=$((pass + 1)); echo "ok  : $1"; }
 bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+skipped() { skip=$((skip + 1)); echo "skip: $1"; }
 
 # bad input: exit 2, one stderr line mentioning $2, empty stdout, no file
 expect_bad() {
@@ -132,12 +133,17 @@ expect_bad "--output" sweep --from 1e-3 --to 1e-2 --points 2 --output /nonexiste
 [ "$(grep -c '^{"geometry"' "$tmp/j")" -eq 2 ] && ok "sweep --table jsonl: one object a line" || bad "jsonl rows"
 
 # faults: a full disk, and a sweep interrupted by SIGINT
+if [ -c /dev/full ]; then
 "$SOFTDROP" solve --width 0 >/dev/full 2>"$tmp/fe"
 rc=$?
 [ $rc -eq 2 ] && grep -q "standard output" "$tmp/fe" && ok "solve >/dev/full: exit 2 with a message" || bad "solve >/dev/full: rc=$rc"
 "$SOFTDROP" sweep --width 0 --from 1e-3 --to 1 --points 3 >/dev/full 2>"$tmp/fe"
 rc=$?
 [ $rc -eq 2 ] && grep -q "cannot write" "$tmp/fe" && ok "sweep >/dev/full: exit 2 with a message" || bad "sweep >/dev/full: rc=$rc $(cat "$tmp/fe")"
+else
+  skipped "solve and sweep >/dev/full: /dev/full is not the full device (character device 1,7) here"
+  skipped "sweep >/dev/full"
+fi
 "$SOFTDROP" sweep --width 1e-9 --tol 1e-10 --from 1e-3 --to 1e3 --points 400 --output "$tmp/int.tsv" 2>"$tmp/ie" &
 pid=$!
 for i in $(seq 1 300); do
@@ -197,5 +203,5 @@ rm -f "$tmp/fv.txt"
 "$SOFTDROP" solve --fixed-volume --width 0 --softness 0.1 --tol 1e-6 --profile "$tmp/fv.txt" >/dev/null 2>&1; rc=$?
 [ $rc -eq 0 ] && grep -q '^# fixed volume: R/R0 = ' "$tmp/fv.txt" && [ "$(grep -vc '^#' "$tmp/fv.txt")" -gt 100 ] &&
   ok "--fixed-volume --profile writes the profile of the drop found" || bad "--fixed-volume --profile: rc=$rc"
-echo "$pass passed, $fail failed"
+echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]
