@@ -56,9 +56,11 @@
  * A > 0: the Neumann condition is read at the slope extrema, a few A from
  * the contact line, and the Gaussian line force is not a sharp contact
  * line's energy: the nonlinear state is stationary to about 0.7 A ln(1/A)
- * (measured 4.8e-3, 6.6e-4, 8.5e-5 at A = 1e-3, 1e-4, 1e-5); asserted: the
- * order in A over 1e-4 .. 1e-5 is between 0.75 and 1.05, and the deviation
- * is below A ln(1/A). */
+ * (measured 4.8e-3, 6.6e-4, 8.5e-5 at A = 1e-3, 1e-4, 1e-5), the linear
+ * one misses its quartic remainder by about 0.1 A ln(1/A) (8.9e-5 at
+ * A = 1e-4, order 0.93 to 1e-5); asserted for both: the order in A over
+ * 1e-4 .. 1e-5 is between 0.75 and 1.05, and the deviation (nonlinear:
+ * relative to the terms; linear: absolute) is below A ln(1/A). */
 #include <stdlib.h>
 #include <string.h>
 #include "softdrop.h"
@@ -243,6 +245,21 @@ int main(void)
   check_true(p1 > 2.6 && p1 < 3.2 && p2 > 2.75 && p2 < 3.2 && p2 > p1 - 0.05,
              "linear model: |dE/drho| at the reported state falls like c^3 (G t^4): orders %.2f "
              "(c = 0.2 -> 0.1), %.2f (0.1 -> 0.05)", p1, p2);
+  /* A > 0, linear: the same comparison is off by about A ln(1/A) (the
+   * angles are read at the slope extrema of a spread line force) */
+  {
+    double dev[2], As[2] = {1e-4, 1e-5};
+    for (int i = 0; i < 2; i++) {
+      sd_scene sa = test_scene(SD_GEOMETRY_2D, 1.0, 0.1, As[i], 1e-8);
+      struct stationarity st = linear_family(sa, 1e-3);
+      check_true(st.ok, "2D S=1 c=0.1 A=%g: the five relaxed solves succeed", As[i]);
+      dev[i] = fabs(st.dE - st.predicted);
+    }
+    double p = log10(dev[0] / dev[1]);
+    check_true(p > 0.75 && p < 1.05 && dev[0] < 1e-4 * log(1e4) && dev[1] < 1e-5 * log(1e5),
+               "linear, A > 0: dE/drho off the quartic remainder by O(A ln 1/A): %.2e, %.2e at "
+               "A = 1e-4, 1e-5 (order %.2f)", dev[0], dev[1], p);
+  }
   /* --nonlinear: stationary outright at a Dirac contact line */
   nonlinear_case(SD_GEOMETRY_2D, 1.0, 0.5, 0.0, 90.0, 1);
   nonlinear_case(SD_GEOMETRY_2D, 1.0, 1.0, 0.0, 90.0, 1);
