@@ -7,13 +7,14 @@
  * above --tol, exit 1) or failed.  Table 2 holds, for the 2D scenes, the
  * estimate against the true error of h(0) and h(1) (relative) and, for
  * A = 0, of theta_SL and theta_SV (radians), against references that share
- * no code with the solver: for k = 3 S / (2 c) >= 1 the split into the
+ * no code with the solver: for k = 3 S / (2 c) >= 100 the split into the
  * floating lens and its elastic correction by quadrature
  * (tests/soft_reference.c), below it the closed form in Si/Ci (A = 0) or
  * the Gaussian convolution (A > 0) of tests/reference.c.  A true error
  * above the estimate is an optimistic estimate; "x10" counts estimates more
  * than ten times above a true error that is above 1e-13 (the references'
- * floor).  --quick: c = 0.1 and A in {0, 1e-6} only.
+ * floor), each true error taken beyond the reference's own rounding bound.
+ * --quick: c = 0.1 and A in {0, 1e-6} only; --2d: the 2D runs only.
  */
 #include <math.h>
 #include <stdio.h>
@@ -38,29 +39,37 @@ static double now(void)
 /* true errors of one 2D result; returns 0 when no reference could be had */
 static int true_error(double S, double c, double A, const sd_result *r, double *e)
 {
-  double k = 1.5 * S / c, h0, h1, mw = NAN, md = NAN;
+  double k = 1.5 * S / c, h0, h1, mw = NAN, md = NAN, u0 = 0.0, u1 = 0.0;
   int st = 0;
-  if (k >= 1.0) {
+  if (k >= 100.0) {
     st |= ref_soft_height(S, c, A, 0.0, &h0);
     st |= ref_soft_height(S, c, A, 1.0, &h1);
     if (A == 0.0) {
       st |= ref_soft_slope(S, c, 0.0, 1.0, -1, &mw);
       st |= ref_soft_slope(S, c, 0.0, 1.0, 1, &md);
     }
+    u0 = 1e-13 * fabs(h0); /* what the two soft references agree to */
+    u1 = 1e-13 * fabs(h1);
   } else if (A == 0.0) {
     h0 = ref_dirac_height(S, c, 0.0);
     h1 = ref_dirac_height(S, c, 1.0);
     mw = ref_dirac_slope(S, c, 1.0, -1);
     md = ref_dirac_slope(S, c, 1.0, 1);
+    u0 = ref_dirac_height_unc(S, c, 0.0);
+    u1 = ref_dirac_height_unc(S, c, 1.0);
   } else {
     h0 = ref_gauss_height(S, c, A, -1.0);
     h1 = ref_gauss_height(S, c, A, 0.0);
+    u0 = ref_gauss_height_unc(S, c, A, -1.0);
+    u1 = ref_gauss_height_unc(S, c, A, 0.0);
   }
   (void)st; /* the quadrature's status is often EROUND at its 3e-15 request */
   if (!isfinite(h0) || !isfinite(h1))
     return 0;
   double s = sin(r->theta);
-  *e = fmax(fabs(r->h0 - s * h0) / fabs(s * h0), fabs(r->h1 - s * h1) / fabs(s * h1));
+  /* beyond what the reference itself can tell (its rounding bound) */
+  *e = fmax(fmax(fabs(r->h0 - s * h0) - s * u0, 0.0) / fabs(s * h0),
+            fmax(fabs(r->h1 - s * h1) - s * u1, 0.0) / fabs(s * h1));
   if (A == 0.0) {
     /* the reference's angles from its own slopes */
     double th = ref_theta(c, mw, md), st2 = sin(th);
@@ -73,7 +82,11 @@ static int true_error(double S, double c, double A, const sd_result *r, double *
 
 int main(int argc, char **argv)
 {
-  int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+  int quick = 0, only2d = 0;
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--quick")) quick = 1;
+    else if (!strcmp(argv[i], "--2d")) only2d = 1;
+  }
   double cs_all[] = {1e-3, 1e-2, 0.1, 0.5, 1.0}, As_all[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.1};
   double cs_q[] = {0.1}, As_q[] = {0.0, 1e-6};
   double *cs = quick ? cs_q : cs_all, *As = quick ? As_q : As_all;
@@ -85,6 +98,8 @@ int main(int argc, char **argv)
   double worst_ratio = 0.0; /* true / estimate */
   printf("# scene\tgeometry\ttol\tS\tc\tA\tstatus\testimate\ttrue_error\tunknowns\tseconds\n");
   for (int run = 0; run < 3; run++) {
+    if (only2d && run == 1)
+      continue;
     double t0 = now();
     for (int is = 0; is < NS; is++)
       for (int ic = 0; ic < nc; ic++)
