@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 
 sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
                              double h1_value)
@@ -46,6 +47,17 @@ sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
     u[c++] = pow(far, (double)i / nfar);
   p->n = c;
   double s = sin(theta), R = 1.0 / s, ct = cos(theta) / s;
+  /* A = 0: the slope jumps at x = 1; the profile reports there the mean of
+   * the one-sided limits h'(1-), h'(1+) (evaluating the slope at u = 0
+   * itself would read the running force across the jump) */
+  double mean1 = 0.0;
+  if (sol && A == 0.0) {
+    double mw, md, uw, ud;
+    if (sd_contact_slopes(sol, &mw, &uw, &md, &ud) == SD_SUCCESS)
+      mean1 = 0.5 * s * (sd_solution_slope_map(sol, mw) + sd_solution_slope_map(sol, md));
+    else
+      mean1 = NAN;
+  }
   for (size_t i = 0; i < c; i++) {
     double x = 1.0 + u[i];
     p->x[i] = x;
@@ -56,7 +68,7 @@ sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
     /* at the contact line itself (A = 0) the slope jumps: report the
      * mean of the two sides */
     if (u[i] == 0.0 && A == 0.0)
-      p->dh[i] = 0.5 * s * (sd_solution_slope(sol, -1e-300) + sd_solution_slope(sol, 1e-300));
+      p->dh[i] = mean1;
     else
       p->dh[i] = s * sd_solution_slope(sol, u[i]);
     }

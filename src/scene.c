@@ -44,16 +44,16 @@ int sd_scene_check(const sd_scene *s, char *msg, size_t msglen)
 {
   if (!isfinite(s->softness) || !(s->softness == 0.0 ||
       (s->softness >= 1e-12 && s->softness <= 1e8)))
-    FAIL("--softness must be 0 or in [1e-12, 1e8], got %g", s->softness);
+    FAIL("--softness must be 0 or in [1e-12, 1e8], got %.17g", s->softness);
   if (!isfinite(s->gamma_ratio) || s->gamma_ratio < 1e-3 || s->gamma_ratio > 1.0)
-    FAIL("--gamma-ratio must be in [1e-3, 1], got %g", s->gamma_ratio);
+    FAIL("--gamma-ratio must be in [1e-3, 1], got %.17g", s->gamma_ratio);
   if (!isfinite(s->width) || !(s->width == 0.0 ||
       (s->width >= 1e-12 && s->width <= 0.1)))
-    FAIL("--width must be 0 or in [1e-12, 0.1], got %g", s->width);
+    FAIL("--width must be 0 or in [1e-12, 0.1], got %.17g", s->width);
   if (!isfinite(s->tol) || s->tol < 1e-12 || s->tol > 1e-2)
-    FAIL("--tol must be in [1e-12, 1e-2], got %g", s->tol);
+    FAIL("--tol must be in [1e-12, 1e-2], got %.17g", s->tol);
   if (!isfinite(s->young_deg) || s->young_deg <= 0.0 || s->young_deg >= 180.0)
-    FAIL("--young must be in (0, 180) degrees, got %g", s->young_deg);
+    FAIL("--young must be in (0, 180) degrees, got %.17g", s->young_deg);
   double gw, gd;
   sd_scene_tensions(s, &gw, &gd);
   if (!(gw > 0.0) || !(gd > 0.0))

@@ -15,8 +15,13 @@ typedef struct {
   const char *profile; /* NULL: none */
   out_format format;
   const char *fft_far_field;
+  int ff_given; /* --fft-far-field was given */
   long grid;
   double period;
+  /* keys last set by a scene file, and where (FILE:LINE), so that a range
+   * error names the line */
+  struct { char key[24]; char where[232]; } from_file[24];
+  int nfile;
   char err[1024]; /* one-line message for exit 2 */
 } cli_options;
 
@@ -33,8 +38,19 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r);
 void cli_print_header(FILE *out, const cli_options *o, int table);
 void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int table,
                    const char *status);
-/* write the profile table atomically (temporary file, then rename) */
-int cli_write_profile(const char *path, const cli_options *o,
+/* the assembly that was used, as echoed */
+const char *cli_assembly_used(const sd_scene *s);
+/* output files (output.c): a target is refused unless it is absent or a
+ * regular file; the data go to a temporary file in its directory */
+typedef struct { const char *opt, *path; char *tmp; int fd; } cli_outfile;
+int cli_check_target(const char *opt, const char *path, char *err, size_t len);
+int cli_outfile_open(cli_outfile *of, const char *opt, const char *path, char *err, size_t len);
+void cli_outfile_discard(cli_outfile *of);
+/* FILE.partial of a sweep, created exclusively: its descriptor, or -1 */
+int cli_partial_open(const char *output, char **part, char *err, size_t len);
+/* write the profile table into of (opened before the solve), then rename
+ * it into place; on failure the temporary file is removed */
+int cli_write_profile(cli_outfile *of, const cli_options *o,
                       const sd_result *r, const sd_profile *prof, char *err,
                       size_t errlen);
 void cli_usage(FILE *out, const char *command);
@@ -43,6 +59,13 @@ int cli_not_yet(const cli_options *o, char *err, size_t len);
 /* the FFT grid for the scene, refused (EXIT_INPUT, message) when it does
  * not fit in memory */
 int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t len);
+/* every check of one scene, as solve makes them (the library's ranges,
+ * the combinations not implemented, options that apply to the other
+ * method): 0, or EXIT_INPUT with the message; command "validate" and
+ * "bench" run both methods and take the FFT options with either */
+int cli_check_scene(const cli_options *o, const char *command, char *err, size_t len);
+/* a number written whole: finite, nothing after it (subnormals accepted) */
+int cli_parse_number(const char *s, double *v);
 /* a user's profile (validate --against) */
 typedef struct { size_t n; int has_slope; double *x, *h, *dh; } cli_profile;
 int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_t len);

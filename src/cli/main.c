@@ -5,7 +5,20 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
+#include <unistd.h>
 #include "cli.h"
+
+/* the temporary profile file while the solve runs: removed on SIGINT or
+ * SIGTERM, before the signal takes its default course */
+static const char *volatile pending_tmp = NULL;
+static void drop_pending(int sig)
+{
+  if (pending_tmp)
+    unlink(pending_tmp);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
 
 static int cmd_solve(int argc, char **argv, int first)
 {
@@ -19,6 +32,21 @@ static int cmd_solve(int argc, char **argv, int first)
   sd_solution *sol = NULL;
   sd_mesh *mesh = NULL;
   int status;
+  cli_outfile of;
+  memset(&of, 0, sizeof of);
+  of.fd = -1;
+  /* the profile's file is created before the solve, so that a bad path
+   * costs nothing */
+  if (o.profile && o.scene.method != SD_METHOD_FFT &&
+      cli_outfile_open(&of, "--profile", o.profile, msg, sizeof msg)) {
+    fprintf(stderr, "softdrop: %s\n", msg);
+    return EXIT_INPUT;
+  }
+  if (of.tmp) {
+    pending_tmp = of.tmp;
+    signal(SIGINT, drop_pending);
+    signal(SIGTERM, drop_pending);
+  }
   if (o.scene.method == SD_METHOD_FFT) {
     size_t n;
     double L;
@@ -39,6 +67,7 @@ static int cmd_solve(int argc, char **argv, int first)
     }
   }
   if (status != SD_SUCCESS && status != SD_ETOL) {
+    cli_outfile_discard(&of);
     fprintf(stderr, "softdrop: solve failed: %s%s%s\n", sd_strerror(status),
             r.stage ? ", in the " : "", r.stage ? r.stage : "");
     return EXIT_TOL;
@@ -48,10 +77,11 @@ static int cmd_solve(int argc, char **argv, int first)
     /* sol is NULL for the rigid solid: a flat profile */
     sd_profile *p = sd_profile_alloc(sol, r.theta, r.h1);
     if (!p) {
+      cli_outfile_discard(&of);
       fprintf(stderr, "softdrop: --profile: out of memory\n");
       rc = EXIT_TOL;
     } else if (p) {
-      if (cli_write_profile(o.profile, &o, &r, p, msg, sizeof msg)) {
+      if (cli_write_profile(&of, &o, &r, p, msg, sizeof msg)) {
         fprintf(stderr, "softdrop: %s\n", msg);
         sd_profile_free(p);
         sd_solution_free(sol);
@@ -61,6 +91,7 @@ static int cmd_solve(int argc, char **argv, int first)
       sd_profile_free(p);
     }
   }
+  pending_tmp = NULL;
   cli_print_result(stdout, &o, &r);
   if (status == SD_ETOL) {
     if (r.ferr > o.scene.tol)

@@ -5,21 +5,72 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "cli.h"
 
-static int parse_number(const char *s, double *v)
+/* strtod sets ERANGE on underflow too: a subnormal or a value that
+ * rounds to zero is still a number; overflow is refused */
+int cli_parse_number(const char *s, double *v)
 {
   if (!s || !*s)
     return -1;
   char *end;
   errno = 0;
   double x = strtod(s, &end);
+  if (end == s)
+    return -1;
   while (*end == ' ' || *end == '\t')
     end++;
-  if (*end != '\0' || errno == ERANGE || !isfinite(x))
+  if (*end != '\0' || !isfinite(x) || (errno == ERANGE && fabs(x) > 1.0))
     return -1;
   *v = x;
   return 0;
+}
+#define parse_number cli_parse_number
+
+static const char *const known_keys[] = {
+  "softness", "gamma-ratio", "width", "tol", "young", "period", "grid", "geometry",
+  "method", "assembly", "compression", "fft-far-field", "format", "profile",
+  "nonlinear", "fixed-volume", "scene", NULL};
+static int known_key(const char *k)
+{
+  for (int i = 0; known_keys[i]; i++)
+    if (!strcmp(k, known_keys[i]))
+      return 1;
+  return 0;
+}
+
+/* remember where a key was last set (NULL: the command line) */
+static void note_source(cli_options *o, const char *key, const char *where)
+{
+  int i;
+  for (i = 0; i < o->nfile; i++)
+    if (!strcmp(o->from_file[i].key, key))
+      break;
+  if (!where) {
+    if (i < o->nfile)
+      o->from_file[i] = o->from_file[--o->nfile];
+    return;
+  }
+  if (i == o->nfile) {
+    if (o->nfile == (int)(sizeof o->from_file / sizeof o->from_file[0]) ||
+        strlen(key) >= sizeof o->from_file[0].key)
+      return;
+    o->nfile++;
+  }
+  snprintf(o->from_file[i].key, sizeof o->from_file[i].key, "%s", key);
+  snprintf(o->from_file[i].where, sizeof o->from_file[i].where, "%s", where);
+}
+
+static int apply(cli_options *o, const char *key, const char *value,
+                 const char *where);
+int cli_apply(cli_options *o, const char *key, const char *value,
+              const char *where)
+{
+  int rc = apply(o, key, value, where);
+  if (!rc)
+    note_source(o, key, where);
+  return rc;
 }
 
 #define BAD(...)                                          \
@@ -28,8 +79,8 @@ static int parse_number(const char *s, double *v)
     return EXIT_INPUT;                                    \
   } while (0)
 
-int cli_apply(cli_options *o, const char *key, const char *value,
-              const char *where)
+static int apply(cli_options *o, const char *key, const char *value,
+                 const char *where)
 {
   double v;
   const char *w = where ? where : "";
@@ -62,6 +113,8 @@ int cli_apply(cli_options *o, const char *key, const char *value,
     if (!strcmp(key, nums[i].name)) {
       if (parse_number(value, &v))
         BAD("%s%s--%s must be a finite number in %s, got '%s'", w, sep, key, nums[i].range, value);
+      if (nums[i].dst == &o->period && !(v > 0.0))
+        BAD("%s%s--period must be > 0 (the half-period of the FFT grid), got %.17g", w, sep, v);
       *nums[i].dst = v;
       return 0;
     }
@@ -100,6 +153,7 @@ int cli_apply(cli_options *o, const char *key, const char *value,
     if (strcmp(value, "subtract") && strcmp(value, "none"))
       BAD("%s%s--fft-far-field must be subtract or none, got '%s'", w, sep, value);
     o->fft_far_field = !strcmp(value, "none") ? "none" : "subtract";
+    o->ff_given = 1;
     return 0;
   }
   if (!strcmp(key, "format")) {
@@ -134,7 +188,16 @@ int cli_read_scene_file(cli_options *o, const char *path)
   FILE *f = fopen(path, "r");
   if (!f)
     BAD("--scene: cannot open '%s': %s", path, strerror(errno));
+  struct stat st;
+  if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+    fclose(f);
+    BAD("--scene '%s' is a directory, not a scene file", path);
+  }
   int rc = cli_read_scene_stream(o, f, path);
+  if (!rc && ferror(f)) {
+    fclose(f);
+    BAD("--scene: cannot read '%s': %s", path, strerror(errno ? errno : EIO));
+  }
   fclose(f);
   return rc;
 }
@@ -216,6 +279,8 @@ int cli_parse_solve(int argc, char **argv, int first, cli_options *o, int *help)
       BAD("unknown option '%.40s...'", a);
     memcpy(key, a + 2, len);
     key[len] = '\0';
+    if (!known_key(key))
+      BAD("unknown option --%s (see softdrop --help)", key);
     int flag = !strcmp(key, "nonlinear") || !strcmp(key, "fixed-volume");
     if (eq)
       val = eq + 1;
@@ -253,10 +318,44 @@ int cli_setup(int argc, char **argv, int first, const char *command,
     return EXIT_OK;
   }
   char msg[1024];
-  if (sd_scene_check(&o->scene, msg, sizeof msg) || cli_not_yet(o, msg, sizeof msg)) {
+  if (cli_check_scene(o, command, msg, sizeof msg)) {
     fprintf(stderr, "softdrop: %s\n", msg);
     *done = 1;
     return EXIT_INPUT;
+  }
+  return 0;
+}
+
+int cli_check_scene(const cli_options *o, const char *command, char *err, size_t len)
+{
+  char msg[1024];
+  const sd_scene *s = &o->scene;
+  int both = command && (!strcmp(command, "validate") || !strcmp(command, "bench"));
+  if (sd_scene_check(s, msg, sizeof msg) || cli_not_yet(o, msg, sizeof msg)) {
+    /* a key set in a scene file: name its line */
+    char key[24];
+    size_t k = 0;
+    if (msg[0] == '-' && msg[1] == '-')
+      while (k + 1 < sizeof key && msg[k + 2] && msg[k + 2] != ' ') {
+        key[k] = msg[k + 2];
+        k++;
+      }
+    key[k] = '\0';
+    for (int i = 0; i < o->nfile; i++)
+      if (k && !strcmp(o->from_file[i].key, key)) {
+        snprintf(err, len, "%s: %s", o->from_file[i].where, msg);
+        return EXIT_INPUT;
+      }
+    snprintf(err, len, "%s", msg);
+    return EXIT_INPUT;
+  }
+  if (!both && s->method == SD_METHOD_BIE) {
+    const char *opt = o->grid > 0 ? "--grid" : o->period > 0.0 ? "--period" :
+                      o->ff_given ? "--fft-far-field" : NULL;
+    if (opt) {
+      snprintf(err, len, "%s applies to --method fft only (the real-space method chooses its own mesh)", opt);
+      return EXIT_INPUT;
+    }
   }
   return 0;
 }

@@ -6,6 +6,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include "cli.h"
 
@@ -15,22 +17,44 @@ static const char *geometry_name(sd_geometry g) { return g == SD_GEOMETRY_AXI ? 
 static const char *method_name(sd_method m) { return m == SD_METHOD_FFT ? "fft" : "bie"; }
 
 /* the keys of one solve (INTERFACE.md) in one place: JSON objects, sweep
- * tables and their header all read this list */
-#define MAXF 32
-struct fields { int n; const char *key[MAXF]; char val[MAXF][40]; int text[MAXF]; };
+ * tables and their header all read this list.  MAXF bounds the longest
+ * list (9 inputs, 29 outputs with --nonlinear and --fixed-volume, status);
+ * add() refuses to write past it, and test_output checks every combination */
+#define MAXF 48
+struct fields {
+  int n, ninputs; /* ninputs: the scene echoes come first */
+  const char *key[MAXF];
+  char val[MAXF][40];
+  int text[MAXF];
+};
 
-static void add_text(struct fields *f, const char *k, const char *v)
+static void add(struct fields *f, const char *k, int text, const char *fmt, double v,
+                const char *s)
 {
+  if (f->n >= MAXF)
+    return;
   f->key[f->n] = k;
-  snprintf(f->val[f->n], 40, "%s", v);
-  f->text[f->n++] = 1;
+  if (text)
+    snprintf(f->val[f->n], sizeof f->val[0], "%s", s);
+  else
+    snprintf(f->val[f->n], sizeof f->val[0], fmt, v);
+  f->text[f->n++] = text;
 }
+static void add_text(struct fields *f, const char *k, const char *v) { add(f, k, 1, NULL, 0.0, v); }
+static void add_num(struct fields *f, const char *k, const char *fmt, double v) { add(f, k, 0, fmt, v, NULL); }
 
-static void add_num(struct fields *f, const char *k, const char *fmt, double v)
+/* the assembly that was used: the Fourier method and the rigid solid
+ * assemble none; the Newton Jacobian (--nonlinear) and the bordered A = 0
+ * system between unequal tensions are dense whatever --assembly says;
+ * auto resolves to dense (sd_assembly_choice) */
+const char *cli_assembly_used(const sd_scene *s)
 {
-  f->key[f->n] = k;
-  snprintf(f->val[f->n], 40, fmt, v);
-  f->text[f->n++] = 0;
+  if (s->method == SD_METHOD_FFT || s->softness == 0.0)
+    return "none";
+  if (s->assembly != SD_ASSEMBLY_SPARSE || s->nonlinear ||
+      (s->width == 0.0 && s->young_deg != 90.0))
+    return "dense";
+  return "sparse";
 }
 
 /* status NULL: no status key (solve) */
@@ -38,8 +62,7 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
                     struct fields *f)
 {
   const sd_scene *s = &o->scene;
-  const char *asm_used = s->method == SD_METHOD_FFT ? "none" :
-                         (s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "dense");
+  const char *asm_used = cli_assembly_used(s);
   const char *g = "%.17g", *e = "%.3g";
   f->n = 0;
   add_text(f, "geometry", geometry_name(s->geometry));
@@ -51,7 +74,7 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
   add_text(f, "assembly", asm_used);
   add_num(f, "young", g, s->young_deg);
   add_num(f, "nonlinear", "%.0f", (double)s->nonlinear);
-  f->key[f->n] = NULL; /* the inputs end here */
+  f->ninputs = f->n; /* the inputs end here */
   add_num(f, "theta", g, r->theta * DEG);
   add_num(f, "theta_sl", g, r->theta_sl * DEG);
   add_num(f, "theta_sv", g, r->theta_sv * DEG);
@@ -114,7 +137,7 @@ void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int tabl
     fprintf(out, "{");
   int first = 1;
   for (int i = 0; i < f.n; i++) {
-    int empty = failed && i >= 7 && strcmp(f.key[i], "status");
+    int empty = failed && i >= f.ninputs && strcmp(f.key[i], "status");
     if (table == TABLE_JSONL) {
       if (empty) continue;
       fprintf(out, "%s\"%s\": ", first ? "" : ", ", f.key[i]);
@@ -130,9 +153,7 @@ void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int tabl
 void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
 {
   const sd_scene *s = &o->scene;
-  /* auto resolves to dense until the sparse path exists; fft assembles none */
-  const char *asm_used = s->method == SD_METHOD_FFT ? "none" :
-                         (s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "dense");
+  const char *asm_used = cli_assembly_used(s);
   if (o->format == FORMAT_JSON) {
     cli_print_row(out, o, r, TABLE_JSONL, NULL);
     return;
@@ -179,30 +200,182 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   }
 }
 
-int cli_write_profile(const char *path, const cli_options *o, const sd_result *r,
-                      const sd_profile *p, char *err, size_t errlen)
+/* ---- files.  softdrop writes regular files only: a target that exists
+ * must be a regular file (not a directory, device, pipe or symbolic link,
+ * which a rename would replace by a file), and everything is checked
+ * before the work starts.  The data go to a temporary file created
+ * exclusively in the target's directory (a short name, so that any legal
+ * target name works), with the permissions the umask gives a new file,
+ * and are renamed into place when complete. */
+
+int cli_check_target(const char *opt, const char *path, char *err, size_t len)
 {
-  size_t len = strlen(path);
-  char *tmp = malloc(len + 16);
+  size_t n = strlen(path);
+  if (n == 0) {
+    snprintf(err, len, "%s needs a file name", opt);
+    return EXIT_INPUT;
+  }
+  if (path[n - 1] == '/') {
+    snprintf(err, len, "%s '%s' names a directory, not a file", opt, path);
+    return EXIT_INPUT;
+  }
+  struct stat st;
+  if (lstat(path, &st) == 0) {
+    if (S_ISLNK(st.st_mode)) {
+      snprintf(err, len, "%s '%s' is a symbolic link: give the file it points to (softdrop does not replace a link by a file)", opt, path);
+      return EXIT_INPUT;
+    }
+    if (!S_ISREG(st.st_mode)) {
+      snprintf(err, len, "%s '%s' is %s, not a regular file", opt, path,
+               S_ISDIR(st.st_mode) ? "a directory" : "a device, pipe or socket");
+      return EXIT_INPUT;
+    }
+  } else if (errno != ENOENT) {
+    snprintf(err, len, "%s '%s': %s", opt, path, strerror(errno));
+    return EXIT_INPUT;
+  }
+  return 0;
+}
+
+/* the permissions of a new file under the current umask */
+static mode_t new_file_mode(void)
+{
+  mode_t m = umask(022);
+  umask(m);
+  return 0666 & ~m;
+}
+
+/* a temporary file in the directory of path, created exclusively */
+static int temp_next_to(const char *path, char **tmp_out)
+{
+  const char *slash = strrchr(path, '/');
+  size_t dl = slash ? (size_t)(slash - path) + 1 : 0;
+  char *tmp = malloc(dl + 32);
   if (!tmp) {
-    snprintf(err, errlen, "--profile: out of memory");
+    errno = ENOMEM;
     return -1;
   }
-  snprintf(tmp, len + 16, "%s.tmpXXXXXX", path);
+  memcpy(tmp, path, dl);
+  strcpy(tmp + dl, ".softdrop-XXXXXX");
   int fd = mkstemp(tmp);
   if (fd < 0) {
-    snprintf(err, errlen, "--profile: cannot create a file next to '%s': %s", path, strerror(errno));
+    int e = errno;
     free(tmp);
+    errno = e;
     return -1;
   }
-  FILE *f = fdopen(fd, "w");
-  if (!f) {
+  if (fchmod(fd, new_file_mode()) != 0) {
+    int e = errno;
     close(fd);
     unlink(tmp);
-    snprintf(err, errlen, "--profile: cannot write '%s': %s", path, strerror(errno));
     free(tmp);
+    errno = e;
     return -1;
   }
+  *tmp_out = tmp;
+  return fd;
+}
+
+int cli_outfile_open(cli_outfile *of, const char *opt, const char *path, char *err, size_t len)
+{
+  memset(of, 0, sizeof *of);
+  of->fd = -1;
+  if (cli_check_target(opt, path, err, len))
+    return EXIT_INPUT;
+  int fd = temp_next_to(path, &of->tmp);
+  if (fd < 0) {
+    snprintf(err, len, "%s: cannot create a file next to '%s': %s", opt, path, strerror(errno));
+    return EXIT_INPUT;
+  }
+  of->fd = fd;
+  of->path = path;
+  of->opt = opt;
+  return 0;
+}
+
+void cli_outfile_discard(cli_outfile *of)
+{
+  if (of->fd >= 0)
+    close(of->fd);
+  if (of->tmp) {
+    unlink(of->tmp);
+    free(of->tmp);
+  }
+  of->fd = -1;
+  of->tmp = NULL;
+}
+
+/* FILE.partial for the rows of a sweep, created exclusively: a stale
+ * regular file of that name (an earlier interrupted run) is replaced, any
+ * other kind of file refused; a name too long for the suffix falls back
+ * to a temporary name in the same directory.  *part is malloc'ed. */
+int cli_partial_open(const char *output, char **part, char *err, size_t len)
+{
+  *part = NULL;
+  size_t n = strlen(output);
+  char *p = malloc(n + 16);
+  if (!p) {
+    snprintf(err, len, "--output: out of memory");
+    return -1;
+  }
+  snprintf(p, n + 16, "%s.partial", output);
+  for (int attempt = 0; attempt < 2; attempt++) {
+    int fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      *part = p;
+      return fd;
+    }
+    if (errno == ENAMETOOLONG) {
+      free(p);
+      fd = temp_next_to(output, &p);
+      if (fd < 0) {
+        snprintf(err, len, "--output: cannot create a file next to '%s': %s", output, strerror(errno));
+        return -1;
+      }
+      *part = p;
+      return fd;
+    }
+    struct stat st;
+    if (errno != EEXIST || lstat(p, &st) != 0 || !S_ISREG(st.st_mode) || attempt) {
+      if (errno == EEXIST)
+        snprintf(err, len, "--output: '%s' exists and is not a regular file (softdrop does not write through it)", p);
+      else
+        snprintf(err, len, "--output: cannot create '%s': %s", p, strerror(errno));
+      free(p);
+      return -1;
+    }
+    unlink(p); /* a stale partial table: replaced by a new file */
+  }
+  free(p);
+  snprintf(err, len, "--output: cannot create '%s.partial'", output);
+  return -1;
+}
+
+static int finite_profile(const sd_profile *p)
+{
+  for (size_t i = 0; i < p->n; i++)
+    if (!isfinite(p->x[i]) || !isfinite(p->h[i]) || !isfinite(p->dh[i]) ||
+        (p->wet[i] && !isfinite(p->H[i])))
+      return 0;
+  return 1;
+}
+
+int cli_write_profile(cli_outfile *of, const cli_options *o, const sd_result *r,
+                      const sd_profile *p, char *err, size_t errlen)
+{
+  const char *path = of->path;
+  if (!finite_profile(p)) {
+    snprintf(err, errlen, "--profile: the profile holds a value that is not a number; '%s' not written", path);
+    cli_outfile_discard(of);
+    return -1;
+  }
+  FILE *f = fdopen(of->fd, "w");
+  if (!f) {
+    snprintf(err, errlen, "--profile: cannot write '%s': %s", path, strerror(errno));
+    cli_outfile_discard(of);
+    return -1;
+  }
+  of->fd = -1; /* f owns it now */
   const sd_scene *s = &o->scene;
   fprintf(f, "# softdrop profile: geometry %s, softness %.17g, gamma_ratio %.17g, width %.17g, tol %.3g%s%s\n",
           geometry_name(s->geometry), s->softness, s->gamma_ratio, s->width, s->tol,
@@ -222,16 +395,19 @@ int cli_write_profile(const char *path, const cli_options *o, const sd_result *r
     else
       fprintf(f, "%.17g\t%.17g\t%.17g\t-\n", p->x[i], p->h[i], p->dh[i]);
   }
+  errno = 0;
   int bad = ferror(f);
   bad |= fflush(f) != 0;
   bad |= fsync(fileno(f)) != 0;
   bad |= fclose(f) != 0;
-  if (bad || rename(tmp, path) != 0) {
-    snprintf(err, errlen, "--profile: cannot write '%s': %s", path, strerror(errno ? errno : EIO));
-    unlink(tmp);
-    free(tmp);
+  /* the target is checked again: it may have changed during the solve */
+  if (bad || cli_check_target("--profile", path, err, errlen) || rename(of->tmp, path) != 0) {
+    if (bad || errno)
+      snprintf(err, errlen, "--profile: cannot write '%s': %s", path, strerror(errno ? errno : EIO));
+    cli_outfile_discard(of);
     return -1;
   }
-  free(tmp);
+  free(of->tmp);
+  of->tmp = NULL;
   return 0;
 }

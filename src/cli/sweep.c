@@ -25,12 +25,57 @@ static int numeric_key(const char *k)
          !strcmp(k, "tol") || !strcmp(k, "young");
 }
 
+/* the scene of one sweep point: the base options with the varied value */
+static int point_options(const cli_options *base, const char *vary, double v,
+                         cli_options *o, char *val, size_t vlen)
+{
+  snprintf(val, vlen, "%.17g", v);
+  *o = *base;
+  return cli_apply(o, vary, val, NULL);
+}
+
+/* complete lines in a file: what a table really holds after a failed write */
+static long count_lines(const char *path, int *partial)
+{
+  FILE *f = fopen(path, "r");
+  long n = 0;
+  int c, last = '\n';
+  *partial = 0;
+  if (!f)
+    return -1;
+  while ((c = getc(f)) != EOF) {
+    if (c == '\n')
+      n++;
+    last = c;
+  }
+  fclose(f);
+  *partial = last != '\n';
+  return n;
+}
+
+static int whole_number(const char *s, long *v)
+{
+  char *end;
+  if (!s || !*s)
+    return -1;
+  errno = 0;
+  long x = strtol(s, &end, 10);
+  if (end == s || *end || errno)
+    return -1;
+  *v = x;
+  return 0;
+}
+
 int cli_sweep(int argc, char **argv, int first)
 {
   const char *vary = "softness", *table_s = "tsv", *output = NULL, *shard = NULL;
   const char *from_s = NULL, *to_s = NULL, *points_s = NULL;
   int linear = 0;
   char **args = malloc((argc + 1) * sizeof(char *));
+  if (!args) {
+    fprintf(stderr, "softdrop: out of memory\n");
+    return EXIT_TOL;
+  }
   int na = 0;
   for (int i = 0; i < argc; i++) {
     const char *a = argv[i];
@@ -56,170 +101,236 @@ int cli_sweep(int argc, char **argv, int first)
     }
     args[na++] = argv[i];
   }
-  cli_options o;
-  int done, rc = cli_setup(na, args, first, "sweep", &o, &done);
+  cli_options *o = malloc(2 * sizeof *o); /* the base scene and a scratch one */
+  if (!o) {
+    free(args);
+    fprintf(stderr, "softdrop: out of memory\n");
+    return EXIT_TOL;
+  }
+  int done, rc = cli_setup(na, args, first, "sweep", o, &done);
   free(args);
-  if (done)
+  if (done) {
+    free(o);
     return rc;
-  if (o.profile) {
+  }
+  rc = EXIT_INPUT;
+  double *vals = NULL;
+  char *part = NULL;
+  FILE *out = stdout;
+  char msg[1024], val[64];
+  if (o->profile) {
     fprintf(stderr, "softdrop: --profile is for solve; a sweep writes one table\n");
-    return EXIT_INPUT;
+    goto out;
   }
   if (!numeric_key(vary)) {
     fprintf(stderr, "softdrop: --vary must be one of softness, gamma-ratio, width, tol, young; got '%s'\n", vary);
-    return EXIT_INPUT;
+    goto out;
   }
-  char *end;
-  double from = from_s ? strtod(from_s, &end) : NAN;
-  if (!from_s || *end || !isfinite(from)) {
-    fprintf(stderr, "softdrop: --from needs a finite number (the first value of --%s)\n", vary);
-    return EXIT_INPUT;
+  double from, to;
+  if (cli_parse_number(from_s, &from)) {
+    fprintf(stderr, "softdrop: --from needs a finite number (the first value of --%s), got '%s'\n", vary, from_s ? from_s : "");
+    goto out;
   }
-  double to = to_s ? strtod(to_s, &end) : NAN;
-  if (!to_s || *end || !isfinite(to)) {
-    fprintf(stderr, "softdrop: --to needs a finite number (the last value of --%s)\n", vary);
-    return EXIT_INPUT;
+  if (cli_parse_number(to_s, &to)) {
+    fprintf(stderr, "softdrop: --to needs a finite number (the last value of --%s), got '%s'\n", vary, to_s ? to_s : "");
+    goto out;
   }
-  long points = points_s ? strtol(points_s, &end, 10) : 0;
-  if (!points_s || *end || points < 1 || points > 1000000) {
+  long points = 0;
+  if (whole_number(points_s, &points) || points < 1 || points > 1000000) {
     fprintf(stderr, "softdrop: --points must be a whole number in [1, 1000000]\n");
-    return EXIT_INPUT;
+    goto out;
   }
   if (!linear && (from <= 0.0 || to <= 0.0)) {
     fprintf(stderr, "softdrop: --from and --to must be > 0 for a log-spaced sweep (or give --linear)\n");
-    return EXIT_INPUT;
+    goto out;
   }
   int table = !strcmp(table_s, "tsv") ? TABLE_TSV : !strcmp(table_s, "csv") ? TABLE_CSV :
               !strcmp(table_s, "jsonl") ? TABLE_JSONL : -1;
   if (table < 0) {
     fprintf(stderr, "softdrop: --table must be tsv, csv or jsonl, got '%s'\n", table_s);
-    return EXIT_INPUT;
+    goto out;
   }
   long sk = 1, sn = 1;
-  if (shard && (sscanf(shard, "%ld/%ld", &sk, &sn) != 2 || sn < 1 || sk < 1 || sk > sn)) {
-    fprintf(stderr, "softdrop: --shard must be K/N with 1 <= K <= N, got '%s'\n", shard);
-    return EXIT_INPUT;
+  if (shard) {
+    int used = 0;
+    if (sscanf(shard, "%ld/%ld%n", &sk, &sn, &used) != 2 || shard[used] || sn < 1 || sk < 1 || sk > sn) {
+      fprintf(stderr, "softdrop: --shard must be K/N with 1 <= K <= N, got '%s'\n", shard);
+      goto out;
+    }
   }
-  /* every scene of this shard, checked before anything is written */
-  long ns = 0;
-  cli_options *sc = malloc(points * sizeof *sc);
-  for (long i = 0; i < points; i++) {
-    if (i % sn != sk - 1)
-      continue;
+  if (output && cli_check_target("--output", output, msg, sizeof msg)) {
+    fprintf(stderr, "softdrop: %s\n", msg);
+    goto out;
+  }
+  /* every scene of this shard, checked as solve checks it before anything
+   * is written; only the varied values are kept */
+  long ns = points / sn + 1;
+  vals = malloc(ns * sizeof *vals);
+  if (!vals) {
+    fprintf(stderr, "softdrop: sweep: out of memory for %ld points\n", ns);
+    rc = EXIT_TOL;
+    goto out;
+  }
+  ns = 0;
+  for (long i = sk - 1; i < points; i += sn) {
     double t = points == 1 ? 0.0 : (double)i / (points - 1);
     /* in log10 so that decades come out exact (10^-2, not 0.0099999...) */
     double v = linear ? from + (to - from) * t
                       : pow(10.0, log10(from) + t * (log10(to) - log10(from)));
-    char val[64], msg[1024];
-    snprintf(val, sizeof val, "%.17g", v);
-    sc[ns] = o;
-    if (cli_apply(&sc[ns], vary, val, NULL)) {
-      fprintf(stderr, "softdrop: %s\n", sc[ns].err);
-      free(sc);
-      return EXIT_INPUT;
+    cli_options *p = &o[1];
+    if (point_options(o, vary, v, p, val, sizeof val)) {
+      fprintf(stderr, "softdrop: sweep point %ld: %s\n", i + 1, p->err);
+      goto out;
     }
-    if (sd_scene_check(&sc[ns].scene, msg, sizeof msg)) {
+    if (cli_check_scene(p, "sweep", msg, sizeof msg)) {
       fprintf(stderr, "softdrop: sweep point %ld (--%s %s): %s\n", i + 1, vary, val, msg);
-      free(sc);
-      return EXIT_INPUT;
+      goto out;
     }
-    if (o.scene.method == SD_METHOD_FFT) {
+    if (o->scene.method == SD_METHOD_FFT) {
       size_t n;
       double L;
-      if (cli_fft_grid(&sc[ns], &n, &L, msg, sizeof msg)) {
+      if (cli_fft_grid(p, &n, &L, msg, sizeof msg)) {
         fprintf(stderr, "softdrop: sweep point %ld: %s\n", i + 1, msg);
-        free(sc);
-        return EXIT_INPUT;
+        goto out;
       }
     }
-    ns++;
+    vals[ns++] = v;
   }
-  FILE *out = stdout;
-  char *part = NULL;
   if (output) {
-    part = malloc(strlen(output) + 16);
-    sprintf(part, "%s.partial", output);
-    out = fopen(part, "w");
-    if (!out) {
-      fprintf(stderr, "softdrop: --output: cannot write '%s': %s\n", part, strerror(errno));
-      free(part);
-      free(sc);
-      return EXIT_INPUT;
+    int fd = cli_partial_open(output, &part, msg, sizeof msg);
+    if (fd < 0 || !(out = fdopen(fd, "w"))) {
+      if (fd >= 0) {
+        fprintf(stderr, "softdrop: --output: cannot write '%s': %s\n", part, strerror(errno));
+        close(fd);
+        unlink(part);
+      } else {
+        fprintf(stderr, "softdrop: %s\n", msg);
+      }
+      out = stdout;
+      goto out;
     }
   }
-  cli_print_header(out, &o, table);
-  fflush(out);
   int progress = isatty(2), ntol = 0, nfail = 0;
+  volatile int werr = 0;
   long nrows = 0;
+  cli_print_header(out, o, table);
+  if (fflush(out) != 0)
+    werr = errno ? errno : EIO;
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_signal;
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
-  int parallel = o.scene.method == SD_METHOD_BIE; /* the FFT planner is not thread-safe */
+  int parallel = o->scene.method == SD_METHOD_BIE; /* the FFT planner is not thread-safe */
+  /* a scene started before a signal is finished and its row written, in
+   * order: the rows held back for the order are never thrown away */
 #pragma omp parallel for ordered schedule(dynamic, 1) if (parallel)
   for (long i = 0; i < ns; i++) {
-    if (interrupted)
-      continue;
+    int run = !interrupted && !werr;
     sd_result r;
     memset(&r, 0, sizeof r);
-    int st;
-    if (sc[i].scene.method == SD_METHOD_FFT) {
-      size_t n;
-      double L;
-      char msg[1024];
-      cli_fft_grid(&sc[i], &n, &L, msg, sizeof msg);
-      st = sd_fft_solve_scene(&sc[i].scene, strcmp(sc[i].fft_far_field, "none") != 0, n, L, &r);
-    } else if (sc[i].scene.fixed_volume) {
-      st = sd_solve_fixed_volume(&sc[i].scene, &r);
-    } else {
-      st = sd_solve_scene(&sc[i].scene, &r);
+    int st = SD_SUCCESS;
+    cli_options pc;
+    char v[64];
+    if (run) {
+      point_options(o, vary, vals[i], &pc, v, sizeof v);
+      if (pc.scene.method == SD_METHOD_FFT) {
+        size_t n;
+        double L;
+        char m[1024];
+        cli_fft_grid(&pc, &n, &L, m, sizeof m);
+        st = sd_fft_solve_scene(&pc.scene, strcmp(pc.fft_far_field, "none") != 0, n, L, &r);
+      } else if (pc.scene.fixed_volume) {
+        st = sd_solve_fixed_volume(&pc.scene, &r);
+      } else {
+        st = sd_solve_scene(&pc.scene, &r);
+      }
     }
 #pragma omp ordered
-    if (!interrupted) {
-      nrows++;
+    if (run && !werr) {
       const char *status = st == SD_SUCCESS ? "ok" : (st == SD_ETOL ? "tol" : "failed");
       if (st == SD_ETOL) ntol++;
       else if (st != SD_SUCCESS) nfail++;
-      cli_print_row(out, &sc[i], &r, table, status);
-      if (fflush(out) != 0 && !interrupted)
-        interrupted = -1; /* a write error: stop as for a signal */
+      errno = 0;
+      cli_print_row(out, &pc, &r, table, status);
+      if (fflush(out) != 0 || ferror(out))
+        werr = errno ? errno : EIO; /* a write error: stop as for a signal */
+      else
+        nrows++;
       if (progress)
         fprintf(stderr, "\rsoftdrop sweep: %ld of %ld", i + 1, ns);
     }
   }
   if (progress)
     fprintf(stderr, "\n");
-  if (interrupted) {
-    int err = errno;
-    if (output)
+  if (werr) {
+    /* say what the file really holds, in whole rows; a partial last line
+     * is cut off */
+    if (output) {
       fclose(out);
-    if (interrupted < 0)
-      fprintf(stderr, "softdrop: sweep: cannot write %s: %s (%ld of %ld rows written)\n",
-              output ? part : "the standard output", strerror(err ? err : EIO), nrows, ns);
-    else
-      fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written%s%s\n",
-              (int)interrupted, nrows, ns, output ? " to " : "", output ? part : "");
-    free(part);
-    free(sc);
-    return interrupted < 0 ? EXIT_INPUT : 128 + (int)interrupted;
+      out = stdout;
+      int partial;
+      long lines = count_lines(part, &partial);
+      if (partial && lines >= 0) {
+        FILE *t = fopen(part, "r");
+        long keep = 0, seen = 0;
+        int c;
+        while (t && seen < lines && (c = getc(t)) != EOF) {
+          keep++;
+          if (c == '\n')
+            seen++;
+        }
+        if (t)
+          fclose(t);
+        if (truncate(part, keep) != 0)
+          lines = -1;
+      }
+      long hdr = table == TABLE_JSONL ? 0 : 1;
+      long held = lines < 0 ? -1 : (lines > hdr ? lines - hdr : 0);
+      if (held < 0)
+        fprintf(stderr, "softdrop: sweep: cannot write %s: %s (its content is unknown)\n", part, strerror(werr));
+      else
+        fprintf(stderr, "softdrop: sweep: cannot write %s: %s (it holds %ld of %ld rows%s)\n", part,
+                strerror(werr), held, ns, lines >= hdr && hdr ? " after the header" : (hdr ? ", not even the header" : ""));
+    } else {
+      fprintf(stderr, "softdrop: sweep: cannot write the standard output: %s (%ld of %ld rows written)\n",
+              strerror(werr), nrows, ns);
+    }
+    rc = EXIT_INPUT;
+    goto out;
   }
-  int bad = 0;
+  if (interrupted) {
+    if (output) {
+      fclose(out);
+      out = stdout;
+    }
+    fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written%s%s\n",
+            (int)interrupted, nrows, ns, output ? " to " : "", output ? part : "");
+    rc = 128 + (int)interrupted;
+    goto out;
+  }
   if (output) {
-    bad = ferror(out) | (fclose(out) != 0);
-    if (bad || rename(part, output) != 0) {
-      fprintf(stderr, "softdrop: --output: cannot write '%s': %s (finished rows are in %s)\n",
-              output, strerror(errno ? errno : EIO), part);
-      free(part);
-      free(sc);
-      return EXIT_INPUT;
+    errno = 0;
+    int bad = ferror(out) | (fflush(out) != 0) | (fsync(fileno(out)) != 0);
+    bad |= fclose(out) != 0;
+    out = stdout;
+    if (bad || cli_check_target("--output", output, msg, sizeof msg) || rename(part, output) != 0) {
+      if (bad || errno)
+        snprintf(msg, sizeof msg, "--output: cannot write '%s': %s", output, strerror(errno ? errno : EIO));
+      fprintf(stderr, "softdrop: %s (the finished rows are in %s)\n", msg, part);
+      goto out;
     }
   }
-  free(part);
-  free(sc);
+  rc = EXIT_OK;
   if (ntol || nfail) {
     fprintf(stderr, "softdrop: warning: %d scene(s) did not reach --tol, %d failed (status column)\n", ntol, nfail);
-    return EXIT_TOL;
+    rc = EXIT_TOL;
   }
-  return EXIT_OK;
+out:
+  if (out != stdout)
+    fclose(out);
+  free(part);
+  free(vals);
+  free(o);
+  return rc;
 }
