@@ -20,19 +20,21 @@ double sd_clock(void)
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* S = 0: the flat solid, the drop at Young's angle (the limit S/A -> 0
+ * of the soft solid; with A = 0 that limit keeps a Neumann cusp of
+ * O(c^2), MODEL.md) */
 static void rigid_result(const sd_scene *scene, sd_result *r)
 {
   int axi = scene->geometry == SD_GEOMETRY_AXI;
+  double size;
   r->stage = NULL;
-  r->theta = 0.5 * M_PI;
+  sd_rigid_drop(scene, &r->theta, &r->F_gamma, &size);
   r->theta_sl = r->theta_sv = r->epsilon = 0.0;
   r->theta_s = M_PI;
   r->h0 = r->h1 = 0.0;
   r->F_el = r->F_S = 0.0;
-  /* the half-disc, or the hemisphere */
-  r->F_gamma = axi ? 2.0 * M_PI : M_PI;
-  r->area = axi ? NAN : 0.5 * M_PI;
-  r->volume = axi ? 2.0 * M_PI / 3.0 : NAN;
+  r->area = axi ? NAN : size;
+  r->volume = axi ? size : NAN;
   r->unknowns = 0;
   r->error_estimate = 0.0;
   r->rcond = 1.0;

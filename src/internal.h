@@ -109,4 +109,8 @@ double sd_singular_potential(const sd_singular *sg, double u);
 double sd_singular_running_axi(const sd_singular *sg, double u);
 int sd_singular_transforms_axi(const sd_singular *sg, double u, double *G,
                                double *D, void *gsl_workspace);
+/* the drop on the rigid solid at Young's angle (volume.c): theta, its
+ * liquid energy and its area (2D) or volume (axi), half-width R = 1 */
+void sd_rigid_drop(const sd_scene *scene, double *theta, double *F_gamma,
+                   double *size);
 #endif

@@ -193,26 +193,48 @@ static double interp_slope(double x, void *vp)
   return -ip->sign * s;
 }
 
-static double refine_extremum(const struct grid_values *g, size_t j0, double sign)
+/* the extremum of the interpolated slope round grid point j0 (sign +1:
+ * the maximum) in *out.  When the grid neighbours do not bracket a
+ * minimum of -sign h' (a tie, or j0 at the end of the grid) the extremum
+ * over [x_{j0-1}, x_{j0+1}] is the best of the three points.  GSL's error
+ * handler is off while the minimizer runs, and the caller's restored on
+ * every return. */
+static int refine_extremum(const struct grid_values *g, size_t j0, double sign, double *out)
 {
   struct interp ip = {g, j0, sign};
   gsl_function F = {interp_slope, &ip};
   double a = (j0 - 1.0) * g->dx, b = (j0 + 1.0) * g->dx, x = j0 * g->dx;
   double best = interp_slope(x, &ip);
-  gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
-  if (m && gsl_min_fminimizer_set(m, &F, x, a, b) == GSL_SUCCESS) {
-    for (int it = 0; it < 100; it++) {
-      gsl_min_fminimizer_iterate(m);
-      double lo = gsl_min_fminimizer_x_lower(m), hi = gsl_min_fminimizer_x_upper(m);
-      if (gsl_min_test_interval(lo, hi, 1e-6 * g->dx, 0.0) == GSL_SUCCESS)
-        break;
+  double fa = interp_slope(a, &ip), fb = interp_slope(b, &ip);
+  int status = SD_SUCCESS;
+  gsl_error_handler_t *saved = gsl_set_error_handler_off();
+  if (!(best < fa && best < fb)) {
+    best = fmin(best, fmin(fa, fb));
+  } else {
+    gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+    if (!m) {
+      status = SD_ENOMEM;
+    } else if (gsl_min_fminimizer_set_with_values(m, &F, x, best, a, fa, b, fb) == GSL_SUCCESS) {
+      for (int it = 0; it < 100; it++) {
+        if (gsl_min_fminimizer_iterate(m) != GSL_SUCCESS) {
+          status = SD_EMAXITER;
+          break;
+        }
+        double lo = gsl_min_fminimizer_x_lower(m), hi = gsl_min_fminimizer_x_upper(m);
+        if (gsl_min_test_interval(lo, hi, 1e-6 * g->dx, 0.0) == GSL_SUCCESS)
+          break;
+      }
+      double v = gsl_min_fminimizer_f_minimum(m);
+      if (v < best)
+        best = v;
+    } else {
+      status = SD_EMAXITER;
     }
-    double v = gsl_min_fminimizer_f_minimum(m);
-    if (v < best)
-      best = v;
+    gsl_min_fminimizer_free(m);
   }
-  gsl_min_fminimizer_free(m);
-  return -sign * best;
+  gsl_set_error_handler(saved);
+  *out = -sign * best;
+  return isfinite(best) ? status : SD_ENAN;
 }
 
 /* one grid: the numbers of sd_result that the Fourier method gives */
@@ -256,10 +278,12 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
     size_t jend = half - 8;
     for (size_t j = i1; j < jend; j++)
       if (g.dh[j] < g.dh[jd]) jd = j;
-    mw = refine_extremum(&g, jw, 1.0);
-    md = refine_extremum(&g, jd, -1.0);
+    st = refine_extremum(&g, jw, 1.0, &mw);
+    if (!st)
+      st = refine_extremum(&g, jd, -1.0, &md);
   }
-  st = sd_theta_solve(c, mw, md, &r->theta);
+  if (!st)
+    st = sd_theta_solve(c, mw, md, &r->theta);
   if (!st) {
     double s = sin(r->theta);
     r->theta_sl = atan(s * mw);

@@ -10,14 +10,36 @@
  * Axisymmetric: R0 is the radius of the hemisphere of the same volume,
  * (R/R0)^3 volume = 2 pi / 3, energies in units gamma R0^2 are rho^2 times
  * those in gamma R^2, and the rigid drop has F_gamma = 2 pi.
+ * With --young the rigid drop meets the flat solid at Young's angle
+ * theta_Y: R0 is the half-width of that drop of the same area (volume),
+ * pi / 2 and 2 pi / 3 above become its area and volume at R = 1, and its
+ * liquid energy is the reference, so that R/R0 -> 1 and dF -> 0 as S -> 0.
  */
 #include <math.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include "softdrop.h"
+#include "internal.h"
 
-struct vol { const sd_scene *s0; sd_result r; int status; };
+struct vol { const sd_scene *s0; sd_result r; int status; double target; };
+
+void sd_rigid_drop(const sd_scene *scene, double *theta, double *F_gamma,
+                   double *size)
+{
+  double t = scene->young_deg == 90.0 ? 0.5 * M_PI : scene->young_deg * M_PI / 180.0;
+  double s = sin(t), c = cos(t);
+  *theta = t;
+  if (scene->geometry == SD_GEOMETRY_AXI) {
+    /* the spherical cap on the unit disc */
+    *F_gamma = 2.0 * M_PI * (1.0 - c) / (s * s);
+    *size = M_PI * (2.0 - 3.0 * c + c * c * c) / (3.0 * s * s * s);
+  } else {
+    /* the circular arc over [-1, 1] */
+    *F_gamma = 2.0 * t / s;
+    *size = (t - s * c) / (s * s);
+  }
+}
 
 static sd_scene scaled(const sd_scene *s0, double rho)
 {
@@ -36,8 +58,8 @@ static double volume_residual(double rho, void *vp)
   if (st != SD_SUCCESS && st != SD_ETOL)
     v->status = st;
   if (v->s0->geometry == SD_GEOMETRY_AXI)
-    return rho * rho * rho * v->r.volume - 2.0 * M_PI / 3.0;
-  return rho * rho * v->r.area - 0.5 * M_PI;
+    return rho * rho * rho * v->r.volume - v->target;
+  return rho * rho * v->r.area - v->target;
 }
 
 int sd_solve_fixed_volume(const sd_scene *scene, sd_result *res)
@@ -54,6 +76,8 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
   memset(&v, 0, sizeof v);
   v.s0 = scene;
   v.status = SD_SUCCESS;
+  double theta_y, Fg_rigid;
+  sd_rigid_drop(scene, &theta_y, &Fg_rigid, &v.target);
   gsl_function F = {volume_residual, &v};
   double lo = 0.5, hi = 1.5;
   double flo = volume_residual(lo, &v), fhi = volume_residual(hi, &v);
@@ -61,10 +85,12 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
     return v.status;
   if (!(flo < 0.0 && fhi > 0.0))
     return SD_EMAXITER;
-  gsl_set_error_handler_off();
+  gsl_error_handler_t *saved = gsl_set_error_handler_off();
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (!rs)
+  if (!rs) {
+    gsl_set_error_handler(saved);
     return SD_ENOMEM;
+  }
   gsl_root_fsolver_set(rs, &F, lo, hi);
   int status = SD_EMAXITER;
   double rho = 1.0;
@@ -80,6 +106,7 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
     }
   }
   gsl_root_fsolver_free(rs);
+  gsl_set_error_handler(saved);
   if (v.status)
     return v.status;
   if (status)
@@ -95,7 +122,7 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
   res->R_over_R0 = rho;
   res->dF_el = scale * res->F_el;
   res->dF_S = scale * res->F_S;
-  res->dF_gamma = scale * res->F_gamma - (axi ? 2.0 * M_PI : M_PI);
+  res->dF_gamma = scale * res->F_gamma - Fg_rigid;
   res->dF_total = res->dF_el + res->dF_S + res->dF_gamma;
   return status;
 }

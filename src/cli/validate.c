@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "cli.h"
 
 #define DEG (180.0 / M_PI)
@@ -56,6 +57,12 @@ static int against_file(const cli_options *o, const char *path)
     fprintf(stderr, "softdrop: --against: cannot open '%s': %s\n", path, strerror(errno));
     return EXIT_INPUT;
   }
+  struct stat stb;
+  if (fstat(fileno(f), &stb) == 0 && S_ISDIR(stb.st_mode)) {
+    fclose(f);
+    fprintf(stderr, "softdrop: --against '%s' is a directory, not a profile file\n", path);
+    return EXIT_INPUT;
+  }
   cli_profile prof;
   char err[1024];
   int rc = cli_read_profile(f, path, &prof, err, sizeof err);
@@ -71,24 +78,32 @@ static int against_file(const cli_options *o, const char *path)
   sd_solution *sol;
   sd_mesh *mesh;
   int st = sd_solve_scene_keep(&o->scene, &r, &sol, &mesh);
-  if ((st != SD_SUCCESS && st != SD_ETOL) || !sol) {
-    fprintf(stderr, "softdrop: solve failed: %s\n", sd_strerror(st));
+  /* sol = NULL with success: the rigid solid, flat (h = h' = 0) */
+  if (st != SD_SUCCESS && st != SD_ETOL) {
+    fprintf(stderr, "softdrop: real-space solve failed: %s%s%s\n", sd_strerror(st),
+            r.stage ? ", in the " : "", r.stage ? r.stage : "");
     cli_profile_free(&prof);
     sd_solution_free(sol); sd_mesh_free(mesh);
     return EXIT_TOL;
   }
-  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+  sd_kernel_workspace *ws = sol ? sd_kernel_workspace_alloc(mesh->order) : NULL;
+  if (sol && !ws) {
+    fprintf(stderr, "softdrop: out of memory\n");
+    cli_profile_free(&prof);
+    sd_solution_free(sol); sd_mesh_free(mesh);
+    return EXIT_TOL;
+  }
   double s = sin(r.theta), hmax = 0, amax = 0, xa = 0, rmax = 0, xr = 0, dmax = 0, xd = 0;
   double uw = -INFINITY, ud = INFINITY;
   for (size_t i = 0; i < n; i++) {
     double u = x[i] - 1.0;
-    double hb = s * sd_solution_height(sol, u, ws);
+    double hb = sol ? s * sd_solution_height(sol, u, ws) : 0.0;
     double e = fabs(h[i] - hb);
     if (fabs(hb) > hmax) hmax = fabs(hb);
     if (e > amax) { amax = e; xa = x[i]; }
     if (fabs(hb) > 0 && e / fabs(hb) > rmax) { rmax = e / fabs(hb); xr = x[i]; }
     if (has_slope) {
-      double db = s * sd_solution_slope(sol, u == 0.0 && o->scene.width == 0.0 ? -1e-300 : u);
+      double db = sol ? s * sd_solution_slope(sol, u == 0.0 && o->scene.width == 0.0 ? -1e-300 : u) : 0.0;
       if (fabs(d[i] - db) > dmax) { dmax = fabs(d[i] - db); xd = x[i]; }
       if (x[i] <= 1.0 && d[i] > uw) uw = d[i];
       if (x[i] >= 1.0 && d[i] < ud) ud = d[i];
@@ -106,6 +121,11 @@ static int against_file(const cli_options *o, const char *path)
   sd_solution_free(sol);
   sd_mesh_free(mesh);
   cli_profile_free(&prof);
+  if (st == SD_ETOL) {
+    fprintf(stderr, "softdrop: validate: the real-space solve did not reach --tol %.2e (estimate %.2e): the differences above are not a check\n",
+            o->scene.tol, r.error_estimate);
+    return EXIT_TOL;
+  }
   return EXIT_OK;
 }
 
@@ -160,7 +180,17 @@ int cli_validate(int argc, char **argv, int first)
     } else {
       printf("lens, exact (S -> inf)         none: (G_SV^2 + 1 - G_SL^2) / (2 G_SV) = %g is outside [-1, 1]\n", cl);
     }
-    return sb == SD_SUCCESS ? EXIT_OK : EXIT_TOL;
+    if (sb == SD_ETOL) {
+      fprintf(stderr, "softdrop: validate: the real-space solve did not reach --tol %.2e (estimate %.2e)\n",
+              o.scene.tol, b.error_estimate);
+      return EXIT_TOL;
+    }
+    if (sb != SD_SUCCESS) {
+      fprintf(stderr, "softdrop: real-space solve failed: %s%s%s\n", sd_strerror(sb),
+              b.stage ? ", in the " : "", b.stage ? b.stage : "");
+      return EXIT_TOL;
+    }
+    return EXIT_OK;
   }
   size_t n;
   double L;
@@ -224,6 +254,13 @@ int cli_validate(int argc, char **argv, int first)
   printf("(angles in degrees; differences: angles in radians, heights relative)\n");
   if (fail) {
     fprintf(stderr, "softdrop: validate: the methods disagree beyond their estimates in %s\n", bad);
+    return EXIT_TOL;
+  }
+  /* agreement within estimates larger than --tol checks nothing */
+  if (sb == SD_ETOL || (have_f && sf == SD_ETOL)) {
+    fprintf(stderr, "softdrop: validate: %s did not reach --tol %.2e (estimate %.2e): agreement within that estimate is no check\n",
+            sb == SD_ETOL ? "the real-space solve" : "the Fourier solve", sc.tol,
+            sb == SD_ETOL ? b.error_estimate : f.error_estimate);
     return EXIT_TOL;
   }
   printf("agree within the combined error estimates\n");
