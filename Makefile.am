@@ -7,7 +7,7 @@ lib_LIBRARIES = src/libsoftdrop.a
 include_HEADERS = src/softdrop.h
 src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
-	src/profile.c src/singular.c src/spectral.c src/volume.c src/ring.c src/hankel.c src/nonlinear.c src/sparse.c src/compress.c \
+	src/profile.c src/singular.c src/spectral.c src/volume.c src/ring.c src/hankel.c src/nonlinear.c src/sparse.c src/compress.c src/memory.c \
 	src/internal.h src/lapack.h
 
 bin_PROGRAMS = src/softdrop

@@ -113,4 +113,10 @@ int sd_singular_transforms_axi(const sd_singular *sg, double u, double *G,
  * liquid energy and its area (2D) or volume (axi), half-width R = 1 */
 void sd_rigid_drop(const sd_scene *scene, double *theta, double *F_gamma,
                    double *size);
+/* memory.c: sd_blas_reserve: SD_ENOMEM unless bytes and OpenBLAS's buffer
+ * fit; sd_threads_fit: whether a parallel region of that many more
+ * threads leaves room for the buffer */
+int sd_blas_reserve(double bytes);
+void sd_blas_mapped(void); /* after a solve: this thread's buffer exists */
+int sd_threads_fit(int nthreads);
 #endif

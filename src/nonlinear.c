@@ -187,6 +187,11 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     sws = own = sd_system_workspace_alloc(Nb);
   if (!sws)
     return SD_ENOMEM;
+  /* the Jacobian's factorization and OpenBLAS's buffer must fit (memory.c) */
+  if (sd_blas_reserve(3.0 * 8.0 * (double)Nb * (double)Nb)) {
+    sd_system_workspace_free(own);
+    return SD_ENOMEM;
+  }
   nl_work w;
   memset(&w, 0, sizeof w);
   w.scene = scene;
@@ -342,6 +347,8 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
       report->history[i] = i <= w.iterations ? w.history[i] : 0.0;
   }
 done:
+  if (!status)
+    sd_blas_mapped();
   sd_system_workspace_free(own);
   free(w.R); free(w.K); free(w.F); free(w.g); free(w.p); free(w.v); free(w.res);
   free(w.scol); free(w.crow); free(pgood);

@@ -243,6 +243,9 @@ typedef struct {
 int sd_solve_scene(const sd_scene *scene, sd_result *result);
 /* The drop of fixed volume: softness and width of the scene are S0 =
  * gamma/(E R0) and a/R0; the result is the scene at the R found (2D). */
+/* the address space left under an address-space limit (ulimit -v), in
+ * bytes; 1e300 without one (memory.c) */
+double sd_address_headroom(void);
 int sd_solve_fixed_volume(const sd_scene *scene, sd_result *result);
 /* the same, keeping the solution of the drop found (lengths in units of R;
  * the caller frees both) */

@@ -219,7 +219,7 @@ static int assemble(const sd_mesh *mesh, int axi, double k_wet, double k_dry, do
   int status = SD_SUCCESS;
   int need_q = axi && b && (sg->alpha != 0.0 || scol);
   gsl_set_error_handler_off(); /* once, before the threads: failures come back as codes */
-#pragma omp parallel if (N > 400)
+#pragma omp parallel if (N > 400 && sd_threads_fit(2))
   {
     sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
     gsl_integration_workspace *qw = need_q ? gsl_integration_workspace_alloc(1000) : NULL;
@@ -524,6 +524,11 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     goto done;
   }
   sol->unknowns = need;
+  /* the factorization's matrices and OpenBLAS's buffer must fit (memory.c) */
+  if (sd_blas_reserve(3.0 * 8.0 * (double)need * (double)need)) {
+    status = SD_ENOMEM;
+    goto done;
+  }
   if (bordered)
     sol->sing.alpha = 0.0; /* b = F; alpha is solved for with the traction */
   if (cz) {
@@ -580,6 +585,8 @@ finish:
     }
   sd_solution_running_ends(sol);
 done:
+  if (!status)
+    sd_blas_mapped();
   sd_compress_free(cz);
   free(scol);
   sd_system_workspace_free(own);

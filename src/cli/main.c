@@ -7,6 +7,7 @@
 #include <string.h>
 #include <signal.h>
 #include <unistd.h>
+#include <sys/resource.h>
 #include "cli.h"
 
 /* the temporary profile file while the solve runs: removed on SIGINT or
@@ -110,9 +111,29 @@ static int cmd_solve(int argc, char **argv, int first)
 
 static int dispatch(int argc, char **argv);
 
+/* Under an address-space limit (ulimit -v) OpenBLAS's worker threads
+ * each map a 128 MB buffer at start-up; when that fails the worker retries
+ * for ever (100 % CPU) and the exit waits for it.  So under a limit of
+ * 1 GB or less softdrop runs itself again with one BLAS thread (the
+ * systems it factors are small, the cost is minor); the library then
+ * checks that the buffer of the calling thread fits before each linear
+ * solve (memory.c) and reports "out of memory" when it does not. */
+static void one_blas_thread_under_limit(char **argv)
+{
+  struct rlimit rl;
+  if (getenv("SOFTDROP_BLAS_LIMITED") || getrlimit(RLIMIT_AS, &rl) != 0 ||
+      rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > (rlim_t)1 << 30)
+    return;
+  setenv("SOFTDROP_BLAS_LIMITED", "1", 1);
+  setenv("OPENBLAS_NUM_THREADS", "1", 1);
+  execv("/proc/self/exe", argv);
+  /* no /proc: go on as we are */
+}
+
 /* a full disk or a closed pipe must not pass for success */
 int main(int argc, char **argv)
 {
+  one_blas_thread_under_limit(argv);
   int rc = dispatch(argc, argv);
   if (fflush(stdout) != 0 || ferror(stdout)) {
     fprintf(stderr, "softdrop: cannot write the standard output: %s\n", strerror(errno ? errno : EIO));

@@ -69,7 +69,7 @@ int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_
       }
       errno = 0;
       v[nv] = strtod(q, &end);
-      if (end == q || !isfinite(v[nv]) || errno == ERANGE) {
+      if (end == q || !isfinite(v[nv]) || (errno == ERANGE && fabs(v[nv]) > 1.0)) {
         snprintf(err, len, "--against %s:%d: expected numbers 'x h [h']', got '%.40s'", name, lineno, q);
         cli_profile_free(p);
         return EXIT_INPUT;

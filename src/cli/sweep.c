@@ -221,7 +221,10 @@ int cli_sweep(int argc, char **argv, int first)
   sa.sa_handler = on_signal;
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
-  int parallel = o->scene.method == SD_METHOD_BIE; /* the FFT planner is not thread-safe */
+  /* the FFT planner is not thread-safe; under a tight address-space limit
+   * a thread (stack, malloc arena, OpenBLAS buffer) may not fit, and
+   * libgomp exits when it cannot create one */
+  int parallel = o->scene.method == SD_METHOD_BIE && sd_address_headroom() > 1e9;
   /* a scene started before a signal is finished and its row written, in
    * order: the rows held back for the order are never thrown away */
 #pragma omp parallel for ordered schedule(dynamic, 1) if (parallel)
