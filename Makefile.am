@@ -17,7 +17,7 @@ src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
-check_PROGRAMS = tests/example tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress
+check_PROGRAMS = tests/example tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress tests/strict_read
 tests_test_closed_form_SOURCES = tests/test_closed_form.c tests/reference.c tests/reference.h tests/check.h
 tests_test_closed_form_CPPFLAGS = -I$(srcdir)/src
 tests_test_closed_form_LDADD = $(SD_LIBS)
@@ -54,13 +54,15 @@ tests_test_hard_LDADD = $(SD_LIBS)
 tests_example_SOURCES = tests/example.c
 tests_example_CPPFLAGS = -I$(srcdir)/src
 tests_example_LDADD = $(SD_LIBS)
+tests_strict_read_SOURCES = tests/strict_read.c
+tests_strict_read_LDADD = -lm
 tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usage.c src/cli/profile_file.c src/cli/cli.h
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/example tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh
-TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/speed.gp
+TESTS = tests/example tests/test_kernel tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh
+TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/speed.gp
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = softdrop.pc

@@ -195,5 +195,149 @@ rm -f "$tmp/fv.txt"
 "$SOFTDROP" solve --fixed-volume --width 0 --softness 0.1 --tol 1e-6 --profile "$tmp/fv.txt" >/dev/null 2>&1; rc=$?
 [ $rc -eq 0 ] && grep -q '^# fixed volume: R/R0 = ' "$tmp/fv.txt" && [ "$(grep -vc '^#' "$tmp/fv.txt")" -gt 100 ] &&
   ok "--fixed-volume --profile writes the profile of the drop found" || bad "--fixed-volume --profile: rc=$rc"
+# ---- every output right, every file safe.  The file cases run in a
+# scratch directory of their own.
+scratch="$tmp/scratch"; mkdir -p "$scratch"
+num1() { sed -n "s/.*\"$1\": \([-0-9.e+]*\).*/\1/p" "$2"; }
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= t) }'; }
+
+# the rigid solid takes --young: theta = theta_Y, area of the arc at 60 deg;
+# --fixed-volume at S -> 0 tends to the rigid drop (R/R0 -> 1, dF -> 0)
+"$SOFTDROP" solve --softness 0 --young 60 --format json >"$tmp/r" 2>/dev/null
+near "$(num1 theta "$tmp/r")" 60 1e-9 && near "$(num1 area "$tmp/r")" 0.818913132405838 1e-12 &&
+  ok "S = 0 --young 60: theta $(num1 theta "$tmp/r"), area $(num1 area "$tmp/r")" || bad "S = 0 --young 60: $(cat "$tmp/r")"
+for g in 2d axi; do
+  "$SOFTDROP" solve --geometry $g --softness 1e-10 --young 60 --fixed-volume --tol 1e-6 --format json >"$tmp/r" 2>/dev/null
+  near "$(num1 R_over_R0 "$tmp/r")" 1 1e-6 && near "$(num1 dF_total "$tmp/r")" 0 1e-6 &&
+    ok "$g --fixed-volume --young 60 at S = 1e-10: R/R0 $(num1 R_over_R0 "$tmp/r"), dF_total $(num1 dF_total "$tmp/r")" ||
+    bad "$g --fixed-volume --young 60 at S = 1e-10: $(num1 R_over_R0 "$tmp/r") $(num1 dF_total "$tmp/r")"
+  "$SOFTDROP" solve --geometry $g --softness 0 --young 60 --fixed-volume --format json >"$tmp/r" 2>/dev/null
+  near "$(num1 R_over_R0 "$tmp/r")" 1 1e-12 && near "$(num1 dF_total "$tmp/r")" 0 1e-12 &&
+    ok "$g --fixed-volume --young 60 at S = 0: the rigid reference itself" || bad "$g S = 0 --fixed-volume --young 60: $(cat "$tmp/r")"
+done
+
+# sweep points are checked as solve checks them
+expect_bad "--young other than 90 with --method fft" sweep --method fft --vary young --from 60 --to 80 --points 3
+
+# A = 0: h' at x = 1 is a number (the mean of the two sides), and validate
+# takes softdrop's own four-column file
+"$SOFTDROP" solve --width 0 --softness 0.1 --tol 1e-6 --profile "$tmp/a0.prof" >/dev/null 2>&1
+if ! grep -qi nan "$tmp/a0.prof" && "$SOFTDROP" validate --width 0 --softness 0.1 --tol 1e-6 --against "$tmp/a0.prof" >"$tmp/va" 2>&1; then
+  ok "A = 0 profile: no NaN, validate --against reads it"
+else bad "A = 0 profile: $(grep -ci nan "$tmp/a0.prof") NaN lines; validate: $(tail -1 "$tmp/va")"; fi
+
+# validate does not say 'agree' when a method missed --tol
+"$SOFTDROP" validate --softness 10 --width 1e-3 --tol 1e-4 >"$tmp/v" 2>"$tmp/ve"; rc=$?
+[ $rc -eq 1 ] && ! grep -q agree "$tmp/v" && grep -q "did not reach --tol" "$tmp/ve" &&
+  ok "validate: a missed --tol is exit 1 with a warning, not 'agree'" || bad "validate missed tol: rc=$rc $(cat "$tmp/ve")"
+"$SOFTDROP" validate --softness 1e3 --width 1e-3 --tol 1e-8 --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
+[ $rc -eq 1 ] && grep -q "did not reach --tol" "$tmp/ve" && ok "validate --against: a missed --tol is exit 1 with a warning" ||
+  bad "validate --against missed tol: rc=$rc $(cat "$tmp/ve")"
+# the rigid solid against a file: compared with the flat profile
+for extra in "" "--young 60" "--nonlinear"; do
+  "$SOFTDROP" validate --softness 0 $extra --against "$tmp/mine.prof" >"$tmp/v" 2>"$tmp/ve"; rc=$?
+  [ $rc -eq 0 ] && [ ! -s "$tmp/ve" ] && grep -q "^max |h - h_bie|" "$tmp/v" &&
+    ok "validate --softness 0 $extra --against: flat reference, exit 0" || bad "validate --softness 0 $extra --against: rc=$rc $(cat "$tmp/ve")"
+done
+"$SOFTDROP" validate --young 60 --softness 100 --tol 1e-5 >/dev/null 2>"$tmp/ve"; rc=$?
+[ $rc -eq 1 ] && [ "$(wc -l <"$tmp/ve")" -eq 1 ] && ok "validate --young: exit 1 says why ($(cat "$tmp/ve"))" ||
+  bad "validate --young: rc=$rc stderr '$(cat "$tmp/ve")'"
+
+# the minimizer of the FFT slope extremum never aborts
+"$SOFTDROP" solve --method fft --grid 64 --period 1 --width 1e-2 --tol 1e-2 --format json >"$tmp/f" 2>"$tmp/fe"; rc=$?
+{ [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && grep -q '"theta": ' "$tmp/f" && ok "fft --grid 64 --period 1 --width 1e-2: exit $rc, no abort" ||
+  bad "fft --grid 64 --period 1: rc=$rc $(cat "$tmp/fe")"
+"$SOFTDROP" sweep --method fft --grid 64 --period 1 --width 1e-2 --tol 1e-2 --from 1e-3 --to 1 --points 2 --output "$scratch/f.tsv" >/dev/null 2>&1; rc=$?
+[ $rc -le 1 ] && [ "$(wc -l <"$scratch/f.tsv")" -eq 3 ] && ok "fft sweep with that grid: both rows" || bad "fft sweep: rc=$rc"
+
+# out of memory is a clean exit 1, never a spin or a crash (not under the
+# sanitizers: their shadow memory does not fit under these limits)
+if ( ulimit -v 300000 2>/dev/null && "$SOFTDROP" --help >/dev/null 2>&1 ) && command -v timeout >/dev/null; then
+  for m in 100000 150000 300000; do
+    ( ulimit -v $m; timeout 120 "$SOFTDROP" solve --tol 1e-6 >/dev/null 2>"$tmp/me" ); rc=$?
+    { [ $rc -eq 0 ] || { [ $rc -eq 1 ] && grep -q "out of memory" "$tmp/me" && [ "$(wc -l <"$tmp/me")" -eq 1 ]; }; } &&
+      ok "ulimit -v $m: exit $rc $(cat "$tmp/me")" || bad "ulimit -v $m: rc=$rc $(head -c 200 "$tmp/me")"
+  done
+  ( ulimit -v 600000; timeout 120 "$SOFTDROP" sweep --points 1000000 --shard 1/1000000 --from 1e-3 --to 1 --tol 1e-4 >"$tmp/mo" 2>"$tmp/me" ); rc=$?
+  [ $rc -le 1 ] && [ "$(wc -l <"$tmp/mo")" -eq 2 ] && ok "sweep --points 1000000 --shard 1/1000000 under ulimit -v 600000: exit $rc, one row" ||
+    bad "sweep --shard 1/1000000 under ulimit: rc=$rc $(head -c 200 "$tmp/me")"
+else
+  for k in 1 2 3 4; do echo "skip: memory-limit check $k (ulimit -v or timeout not usable here)"; pass=$((pass + 1)); done
+fi
+
+# files: only regular files are written; nothing is written through a link
+ln -s "$scratch/target" "$scratch/link.prof"; echo keep >"$scratch/target"
+"$SOFTDROP" solve --tol 1e-4 --profile "$scratch/link.prof" >"$tmp/out" 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && [ -L "$scratch/link.prof" ] && [ "$(cat "$scratch/target")" = keep ] && [ ! -s "$tmp/out" ] &&
+  ok "--profile onto a symlink: refused, link and target kept" || bad "--profile symlink: rc=$rc"
+if [ -c /dev/full ]; then
+  "$SOFTDROP" solve --tol 1e-4 --profile /dev/full >/dev/null 2>"$tmp/err"; rc=$?
+  [ $rc -eq 2 ] && [ -c /dev/full ] && ok "--profile /dev/full: refused, still a device" || bad "--profile /dev/full: rc=$rc"
+else echo "skip: no /dev/full"; pass=$((pass + 1)); fi
+mkdir "$scratch/dir"
+expect_bad "is a directory" solve --profile "$scratch/dir"
+expect_bad "is a directory" sweep --from 1e-3 --to 1 --points 2 --output "$scratch/dir"
+[ ! -e "$scratch/dir.partial" ] && ok "--output DIR leaves no DIR.partial" || bad "--output DIR left DIR.partial"
+(cd "$scratch" && "$SOFTDROP" sweep --from 1e-3 --to 1 --points 2 --output '' >/dev/null 2>"$tmp/err"); rc=$?
+[ $rc -eq 2 ] && [ ! -e "$scratch/.partial" ] && ok "--output '': exit 2 before any work, no .partial" || bad "--output '': rc=$rc"
+# a bad --profile path is found before the solve (this scene takes ~30 s)
+t0=$(date +%s)
+"$SOFTDROP" solve --geometry axi --young 60 --fixed-volume --nonlinear --profile /nonexistent-dir/p.txt >/dev/null 2>"$tmp/err"; rc=$?
+t1=$(date +%s)
+[ $rc -eq 2 ] && [ $((t1 - t0)) -le 2 ] && ok "--profile /nonexistent-dir/p.txt: exit 2 in $((t1 - t0)) s, before the solve" ||
+  bad "--profile bad path: rc=$rc after $((t1 - t0)) s"
+# a planted symlink at FILE.partial is not followed
+echo secret >"$scratch/victim"; ln -s "$scratch/victim" "$scratch/s.tsv.partial"
+"$SOFTDROP" sweep --tol 1e-4 --from 1e-3 --to 1e-2 --points 2 --output "$scratch/s.tsv" >/dev/null 2>"$tmp/err"; rc=$?
+[ "$(cat "$scratch/victim")" = secret ] && [ -L "$scratch/s.tsv.partial" ] && [ $rc -eq 2 ] &&
+  ok "sweep --output: a planted FILE.partial symlink is refused, its target kept" || bad "planted .partial: rc=$rc, victim '$(cat "$scratch/victim")'"
+# permissions follow the umask (0666 & ~umask) for profiles and tables
+(cd "$scratch" && umask 022 && { "$SOFTDROP" solve --tol 1e-4 --profile m.prof >/dev/null 2>&1;
+  "$SOFTDROP" sweep --tol 1e-4 --from 1e-3 --to 1e-2 --points 2 --output m.tsv >/dev/null 2>&1; })
+pm=$(ls -l "$scratch/m.prof" | cut -c1-10); tm=$(ls -l "$scratch/m.tsv" | cut -c1-10)
+[ "$pm" = "-rw-r--r--" ] && [ "$tm" = "-rw-r--r--" ] && ok "umask 022: profile $pm, table $tm" || bad "umask 022: profile $pm, table $tm"
+(cd "$scratch" && umask 077 && "$SOFTDROP" sweep --tol 1e-4 --from 1e-3 --to 1e-2 --points 2 --output p.tsv >/dev/null 2>&1)
+tm=$(ls -l "$scratch/p.tsv" | cut -c1-10)
+[ "$tm" = "-rw-------" ] && ok "umask 077: table $tm" || bad "umask 077: table $tm"
+# a legal 250-character name
+long=$(printf '%0250d' 0)
+"$SOFTDROP" solve --tol 1e-4 --profile "$scratch/$long" >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -le 1 ] && [ -s "$scratch/$long" ] && ok "--profile with a 250-character name" || bad "--profile long name: rc=$rc $(cat "$tmp/err")"
+rm -f "$scratch/$long"
+"$SOFTDROP" sweep --tol 1e-4 --from 1e-3 --to 1e-2 --points 2 --output "$scratch/$long" >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -le 1 ] && [ "$(wc -l <"$scratch/$long")" -eq 3 ] && ok "--output with a 250-character name" || bad "--output long name: rc=$rc $(cat "$tmp/err")"
+[ -z "$(ls -A "$scratch" | grep softdrop-)" ] && ok "no temporary file left behind" || bad "temporary files left: $(ls -A "$scratch" | grep softdrop-)"
+
+# SIGINT while a finished row waits for a slower one before it: both rows
+# are written (the second scene is fast, the first slow)
+OMP_NUM_THREADS=2 "$SOFTDROP" sweep --geometry axi --young 60 --vary tol --from 1e-11 --to 1e-3 --points 2 --output "$scratch/o.tsv" 2>"$tmp/ie" &
+pid=$!
+sleep 2
+kill -INT $pid
+wait $pid; rc=$?
+rows=$(tail -n +2 "$scratch/o.tsv.partial" 2>/dev/null | wc -l)
+said=$(sed -n 's/.*: \([0-9]*\) of 2 rows written.*/\1/p' "$tmp/ie")
+[ $rc -eq 130 ] && [ "$rows" -ge 1 ] && [ "$said" = "$rows" ] &&
+  ok "SIGINT during an ordered sweep: $rows of 2 rows kept, as said ($(cat "$tmp/ie"))" || bad "ordered SIGINT: rc=$rc rows=$rows said '$said' $(cat "$tmp/ie")"
+"$SOFTDROP" sweep --tol 1e-4 --from 1e-3 --to 1 --points 3 >/dev/full 2>"$tmp/fe"; rc=$?
+[ $rc -eq 2 ] && [ "$(wc -l <"$tmp/fe")" -eq 1 ] && ok "sweep >/dev/full: one line ($(cat "$tmp/fe"))" || bad "sweep >/dev/full: rc=$rc $(cat "$tmp/fe")"
+
+# messages and exit codes
+expect_bad "is a directory" --scene "$scratch/dir"
+printf 'width = 1e-5\nsoftness = -1\n' >"$tmp/range.scene"
+expect_bad "range.scene:2: --softness must be" --scene "$tmp/range.scene"
+expect_bad "--period must be > 0" --method fft --period -4
+expect_bad "--period must be > 0" --method fft --period 0
+expect_bad "--grid applies to --method fft only" --grid 64
+expect_bad "--period applies to --method fft only" --period 2
+expect_bad "--fft-far-field applies to --method fft only" --fft-far-field none
+expect_bad "got 100000010" --softness 1.0000001e8
+expect_bad "unknown option --bogus" validate --bogus
+expect_bad "--from" sweep --from '' --to 1 --points 2
+expect_bad "--shard" sweep --from 1 --to 2 --points 2 --shard 1/2x
+expect_bad "is a directory" validate --against "$scratch/dir"
+printf '0 1e-310 0\n0.5 0 0\n2 0 0\n' >"$tmp/sub.prof"
+"$SOFTDROP" validate --tol 1e-4 --against "$tmp/sub.prof" >/dev/null 2>&1; rc=$?
+[ $rc -ne 2 ] && ok "validate --against reads subnormal numbers (exit $rc)" || bad "validate --against subnormal: exit 2"
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -6,6 +6,9 @@
 #include "softdrop.h"
 
 enum { EXIT_OK = 0, EXIT_TOL = 1, EXIT_INPUT = 2 };
+/* set when a command has already said that the standard output failed:
+ * main then adds no second line */
+extern int cli_stdout_reported;
 
 typedef enum { FORMAT_TEXT, FORMAT_JSON } out_format;
 enum { TABLE_TSV, TABLE_CSV, TABLE_JSONL };

@@ -110,6 +110,7 @@ static int cmd_solve(int argc, char **argv, int first)
 }
 
 static int dispatch(int argc, char **argv);
+int cli_stdout_reported = 0;
 
 /* Under an address-space limit (ulimit -v) OpenBLAS's worker threads
  * each map a 128 MB buffer at start-up; when that fails the worker retries
@@ -135,7 +136,7 @@ int main(int argc, char **argv)
 {
   one_blas_thread_under_limit(argv);
   int rc = dispatch(argc, argv);
-  if (fflush(stdout) != 0 || ferror(stdout)) {
+  if ((fflush(stdout) != 0 || ferror(stdout)) && !cli_stdout_reported) {
     fprintf(stderr, "softdrop: cannot write the standard output: %s\n", strerror(errno ? errno : EIO));
     return EXIT_INPUT;
   }

@@ -298,6 +298,7 @@ int cli_sweep(int argc, char **argv, int first)
     } else {
       fprintf(stderr, "softdrop: sweep: cannot write the standard output: %s (%ld of %ld rows written)\n",
               strerror(werr), nrows, ns);
+      cli_stdout_reported = 1;
     }
     rc = EXIT_INPUT;
     goto out;

@@ -1,0 +1,122 @@
+#!/bin/sh
+# test_output.sh: every JSON object and table softdrop writes parses with a
+# strict reader (tests/strict_read: numbers as numbers, strings from their
+# sets, one column count), for every combination of --geometry, --young,
+# --nonlinear, --fixed-volume, --assembly, --compression and --method, and
+# the sweep tables (tsv, csv, jsonl; failed rows included).  Loose --tol and
+# a small scene keep it short.
+SOFTDROP=${SOFTDROP:-./src/softdrop}
+READ=${STRICT_READ:-./tests/strict_read}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); echo "ok  : $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+
+base="--softness 0.1 --width 1e-3 --tol 1e-4"
+common="geometry softness gamma_ratio width tol method assembly young nonlinear theta theta_sl theta_sv theta_s epsilon h0 h1 F_el F_S F_gamma unknowns seconds error_estimate rcond ferr nonzeros nodes"
+for g in 2d axi; do
+ for y in 90 60; do
+  for nl in "" --nonlinear; do
+   for fv in "" --fixed-volume; do
+    for m in bie fft; do
+     for a in dense sparse auto; do
+      for c in auto off; do
+       b=$base
+       # the costly scenes (a Brent iteration of Newton solves, or the
+       # axisymmetric unequal tensions with their shallow second mesh) once,
+       # at the loosest tolerance: --assembly and --compression do not
+       # change the Newton solve, whose echo the cheap scenes check
+       if { [ -n "$nl" ] && [ -n "$fv" ]; } || { [ $g = axi ] && [ $y != 90 ] && [ -n "$nl$fv" ]; }; then
+         [ $a$c = autoauto ] || continue
+         b="--softness 0.1 --width 1e-2 --tol 1e-2"
+       fi
+       args="$b --geometry $g --young $y $nl $fv --method $m --assembly $a --compression $c"
+       "$SOFTDROP" solve $args --format json >"$tmp/j" 2>"$tmp/e"
+       rc=$?
+       if [ $m = fft ] && { [ $g = axi ] || [ $y != 90 ] || [ -n "$nl" ] || [ -n "$fv" ]; }; then
+         # refused as solve refuses it: exit 2, one line, nothing on stdout
+         [ $rc -eq 2 ] && [ ! -s "$tmp/j" ] && [ "$(wc -l <"$tmp/e")" -eq 1 ] &&
+           ok "refused: $args" || bad "$args: rc=$rc, expected 2 with one line"
+         continue
+       fi
+       want="$common"
+       [ $g = axi ] && want="$want volume" || want="$want area"
+       [ -n "$nl" ] && want="$want newton_iterations newton_total"
+       [ -n "$fv" ] && want="$want R_over_R0 dF_el dF_S dF_gamma dF_total"
+       if { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" json "$tmp/j" $want); then
+         # the echo names what was used
+         used=dense
+         if [ $m = fft ]; then used=none
+         elif [ $a = sparse ] && [ -z "$nl" ]; then used=sparse; fi
+         if grep -q "\"assembly\": \"$used\"" "$tmp/j"; then ok "$args: $r"
+         else bad "$args: assembly echo $(grep -o '"assembly": "[a-z]*"' "$tmp/j"), used $used"; fi
+       else
+         bad "$args: rc=$rc $r $(head -c 300 "$tmp/e")"
+       fi
+      done
+     done
+    done
+   done
+  done
+ done
+done
+
+# the rigid solid, and the text never written as JSON garbage
+for g in 2d axi; do
+  for fv in "" --fixed-volume; do
+    "$SOFTDROP" solve --softness 0 --young 60 --geometry $g $fv --format json >"$tmp/j" 2>"$tmp/e"
+    rc=$?
+    [ $rc -eq 0 ] && r=$("$READ" json "$tmp/j") && grep -q '"assembly": "none"' "$tmp/j" &&
+      ok "rigid $g $fv: $r" || bad "rigid $g $fv: rc=$rc $r"
+  done
+done
+
+# sweep tables: every format, the longest rows (--fixed-volume --nonlinear)
+# and failed rows (the rigid solid cannot hold a volume that needs R <
+# R0/2: softness 0 to a value is fine; here the Brent bracket fails)
+for t in tsv csv jsonl; do
+  for extra in "" "--fixed-volume --nonlinear" "--geometry axi --young 60" "--method fft"; do
+    "$SOFTDROP" sweep $base $extra --from 1e-2 --to 1 --points 2 --table $t >"$tmp/s" 2>"$tmp/e"
+    rc=$?
+    if { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" $t "$tmp/s" geometry status); then
+      n=$(grep -c . "$tmp/s")
+      [ $t = jsonl ] && want=2 || want=3
+      [ "$n" -eq $want ] && ok "sweep --table $t $extra: $r" || bad "sweep --table $t $extra: $n lines"
+    else bad "sweep --table $t $extra: rc=$rc $r $(head -c 200 "$tmp/e")"; fi
+  done
+  # --vary young keeps the varied value in every row, failed or not
+  "$SOFTDROP" sweep $base --vary young --from 60 --to 120 --points 3 --linear --table $t >"$tmp/s" 2>"$tmp/e"
+  rc=$?
+  if r=$("$READ" $t "$tmp/s" young); then
+    if [ $t = jsonl ]; then ys=$(grep -o '"young": [0-9.]*' "$tmp/s" | cut -d' ' -f2 | tr '\n' ' ')
+    else ys=$(awk -F'[\t,]' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "young") c = i; next } { printf "%s ", $c }' "$tmp/s"); fi
+    [ "$ys" = "60 90 120 " ] && ok "sweep --vary young --table $t: young column $ys" ||
+      bad "sweep --vary young --table $t: young column '$ys'"
+  else bad "sweep --vary young --table $t: $r"; fi
+done
+
+# failed rows (inputs and status only) still read strictly and keep every
+# input: a sweep under an address-space limit its solves do not fit in
+# (not under the sanitizers, whose shadow memory needs more)
+( ulimit -v 150000 2>/dev/null && "$SOFTDROP" sweep $base --vary young --from 60 --to 80 --points 2 --linear >"$tmp/s" 2>"$tmp/e" )
+if grep -q 'failed$' "$tmp/s" 2>/dev/null; then
+  r=$("$READ" tsv "$tmp/s" young nonlinear status) && ok "failed sweep rows: $r" || bad "failed rows: $r"
+  cols=$(awk -F'\t' '/failed$/ { printf "%s,%s ", $8, $9 }' "$tmp/s")
+  [ "$cols" = "60,0 80,0 " ] && ok "failed rows keep young and nonlinear ($cols)" || bad "failed rows young,nonlinear: '$cols'"
+else
+  for k in 1 2; do echo "skip: failed sweep rows (no failed row under ulimit -v here: $(head -c 100 "$tmp/e"))"; pass=$((pass + 1)); done
+fi
+
+# the profile table: finite everywhere, A = 0 included (h' at x = 1)
+for g in 2d axi; do
+  for y in 90 60; do
+    rm -f "$tmp/p"
+    "$SOFTDROP" solve --geometry $g --young $y --width 0 --softness 0.1 --tol 1e-5 --profile "$tmp/p" >/dev/null 2>"$tmp/e"
+    rc=$?
+    { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" profile "$tmp/p") && ok "profile $g young $y A = 0: $r" ||
+      bad "profile $g young $y A = 0: rc=$rc $r $(cat "$tmp/e")"
+  done
+done
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
