@@ -56,7 +56,7 @@ tests_example_CPPFLAGS = -I$(srcdir)/src
 tests_example_LDADD = $(SD_LIBS)
 tests_strict_read_SOURCES = tests/strict_read.c
 tests_strict_read_LDADD = -lm
-tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usage.c src/cli/profile_file.c src/cli/cli.h
+tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usage.c src/cli/profile_file.c src/cli/output.c src/cli/cli.h
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 

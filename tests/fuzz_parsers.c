@@ -1,6 +1,9 @@
 /* fuzz_parsers.c: a libFuzzer target for the three readers of untrusted
  * text: scene files, the command-line options, and the profile files of
- * validate --against.  The first byte picks the reader.  Built with clang
+ * validate --against; the scenes they accept then drive the output
+ * writers (text, JSON, and the three sweep tables with every status, for
+ * every --nonlinear/--fixed-volume/--geometry combination) with result
+ * numbers taken from the input bytes.  The first byte picks the reader.  Built with clang
  * -fsanitize=fuzzer,address,undefined in .ci/run (bounded time); with
  * -DFUZZ_REGRESSION_MAIN it replays the files given (tests/fuzz_corpus, a
  * found input becomes a file there) in make check. */
@@ -18,6 +21,41 @@ static void defaults(cli_options *o)
   o->fft_far_field = "subtract";
 }
 
+static void drive_writers(const cli_options *o0, const uint8_t *d, size_t n)
+{
+  sd_result r;
+  memset(&r, 0, sizeof r);
+  double *v[] = {&r.theta, &r.theta_sl, &r.theta_sv, &r.theta_s, &r.epsilon, &r.h0, &r.h1,
+                 &r.F_el, &r.F_S, &r.F_gamma, &r.area, &r.volume, &r.seconds,
+                 &r.error_estimate, &r.rcond, &r.ferr, &r.R_over_R0, &r.dF_el, &r.dF_S,
+                 &r.dF_gamma, &r.dF_total};
+  for (size_t i = 0; i < sizeof v / sizeof v[0] && (i + 1) * 8 <= n; i++)
+    memcpy(v[i], d + 8 * i, 8);
+  r.unknowns = n;
+  r.nodes = 3 * n;
+  r.newton_iterations = (int)(n % 7);
+  FILE *out = fopen("/dev/null", "w");
+  if (!out)
+    return;
+  static const char *const status[] = {"ok", "tol", "failed"};
+  for (int k = 0; k < 8; k++) {
+    cli_options o = *o0;
+    o.scene.nonlinear = k & 1;
+    o.scene.fixed_volume = (k >> 1) & 1;
+    o.scene.geometry = (k >> 2) & 1 ? SD_GEOMETRY_AXI : SD_GEOMETRY_2D;
+    o.format = FORMAT_TEXT;
+    cli_print_result(out, &o, &r);
+    o.format = FORMAT_JSON;
+    cli_print_result(out, &o, &r);
+    for (int t = TABLE_TSV; t <= TABLE_JSONL; t++) {
+      cli_print_header(out, &o, t);
+      for (int s = 0; s < 3; s++)
+        cli_print_row(out, &o, &r, t, status[s]);
+    }
+  }
+  fclose(out);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
   if (size < 2)
@@ -33,8 +71,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!f)
       return 0;
     if (mode == 0) {
-      if (cli_read_scene_stream(&o, f, "fuzz") == 0)
-        sd_scene_check(&o.scene, msg, sizeof msg);
+      if (cli_read_scene_stream(&o, f, "fuzz") == 0 && sd_scene_check(&o.scene, msg, sizeof msg) == 0)
+        drive_writers(&o, data, size);
     } else {
       cli_profile p;
       if (cli_read_profile(f, "fuzz", &p, msg, sizeof msg) == 0)
@@ -62,8 +100,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   }
   argv[argc] = NULL;
   int help;
-  if (cli_parse_solve(argc, argv, 1, &o, &help) == 0 && !help)
-    sd_scene_check(&o.scene, msg, sizeof msg);
+  if (cli_parse_solve(argc, argv, 1, &o, &help) == 0 && !help &&
+      sd_scene_check(&o.scene, msg, sizeof msg) == 0)
+    drive_writers(&o, data, size);
   free(buf);
   return 0;
 }
