@@ -8,17 +8,24 @@ if ! command -v gnuplot >/dev/null 2>&1; then
   echo "make figures: gnuplot is not installed (apt-get install gnuplot-nox); no figures drawn"
   exit 0
 fi
+# a sweep exits 1 when a scene missed --tol (its row says so, status tol);
+# anything else (bad input, a crash) stops the figures
+sweep() {
+  rc=0
+  "$sd" sweep "$@" || rc=$?
+  [ $rc -le 1 ] || { echo "make figures: softdrop sweep $* failed (exit $rc)" >&2; exit 1; }
+}
 for S in 0.01 0.1 1 10; do
   "$sd" solve --scene "$src/fig2.scene" --softness $S --profile "$out/fig2_S$S.prof" >/dev/null
 done
-"$sd" sweep --scene "$src/fig3.scene" --from 1e-8 --to 1e4 --points 49 --output "$out/fig3.tsv" || true
-"$sd" sweep --scene "$src/fig3.scene" --geometry axi --from 1e-8 --to 1e4 --points 49 --output "$out/fig3_axi.tsv" || true
-"$sd" sweep --scene "$src/fig4a.scene" --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a.tsv" || true
-"$sd" sweep --scene "$src/fig4a.scene" --geometry axi --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a_axi.tsv" || true
-"$sd" sweep --scene "$src/fig4b.scene" --from 1e-3 --to 1e2 --points 21 --output "$out/fig4b.tsv" || true
+sweep --scene "$src/fig3.scene" --from 1e-8 --to 1e4 --points 49 --output "$out/fig3.tsv"
+sweep --scene "$src/fig3.scene" --geometry axi --from 1e-8 --to 1e4 --points 49 --output "$out/fig3_axi.tsv"
+sweep --scene "$src/fig4a.scene" --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a.tsv"
+sweep --scene "$src/fig4a.scene" --geometry axi --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a_axi.tsv"
+sweep --scene "$src/fig4b.scene" --from 1e-3 --to 1e2 --points 21 --output "$out/fig4b.tsv"
 for Y in 60 90 120; do
-  "$sd" sweep --scene "$src/young.scene" --young $Y --from 1e-6 --to 1e4 --points 21 --output "$out/young$Y.tsv" || true
-  "$sd" sweep --scene "$src/young.scene" --young $Y --nonlinear --from 1e-6 --to 1e4 --points 21 --output "$out/young${Y}_nl.tsv" || true
+  sweep --scene "$src/young.scene" --young $Y --from 1e-6 --to 1e4 --points 21 --output "$out/young$Y.tsv"
+  sweep --scene "$src/young.scene" --young $Y --nonlinear --from 1e-6 --to 1e4 --points 21 --output "$out/young${Y}_nl.tsv"
 done
 gnuplot -e "dir='$out'" "$src/figures.gp"
 echo "make figures: wrote $out/fig2.png fig3.png fig4a.png fig4b.png young.png"

@@ -321,6 +321,18 @@ said=$(sed -n 's/.*: \([0-9]*\) of 2 rows written.*/\1/p' "$tmp/ie")
   ok "SIGINT during an ordered sweep: $rows of 2 rows kept, as said ($(cat "$tmp/ie"))" || bad "ordered SIGINT: rc=$rc rows=$rows said '$said' $(cat "$tmp/ie")"
 "$SOFTDROP" sweep --tol 1e-4 --from 1e-3 --to 1 --points 3 >/dev/full 2>"$tmp/fe"; rc=$?
 [ $rc -eq 2 ] && [ "$(wc -l <"$tmp/fe")" -eq 1 ] && ok "sweep >/dev/full: one line ($(cat "$tmp/fe"))" || bad "sweep >/dev/full: rc=$rc $(cat "$tmp/fe")"
+# a write error on the table (a file-size limit, SIGXFSZ ignored): one line
+# saying how many rows the file really holds, and only whole rows in it
+rm -f "$scratch/x.tsv.partial"
+( trap '' XFSZ; ulimit -f 2 2>/dev/null && "$SOFTDROP" sweep --tol 1e-4 --width 0 --from 1e-3 --to 1 --points 12 --output "$scratch/x.tsv" 2>"$tmp/xe" ); rc=$?
+if [ -s "$tmp/xe" ] || [ $rc -ne 0 ]; then
+  held=$(sed -n 's/.*holds \([0-9]*\) of 12 rows.*/\1/p' "$tmp/xe")
+  lines=$(wc -l <"$scratch/x.tsv.partial" 2>/dev/null)
+  lastnl=$(tail -c 1 "$scratch/x.tsv.partial" | od -An -c | tr -d ' ')
+  [ $rc -eq 2 ] && [ "$(wc -l <"$tmp/xe")" -eq 1 ] && [ -n "$held" ] && [ "$lines" -eq $((held + 1)) ] && [ "$lastnl" = '\n' ] &&
+    ok "write error: one line, the file holds what it says ($(cat "$tmp/xe"))" ||
+    bad "write error: rc=$rc lines=$lines held='$held' last='$lastnl' $(cat "$tmp/xe")"
+else echo "skip: write error (ulimit -f not usable here)"; pass=$((pass + 1)); fi
 
 # messages and exit codes
 expect_bad "is a directory" --scene "$scratch/dir"
