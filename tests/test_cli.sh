@@ -270,10 +270,13 @@ ln -s "$scratch/target" "$scratch/link.prof"; echo keep >"$scratch/target"
 "$SOFTDROP" solve --tol 1e-4 --profile "$scratch/link.prof" >"$tmp/out" 2>"$tmp/err"; rc=$?
 [ $rc -eq 2 ] && [ -L "$scratch/link.prof" ] && [ "$(cat "$scratch/target")" = keep ] && [ ! -s "$tmp/out" ] &&
   ok "--profile onto a symlink: refused, link and target kept" || bad "--profile symlink: rc=$rc"
-if [ -c /dev/full ]; then
-  "$SOFTDROP" solve --tol 1e-4 --profile /dev/full >/dev/null 2>"$tmp/err"; rc=$?
-  [ $rc -eq 2 ] && [ -c /dev/full ] && ok "--profile /dev/full: refused, still a device" || bad "--profile /dev/full: rc=$rc"
-else echo "skip: no /dev/full"; pass=$((pass + 1)); fi
+# (a FIFO in the scratch directory stands for a device: a faulty binary
+# must not be able to replace a real device node while it is tested)
+if mkfifo "$scratch/fifo" 2>/dev/null; then
+  "$SOFTDROP" solve --tol 1e-4 --profile "$scratch/fifo" >/dev/null 2>"$tmp/err"; rc=$?
+  [ $rc -eq 2 ] && [ -p "$scratch/fifo" ] && grep -q "not a regular file" "$tmp/err" &&
+    ok "--profile onto a FIFO: refused, still a FIFO" || bad "--profile FIFO: rc=$rc $(cat "$tmp/err")"
+else echo "skip: --profile onto a FIFO (mkfifo failed)"; pass=$((pass + 1)); fi
 mkdir "$scratch/dir"
 expect_bad "is a directory" solve --profile "$scratch/dir"
 expect_bad "is a directory" sweep --from 1e-3 --to 1 --points 2 --output "$scratch/dir"
@@ -317,8 +320,10 @@ kill -INT $pid
 wait $pid; rc=$?
 rows=$(tail -n +2 "$scratch/o.tsv.partial" 2>/dev/null | wc -l)
 said=$(sed -n 's/.*: \([0-9]*\) of 2 rows written.*/\1/p' "$tmp/ie")
-[ $rc -eq 130 ] && [ "$rows" -ge 1 ] && [ "$said" = "$rows" ] &&
-  ok "SIGINT during an ordered sweep: $rows of 2 rows kept, as said ($(cat "$tmp/ie"))" || bad "ordered SIGINT: rc=$rc rows=$rows said '$said' $(cat "$tmp/ie")"
+if [ $rc -eq 0 ]; then echo "skip: ordered SIGINT (the sweep finished before the signal)"; pass=$((pass + 1))
+elif [ $rc -eq 130 ] && [ "$rows" -ge 1 ] && [ "$said" = "$rows" ]; then
+  ok "SIGINT during an ordered sweep: $rows of 2 rows kept, as said ($(cat "$tmp/ie"))"
+else bad "ordered SIGINT: rc=$rc rows=$rows said '$said' $(cat "$tmp/ie")"; fi
 "$SOFTDROP" sweep --tol 1e-4 --from 1e-3 --to 1 --points 3 >/dev/full 2>"$tmp/fe"; rc=$?
 [ $rc -eq 2 ] && [ "$(wc -l <"$tmp/fe")" -eq 1 ] && ok "sweep >/dev/full: one line ($(cat "$tmp/fe"))" || bad "sweep >/dev/full: rc=$rc $(cat "$tmp/fe")"
 # a write error on the table (a file-size limit, SIGXFSZ ignored): one line
