@@ -258,6 +258,11 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
     return st;
   }
   size_t i1 = (size_t)llround(1.0 / g.dx), half = n / 2;
+  if (i1 + 8 >= half) { /* x = 1 not inside the grid, with room for the search */
+    free(g.h);
+    free(g.dh);
+    return SD_EINVAL;
+  }
   double c = sc->gamma_ratio, mw, md;
   if (sc->width == 0.0 && grid_extrema) {
     size_t jw = 0, jd = i1;

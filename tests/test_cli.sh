@@ -3,6 +3,7 @@
 # keys, and bad input (exit 2, one line on stderr naming the option,
 # nothing on stdout, no file created or overwritten).
 SOFTDROP=${SOFTDROP:-./src/softdrop}
+STRICT_READ=${STRICT_READ:-./tests/strict_read}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 pass=0 fail=0
@@ -243,12 +244,19 @@ done
 [ $rc -eq 1 ] && [ "$(wc -l <"$tmp/ve")" -eq 1 ] && ok "validate --young: exit 1 says why ($(cat "$tmp/ve"))" ||
   bad "validate --young: rc=$rc stderr '$(cat "$tmp/ve")'"
 
-# the minimizer of the FFT slope extremum never aborts
-"$SOFTDROP" solve --method fft --grid 64 --period 1 --width 1e-2 --tol 1e-2 --format json >"$tmp/f" 2>"$tmp/fe"; rc=$?
-{ [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && grep -q '"theta": ' "$tmp/f" && ok "fft --grid 64 --period 1 --width 1e-2: exit $rc, no abort" ||
-  bad "fft --grid 64 --period 1: rc=$rc $(cat "$tmp/fe")"
-"$SOFTDROP" sweep --method fft --grid 64 --period 1 --width 1e-2 --tol 1e-2 --from 1e-3 --to 1 --points 2 --output "$scratch/f.tsv" >/dev/null 2>&1; rc=$?
-[ $rc -le 1 ] && [ "$(wc -l <"$scratch/f.tsv")" -eq 3 ] && ok "fft sweep with that grid: both rows" || bad "fft sweep: rc=$rc"
+# a grid whose estimate grids miss the contact line is refused before the
+# solve (it read past the grid, and GSL's minimizer aborted the process)
+expect_bad "inside the estimate's grid" solve --method fft --grid 64 --period 1 --width 1e-2 --tol 1e-2
+expect_bad "inside the estimate's grid" solve --method fft --grid 32 --period 2 --width 1e-2 --tol 1e-2
+expect_bad "inside the estimate's grid" sweep --method fft --grid 64 --period 1 --width 1e-2 --tol 1e-2 --from 1e-3 --to 1 --points 2 --output "$scratch/f.tsv"
+[ ! -e "$scratch/f.tsv.partial" ] && ok "refused fft sweep leaves no .partial" || bad "refused fft sweep left a .partial"
+# coarse but legal grids: exit 0 or 1, never a signal
+for g in "64 8" "128 4" "256 16"; do
+  set -- $g
+  "$SOFTDROP" solve --method fft --grid $1 --period $2 --width 1e-2 --tol 1e-2 --format json >"$tmp/f" 2>"$tmp/fe"; rc=$?
+  [ $rc -le 1 ] && "$STRICT_READ" json "$tmp/f" theta >/dev/null && ok "fft --grid $1 --period $2: exit $rc, JSON whole" ||
+    bad "fft --grid $1 --period $2: rc=$rc $(head -c 200 "$tmp/fe")"
+done
 
 # out of memory is a clean exit 1, never a spin or a crash (not under the
 # sanitizers: their shadow memory does not fit under these limits)

@@ -29,6 +29,14 @@ int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t l
              *n, *L);
     return EXIT_INPUT;
   }
+  /* the estimate's grid of half the points over half the period must hold
+   * x = 1 with the 8 points the slope search keeps from its end */
+  if (!((double)*n / (2.0 * *L) + 8.0 < (double)(*n / 4))) {
+    double Lmin = *n / 4 > 8 ? (double)*n / (2.0 * (double)(*n / 4 - 8)) : INFINITY;
+    snprintf(err, len, "--grid N and --period L must leave the contact line inside the estimate's grid of N/2 points over L/2: N/(2L) + 8 < N/4; got N = %zu, L = %.17g (%s%.3g)",
+             *n, *L, isfinite(Lmin) ? "take L > " : "N too small for any L; N >= 64 with L > ", isfinite(Lmin) ? Lmin : 4.0);
+    return EXIT_INPUT;
+  }
   double need = 1.5 * sd_fft_memory(*n) + 16.0 * (*n / 2 + 1);
   double have = sd_memory_available();
   if (need > have) {
