@@ -223,9 +223,10 @@ expect_bad "--young other than 90 with --method fft" sweep --method fft --vary y
 # A = 0: h' at x = 1 is a number (the mean of the two sides), and validate
 # takes softdrop's own four-column file
 "$SOFTDROP" solve --width 0 --softness 0.1 --tol 1e-6 --profile "$tmp/a0.prof" >/dev/null 2>&1
-if ! grep -qi nan "$tmp/a0.prof" && "$SOFTDROP" validate --width 0 --softness 0.1 --tol 1e-6 --against "$tmp/a0.prof" >"$tmp/va" 2>&1; then
-  ok "A = 0 profile: no NaN, validate --against reads it"
-else bad "A = 0 profile: $(grep -ci nan "$tmp/a0.prof") NaN lines; validate: $(tail -1 "$tmp/va")"; fi
+if ! grep -qi nan "$tmp/a0.prof" && "$SOFTDROP" validate --width 0 --softness 0.1 --tol 1e-6 --against "$tmp/a0.prof" >"$tmp/va" 2>&1 &&
+   dmax=$(awk '/^max \|h. - h._bie\|/ { print $5 }' "$tmp/va") && awk -v d="$dmax" 'BEGIN { exit !(d + 0 < 1e-9) }'; then
+  ok "A = 0 profile: no NaN, validate --against reads it (max |h' - h'_bie| $dmax)"
+else bad "A = 0 profile: $(grep -ci nan "$tmp/a0.prof") NaN lines; validate: $(grep "h' - h'" "$tmp/va")"; fi
 
 # validate does not say 'agree' when a method missed --tol
 "$SOFTDROP" validate --softness 10 --width 1e-3 --tol 1e-4 >"$tmp/v" 2>"$tmp/ve"; rc=$?

@@ -103,6 +103,14 @@ static int against_file(const cli_options *o, const char *path)
   }
   double s = sin(r.theta), hmax = 0, amax = 0, xa = 0, rmax = 0, xr = 0, dmax = 0, xd = 0;
   double uw = -INFINITY, ud = INFINITY;
+  /* A = 0: h' jumps at x = 1; there the mean of the one-sided limits, as
+   * softdrop's own profiles give it (the linear model: A = 0 excludes
+   * --nonlinear) */
+  double mean1 = 0.0;
+  if (sol && o->scene.width == 0.0) {
+    double mw, md, uwet, udry;
+    mean1 = sd_contact_slopes(sol, &mw, &uwet, &md, &udry) == SD_SUCCESS ? 0.5 * s * (mw + md) : NAN;
+  }
   for (size_t i = 0; i < n; i++) {
     double u = x[i] - 1.0;
     double hb = sol ? s * sd_solution_height(sol, u, ws) : 0.0;
@@ -111,7 +119,7 @@ static int against_file(const cli_options *o, const char *path)
     if (e > amax) { amax = e; xa = x[i]; }
     if (fabs(hb) > 0 && e / fabs(hb) > rmax) { rmax = e / fabs(hb); xr = x[i]; }
     if (has_slope) {
-      double db = sol ? s * sd_solution_slope(sol, u == 0.0 && o->scene.width == 0.0 ? -1e-300 : u) : 0.0;
+      double db = !sol ? 0.0 : (u == 0.0 && o->scene.width == 0.0) ? mean1 : s * sd_solution_slope(sol, u);
       if (fabs(d[i] - db) > dmax) { dmax = fabs(d[i] - db); xd = x[i]; }
       if (x[i] <= 1.0 && d[i] > uw) uw = d[i];
       if (x[i] >= 1.0 && d[i] < ud) ud = d[i];
