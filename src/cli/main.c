@@ -5,8 +5,22 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
+#include <unistd.h>
+#include <sys/resource.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
+
+/* the temporary profile file while the solve runs: removed on SIGINT or
+ * SIGTERM, before the signal takes its default course */
+static const char *volatile pending_tmp = NULL;
+static void drop_pending(int sig)
+{
+  if (pending_tmp)
+    unlink(pending_tmp);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
 
 static int cmd_solve(int argc, char **argv, int first)
 {
@@ -20,6 +34,21 @@ static int cmd_solve(int argc, char **argv, int first)
   sd_solution *sol = NULL;
   sd_mesh *mesh = NULL;
   int status;
+  cli_outfile of;
+  memset(&of, 0, sizeof of);
+  of.fd = -1;
+  /* the profile's file is created before the solve, so that a bad path
+   * costs nothing */
+  if (o.profile && o.scene.method != SD_METHOD_FFT &&
+      cli_outfile_open(&of, "--profile", o.profile, msg, sizeof msg)) {
+    fprintf(stderr, "softdrop: %s\n", msg);
+    return EXIT_INPUT;
+  }
+  if (of.tmp) {
+    pending_tmp = of.tmp;
+    signal(SIGINT, drop_pending);
+    signal(SIGTERM, drop_pending);
+  }
   if (o.scene.method == SD_METHOD_FFT) {
     size_t n;
     double L;
@@ -48,6 +77,7 @@ static int cmd_solve(int argc, char **argv, int first)
     return EXIT_INPUT;
   }
   if (status != SD_SUCCESS && status != SD_ETOL) {
+    cli_outfile_discard(&of);
     fprintf(stderr, "softdrop: solve failed: %s%s%s\n", sd_strerror(status),
             r.stage ? ", in the " : "", r.stage ? r.stage : "");
     return EXIT_TOL;
@@ -57,10 +87,11 @@ static int cmd_solve(int argc, char **argv, int first)
     /* sol is NULL for the rigid solid: a flat profile */
     sd_profile *p = sd_profile_alloc(sol, r.theta, r.h1);
     if (!p) {
+      cli_outfile_discard(&of);
       fprintf(stderr, "softdrop: --profile: out of memory\n");
       rc = EXIT_TOL;
     } else if (p) {
-      if (cli_write_profile(o.profile, &o, &r, p, msg, sizeof msg)) {
+      if (cli_write_profile(&of, &o, &r, p, msg, sizeof msg)) {
         fprintf(stderr, "softdrop: %s\n", msg);
         sd_profile_free(p);
         sd_solution_free(sol);
@@ -70,6 +101,7 @@ static int cmd_solve(int argc, char **argv, int first)
       sd_profile_free(p);
     }
   }
+  pending_tmp = NULL;
   cli_print_result(stdout, &o, &r);
   if (status == SD_ETOL) {
     if (r.ferr > o.scene.tol)
@@ -87,16 +119,37 @@ static int cmd_solve(int argc, char **argv, int first)
 }
 
 static int dispatch(int argc, char **argv);
+int cli_stdout_reported = 0;
+
+/* Under an address-space limit (ulimit -v) OpenBLAS's worker threads
+ * each map a 128 MB buffer at start-up; when that fails the worker retries
+ * for ever (100 % CPU) and the exit waits for it.  So under a limit of
+ * 1 GB or less softdrop runs itself again with one BLAS thread (the
+ * systems it factors are small, the cost is minor); the library then
+ * checks that the buffer of the calling thread fits before each linear
+ * solve (memory.c) and reports "out of memory" when it does not. */
+static void one_blas_thread_under_limit(char **argv)
+{
+  struct rlimit rl;
+  if (getenv("SOFTDROP_BLAS_LIMITED") || getrlimit(RLIMIT_AS, &rl) != 0 ||
+      rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > (rlim_t)1 << 30)
+    return;
+  setenv("SOFTDROP_BLAS_LIMITED", "1", 1);
+  setenv("OPENBLAS_NUM_THREADS", "1", 1);
+  execv("/proc/self/exe", argv);
+  /* no /proc: go on as we are */
+}
 
 /* a full disk or a closed pipe must not pass for success */
 int main(int argc, char **argv)
 {
+  one_blas_thread_under_limit(argv);
   /* GSL's failures come back as status codes; the handler is one for the
    * process, so it is switched off once here, before a sweep's threads
    * (each library call saves and restores it) */
   gsl_set_error_handler_off();
   int rc = dispatch(argc, argv);
-  if (fflush(stdout) != 0 || ferror(stdout)) {
+  if ((fflush(stdout) != 0 || ferror(stdout)) && !cli_stdout_reported) {
     fprintf(stderr, "softdrop: cannot write the standard output: %s\n", strerror(errno ? errno : EIO));
     return EXIT_INPUT;
   }

@@ -68,7 +68,8 @@ void cli_usage(FILE *out, const char *command)
     "scene options (units: R the drop half-width; gamma the liquid tension):\n"
     "  --geometry 2d|axi     2D drop (two contact lines) or axisymmetric drop\n"
     "                        (contact line at r = 1; volume for area)    [2d]\n"
-    "  --softness S          gamma/(E R): 0 (rigid) or 1e-12 .. 1e8        [1]\n"
+    "  --softness S          gamma/(E R): 0 (rigid: flat, theta = Young's)\n"
+    "                        or 1e-12 .. 1e8                              [1]\n"
     "  --gamma-ratio C       gamma/gamma_s in [1e-3, 1]                    [0.1]\n"
     "  --width A             a/R: 0 (Dirac line forces) or 1e-12 .. 0.1    [1e-5]\n"
     "  --tol T               target relative accuracy, 1e-12 .. 1e-2       [1e-8]\n"
@@ -77,7 +78,9 @@ void cli_usage(FILE *out, const char *command)
     "                        (subtract the periodic images of the algebraic far\n"
     "                        field, or the paper's plain method), --grid N and\n"
     "                        --period L (half-period) instead of the automatic\n"
-    "                        choice; a grid that does not fit in memory is refused.\n"
+    "                        choice (bie refuses these three); a grid that does\n"
+    "                        not fit in memory, or whose halved estimate grid\n"
+    "                        misses x = 1 (N/(2L) + 8 < N/4), is refused.\n"
     "                        With A = 0 the FFT takes h' at x = 1 (the mean of the\n"
     "                        two sides) and the exact jump -c sin(theta): the grid\n"
     "                        extrema converge to the Gibbs overshoot instead.  [bie]\n"
@@ -115,7 +118,15 @@ void cli_usage(FILE *out, const char *command)
     "error_estimate compares the reported solve with one on a coarser mesh,\n"
     "or is ferr (what the rounding of the linear solve costs) if larger;\n"
     "when it exceeds --tol the numbers are printed, a warning goes to stderr\n"
-    "and the exit status is 1.  Bad input: exit 2, nothing on stdout.\n");
+    "and the exit status is 1.  Bad input: exit 2, nothing on stdout.\n"
+    "\n"
+    "Very soft solids (k = 3 S / (2 C) >= 1): the floating lens is split off\n"
+    "in closed form, so the tiny h(1) keeps its digits; what is left is a free\n"
+    "constant of the heights, read off the far field, that limits h(1) to about\n"
+    "1e-22 k^2 relative for A = 0 and small A (2D: tol 1e-8 out of reach from\n"
+    "S ~ 1e6 at C = 0.1, S ~ 1e4 at C = 1e-3), and axisymmetric scenes with\n"
+    "A > 0 beyond k ~ 1e4 are not split yet: such scenes exit 1 and the\n"
+    "estimate says how far off they are.\n");
 }
 
 int cli_not_yet(const cli_options *o, char *err, size_t len)
