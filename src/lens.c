@@ -339,8 +339,9 @@ double sd_lens_height(const sd_lens *lens, double u)
   if (lens->axi) /* the cut tail's potential is O(k / L^2) relative: nil */
     return u < 0.0 ? 0.5 * lens->c_wet * u * (2.0 + u) : 0.0;
   double L = lens->x_trunc, z = (1.0 + u) / L;
-  double J = z < 1e-4 ? -z * z / 3.0
-                      : ((1.0 + z) * log1p(z) - (1.0 - z) * log1p(-z)) / z - 2.0;
+  /* (1 - z) ln(1 - z) -> 0 at the mesh's end itself (profiles go there) */
+  double one_z = z < 1.0 ? (1.0 - z) * log1p(-z) : 0.0;
+  double J = z < 1e-4 ? -z * z / 3.0 : ((1.0 + z) * log1p(z) - one_z) / z - 2.0;
   double cut = -lens->S * lens->coef * lens->tail / (M_PI * L) * (2.0 * log(L) + 2.0 + J);
   double l = u < 0.0 ? 0.5 * lens->c_wet * u * (2.0 + u) : 0.0;
   if (lens->width > 0.0) {
@@ -357,6 +358,8 @@ double sd_lens_tail_hilbert(const sd_lens *lens, double u)
   double L = lens->x_trunc, z = (1.0 + u) / L, z2 = z * z;
   /* (atanh(z)/z - 1)/z, odd in x like every Hilbert transform of an even
    * function */
+  if (z >= 1.0)
+    return 0.0; /* collocation nodes lie inside the mesh */
   double g = z < 1e-3 ? z / 3.0 + z * z2 / 5.0 + z * z2 * z2 / 7.0 : (atanh(z) / z - 1.0) / z;
   return -4.0 * lens->coef * lens->tail / (3.0 * M_PI * L * L) * g;
 }
