@@ -149,7 +149,13 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   res->nonzeros = sol->nonzeros;
   res->seconds_assembly = sol->seconds_assembly;
   res->seconds_factor = sol->seconds_factor;
-  if (!isfinite(res->h0) || !isfinite(res->h1))
+  /* every reported number finite, or the solve failed (a Young's angle of
+   * 1e-6 deg gave theta = 0 and F_gamma = 0/0, printed as -nan, exit 0) */
+  int axi = scene->geometry == SD_GEOMETRY_AXI;
+  if (!isfinite(res->h0) || !isfinite(res->h1) || !isfinite(res->theta) ||
+      !isfinite(res->theta_sl) || !isfinite(res->theta_sv) || !isfinite(res->F_el) ||
+      !isfinite(res->F_S) || !isfinite(res->F_gamma) ||
+      !isfinite(axi ? res->volume : res->area) || !(res->theta > 0.0))
     status = SD_ENAN;
   if (!status)
     res->stage = NULL;

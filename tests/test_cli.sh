@@ -308,6 +308,22 @@ t0=$(date +%s)
 t1=$(date +%s)
 [ $rc -eq 2 ] && [ $((t1 - t0)) -le 2 ] && ok "--profile /nonexistent-dir/p.txt: exit 2 in $((t1 - t0)) s, before the solve" ||
   bad "--profile bad path: rc=$rc after $((t1 - t0)) s"
+# what only solve writes is refused by the other commands, not ignored
+expect_bad "--profile is for solve" validate --profile "$scratch/vp.txt"
+expect_bad "--profile is for solve" bench --profile "$scratch/bp.txt"
+expect_bad "--format json is for solve" bench --format json
+expect_bad "--format json is for solve" sweep --format json --points 2
+[ ! -e "$scratch/vp.txt" ] && [ ! -e "$scratch/bp.txt" ] && ok "validate/bench --profile: no file written" || bad "validate/bench --profile wrote a file"
+# a FILE.partial already there (another sweep writing it, or an interrupted
+# one) is refused before any work, and left as it is
+echo "rows of another sweep" >"$scratch/st.tsv.partial"
+expect_bad "exists" sweep --from 1 --to 2 --points 2 --tol 1e-4 --output "$scratch/st.tsv"
+[ "$(cat "$scratch/st.tsv.partial")" = "rows of another sweep" ] && [ ! -e "$scratch/st.tsv" ] &&
+  ok "sweep --output: an existing FILE.partial is kept, no FILE written" || bad "existing .partial was replaced"
+# numbers that cannot be computed are a failed solve, never NaN on stdout
+"$SOFTDROP" solve --young 1e-6 --tol 1e-3 --format json >"$tmp/yn" 2>"$tmp/yne"; rc=$?
+[ $rc -eq 1 ] && ! grep -qi nan "$tmp/yn" && [ "$(wc -l <"$tmp/yne")" -eq 1 ] &&
+  ok "--young 1e-6: exit 1, one line, no NaN on stdout" || bad "--young 1e-6: rc=$rc $(head -c 200 "$tmp/yn")"
 # a planted symlink at FILE.partial is not followed
 echo secret >"$scratch/victim"; ln -s "$scratch/victim" "$scratch/s.tsv.partial"
 "$SOFTDROP" sweep --tol 1e-4 --from 1e-3 --to 1e-2 --points 2 --output "$scratch/s.tsv" >/dev/null 2>"$tmp/err"; rc=$?

@@ -317,6 +317,21 @@ int cli_setup(int argc, char **argv, int first, const char *command,
     *done = 1;
     return EXIT_OK;
   }
+  /* what only solve writes: refused elsewhere, not ignored */
+  const char *only_solve = NULL;
+  if (command && strcmp(command, "solve") && o->format == FORMAT_JSON)
+    only_solve = !strcmp(command, "sweep") ? "--format json is for solve (a sweep's table: --table jsonl)"
+                                           : "--format json is for solve";
+  else if (command && (!strcmp(command, "validate") || !strcmp(command, "bench")) && o->profile)
+    only_solve = "--profile is for solve";
+  if (only_solve) {
+    if (!strcmp(command, "sweep"))
+      fprintf(stderr, "softdrop: %s\n", only_solve);
+    else
+      fprintf(stderr, "softdrop: %s; %s writes text only\n", only_solve, command);
+    *done = 1;
+    return EXIT_INPUT;
+  }
   char msg[1024];
   if (cli_check_scene(o, command, msg, sizeof msg)) {
     fprintf(stderr, "softdrop: %s\n", msg);

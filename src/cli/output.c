@@ -305,10 +305,12 @@ void cli_outfile_discard(cli_outfile *of)
   of->tmp = NULL;
 }
 
-/* FILE.partial for the rows of a sweep, created exclusively: a stale
- * regular file of that name (an earlier interrupted run) is replaced, any
- * other kind of file refused; a name too long for the suffix falls back
- * to a temporary name in the same directory.  *part is malloc'ed. */
+/* FILE.partial for the rows of a sweep, created exclusively: whatever is
+ * there already is refused, a regular file too (another sweep may be
+ * writing it: replacing it lost that sweep's rows while it reported
+ * success), so that a second sweep on one --output stops before any work;
+ * a name too long for the suffix falls back to a temporary name in the
+ * same directory.  *part is malloc'ed. */
 int cli_partial_open(const char *output, char **part, char *err, size_t len)
 {
   *part = NULL;
@@ -319,35 +321,29 @@ int cli_partial_open(const char *output, char **part, char *err, size_t len)
     return -1;
   }
   snprintf(p, n + 16, "%s.partial", output);
-  for (int attempt = 0; attempt < 2; attempt++) {
-    int fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-    if (fd >= 0) {
-      *part = p;
-      return fd;
-    }
-    if (errno == ENAMETOOLONG) {
-      free(p);
-      fd = temp_next_to(output, &p);
-      if (fd < 0) {
-        snprintf(err, len, "--output: cannot create a file next to '%s': %s", output, strerror(errno));
-        return -1;
-      }
-      *part = p;
-      return fd;
-    }
-    struct stat st;
-    if (errno != EEXIST || lstat(p, &st) != 0 || !S_ISREG(st.st_mode) || attempt) {
-      if (errno == EEXIST)
-        snprintf(err, len, "--output: '%s' exists and is not a regular file (softdrop does not write through it)", p);
-      else
-        snprintf(err, len, "--output: cannot create '%s': %s", p, strerror(errno));
-      free(p);
+  int fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd >= 0) {
+    *part = p;
+    return fd;
+  }
+  if (errno == ENAMETOOLONG) {
+    free(p);
+    fd = temp_next_to(output, &p);
+    if (fd < 0) {
+      snprintf(err, len, "--output: cannot create a file next to '%s': %s", output, strerror(errno));
       return -1;
     }
-    unlink(p); /* a stale partial table: replaced by a new file */
+    *part = p;
+    return fd;
   }
+  struct stat st;
+  if (errno == EEXIST && lstat(p, &st) == 0 && S_ISREG(st.st_mode))
+    snprintf(err, len, "--output: '%s' exists: another sweep is writing it, or an interrupted one left it (remove it to start again)", p);
+  else if (errno == EEXIST)
+    snprintf(err, len, "--output: '%s' exists and is not a regular file (softdrop does not write through it)", p);
+  else
+    snprintf(err, len, "--output: cannot create '%s': %s", p, strerror(errno));
   free(p);
-  snprintf(err, len, "--output: cannot create '%s.partial'", output);
   return -1;
 }
 
