@@ -40,13 +40,14 @@ static double now(void)
 static int true_error(double S, double c, double A, const sd_result *r, double *e)
 {
   double k = 1.5 * S / c, h0, h1, mw = NAN, md = NAN, u0 = 0.0, u1 = 0.0;
-  int st = 0;
+  /* the soft quadratures' statuses are often EROUND at their 3e-15 request,
+   * with the values still the best they hold: not read */
   if (k >= 100.0) {
-    st |= ref_soft_height(S, c, A, 0.0, &h0);
-    st |= ref_soft_height(S, c, A, 1.0, &h1);
+    ref_soft_height(S, c, A, 0.0, &h0);
+    ref_soft_height(S, c, A, 1.0, &h1);
     if (A == 0.0) {
-      st |= ref_soft_slope(S, c, 0.0, 1.0, -1, &mw);
-      st |= ref_soft_slope(S, c, 0.0, 1.0, 1, &md);
+      ref_soft_slope(S, c, 0.0, 1.0, -1, &mw);
+      ref_soft_slope(S, c, 0.0, 1.0, 1, &md);
     }
     u0 = 1e-13 * fabs(h0); /* what the two soft references agree to */
     u1 = 1e-13 * fabs(h1);
@@ -63,7 +64,6 @@ static int true_error(double S, double c, double A, const sd_result *r, double *
     u0 = ref_gauss_height_unc(S, c, A, -1.0);
     u1 = ref_gauss_height_unc(S, c, A, 0.0);
   }
-  (void)st; /* the quadrature's status is often EROUND at its 3e-15 request */
   if (!isfinite(h0) || !isfinite(h1))
     return 0;
   double s = sin(r->theta);

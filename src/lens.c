@@ -46,52 +46,6 @@
 #include "softdrop.h"
 #include "internal.h"
 
-static void dawson_tails(double t, double *pole, double *moment);
-static double dawson_less_pole(double v, void *p);
-static double pieces(double (*f)(double, void *), double a, double b,
-                     const gsl_integration_glfixed_table *tab);
-#define LENS_FAR_T 20.0
-
-void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
-{
-  lens->x_trunc = x_trunc;
-  lens->failed = 0;
-  double Gw, Gd;
-  sd_scene_tensions(scene, &Gw, &Gd);
-  double S = scene->softness;
-  lens->axi = scene->geometry == SD_GEOMETRY_AXI;
-  lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K && !scene->nonlinear &&
-             (!lens->axi || scene->width == 0.0);
-  lens->c_wet = 1.0 / Gw;
-  lens->c_dry = 1.0 / Gd;
-  lens->width = scene->width;
-  lens->coef = lens->on ? 2.0 / (3.0 * M_PI * S * Gw) : 0.0;
-  lens->S = S;
-  /* p0 = coef (2/3 + A^2) / x^2 far out (the tail cut at the mesh's end) */
-  lens->tail = 1.0 + 1.5 * scene->width * scene->width;
-  lens->gl = NULL;
-  lens->pole_1 = 0.0;
-  if (lens->on && scene->width > 0.0) {
-    /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
-    lens->gl = gsl_integration_glfixed_table_alloc(20);
-    if (!lens->gl) {
-      lens->on = 0; /* the solve reports SD_ENOMEM */
-      lens->failed = 1;
-      return;
-    }
-    double pole, mom;
-    dawson_tails(LENS_FAR_T, &pole, &mom);
-    lens->pole_1 = pieces(dawson_less_pole, 1.0, LENS_FAR_T, lens->gl) + pole;
-  }
-}
-
-void sd_lens_free(sd_lens *lens)
-{
-  if (lens->gl)
-    gsl_integration_glfixed_table_free(lens->gl);
-  lens->gl = NULL;
-}
-
 /* x lam - 2 and (x^2 - 1) lam - 2x at x = 1 + u >= 0; beyond x = 2 by their
  * series in t = 1/x (both cancel there):
  *   x lam - 2 = 2 sum t^2n / (2n+1),
@@ -117,6 +71,8 @@ static void lens_parts(double u, double *a, double *b)
   *a = x * lam - 2.0;
   *b = u == 0.0 ? -2.0 : u * (2.0 + u) * lam - 2.0 * x;
 }
+
+#define LENS_FAR_T 20.0
 
 /* ---- the Gaussian's part (A > 0): E and H of the header, by 20-point
  * Gauss-Legendre on unit pieces up to v = 20 and the asymptotic series of
@@ -202,6 +158,46 @@ static double hat_H(const sd_lens *lens, double t)
     h = -a * E + 4.0 / M_PI * mom;
   }
   return t < 0.0 ? -h : h;
+}
+
+void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
+{
+  lens->x_trunc = x_trunc;
+  lens->failed = 0;
+  double Gw, Gd;
+  sd_scene_tensions(scene, &Gw, &Gd);
+  double S = scene->softness;
+  lens->axi = scene->geometry == SD_GEOMETRY_AXI;
+  lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K && !scene->nonlinear &&
+             (!lens->axi || scene->width == 0.0);
+  lens->c_wet = 1.0 / Gw;
+  lens->c_dry = 1.0 / Gd;
+  lens->width = scene->width;
+  lens->coef = lens->on ? 2.0 / (3.0 * M_PI * S * Gw) : 0.0;
+  lens->S = S;
+  /* p0 = coef (2/3 + A^2) / x^2 far out (the tail cut at the mesh's end) */
+  lens->tail = 1.0 + 1.5 * scene->width * scene->width;
+  lens->gl = NULL;
+  lens->pole_1 = 0.0;
+  if (lens->on && scene->width > 0.0) {
+    /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
+    lens->gl = gsl_integration_glfixed_table_alloc(20);
+    if (!lens->gl) {
+      lens->on = 0; /* the solve reports SD_ENOMEM */
+      lens->failed = 1;
+      return;
+    }
+    double pole, mom;
+    dawson_tails(LENS_FAR_T, &pole, &mom);
+    lens->pole_1 = pieces(dawson_less_pole, 1.0, LENS_FAR_T, lens->gl) + pole;
+  }
+}
+
+void sd_lens_free(sd_lens *lens)
+{
+  if (lens->gl)
+    gsl_integration_glfixed_table_free(lens->gl);
+  lens->gl = NULL;
 }
 
 /* Int_z^inf erfc, z >= 0 (its size, not its digits, matters beyond z = 3) */

@@ -236,6 +236,12 @@ void ref_scene(double S, double c, double A, struct ref_values *v)
     h0 = ref_gauss_height(S, c, A, -1.0);
     h1 = ref_gauss_height(S, c, A, 0.0);
   }
+  ref_values_from(c, mw, md, h0, h1, v);
+}
+
+void ref_values_from(double c, double mw, double md, double h0, double h1,
+                     struct ref_values *v)
+{
   v->theta = ref_theta(c, mw, md);
   double s = sin(v->theta);
   v->theta_sl = atan(s * mw);

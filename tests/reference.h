@@ -19,6 +19,10 @@ double ref_theta(double c, double mwet, double mdry);
  * angles (radians), h(0) and h(1) (units of R, with the sin theta factor) */
 struct ref_values { double theta, theta_sl, theta_sv, h0, h1; };
 void ref_scene(double S, double c, double A, struct ref_values *v);
+/* the same from one-sided (or extreme) slopes and heights per unit
+ * sin(theta): theta by the Neumann condition, then the angles and heights */
+void ref_values_from(double c, double mw, double md, double h0, double h1,
+                     struct ref_values *v);
 /* rounding bounds of the two height references (absolute) */
 double ref_dirac_height_unc(double S, double c, double x);
 double ref_gauss_height_unc(double S, double c, double A, double u);

@@ -47,9 +47,7 @@ static double soft_extremum(double S, double c, double A, int wet)
   return fmax(best, sign * m) * sign;
 }
 
-struct soft_ref { double theta, tsl, tsv, h0, h1; };
-
-static void soft_values(double S, double c, double A, struct soft_ref *v)
+static void soft_values(double S, double c, double A, struct ref_values *v)
 {
   double mw, md, h0, h1;
   if (A == 0.0) {
@@ -61,12 +59,7 @@ static void soft_values(double S, double c, double A, struct soft_ref *v)
   }
   ref_soft_height(S, c, A, 0.0, &h0);
   ref_soft_height(S, c, A, 1.0, &h1);
-  v->theta = ref_theta(c, mw, md);
-  double s = sin(v->theta);
-  v->tsl = atan(s * mw);
-  v->tsv = -atan(s * md);
-  v->h0 = s * h0;
-  v->h1 = s * h1;
+  ref_values_from(c, mw, md, h0, h1, v);
 }
 
 /* the solver against the soft reference: every number within its
@@ -76,10 +69,10 @@ static double one_scene(double S, double c, double A, double tol, int must_pass)
   sd_scene sc = test_scene(SD_GEOMETRY_2D, S, c, A, tol);
   sd_result r;
   int st = sd_solve_scene(&sc, &r);
-  struct soft_ref v;
+  struct ref_values v;
   soft_values(S, c, A, &v);
   double e = fmax(fabs(r.h0 - v.h0) / fabs(v.h0), fabs(r.h1 - v.h1) / fabs(v.h1));
-  e = fmax(e, fmax(fabs(r.theta - v.theta), fmax(fabs(r.theta_sl - v.tsl), fabs(r.theta_sv - v.tsv))));
+  e = fmax(e, fmax(fabs(r.theta - v.theta), fmax(fabs(r.theta_sl - v.theta_sl), fabs(r.theta_sv - v.theta_sv))));
   if (must_pass)
     check_true(st == SD_SUCCESS, "S=%g c=%g A=%g tol=%g: status %d, estimate %.2e",
                S, c, A, tol, st, r.error_estimate);
