@@ -284,7 +284,7 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
-  if (sol->height_offset != 0.0 && res->h1 != 0.0) {
+  if (sol->height_offset != 0.0 && res->h1 != 0.0 && sol->geometry == SD_GEOMETRY_AXI) {
     /* a soft solid (lens.c, solution.c): what is left of the heights' free
      * constant after the far field fixed it varies with the mesh and not
      * with the order, so two orders can agree by chance (the difference

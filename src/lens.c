@@ -403,7 +403,12 @@ double sd_lens_far_height(const sd_lens *lens, double u)
     double r = 1.0 + u;
     return 3.0 * lens->S / (16.0 * r * r * r);
   }
-  double eps = 2.0 * lens->c_dry / (3.0 * lens->S);
-  return 2.0 * lens->c_dry * eps / (3.0 * M_PI) * (1.0 + 1.5 * lens->width * lens->width) *
-         aux_g(eps * (1.0 + u));
+  /* the first two multipoles of the drop's forcing, fh(q)/q^2 = phi0 +
+   * phi1 q^2 + ..., phi0 = -(2/3)(1 + 3a), phi1 = a^2 + a + 1/15, a = A^2/2,
+   * against the kernel 1/(1 + k q): h1 = -(c/pi) (phi0 eps g(z) + phi1 eps^3
+   * I3(z)), z = eps x, I3 = 1/z^2 - g (the next term is O(1/x^4)) */
+  double eps = 2.0 * lens->c_dry / (3.0 * lens->S), x = 1.0 + u, z = eps * x;
+  double a = 0.5 * lens->width * lens->width, g = aux_g(z);
+  double phi0 = -(2.0 / 3.0) * (1.0 + 3.0 * a), phi1 = a * a + a + 1.0 / 15.0;
+  return lens->c_dry / M_PI * (phi1 * (eps / (x * x) - eps * eps * eps * g) - phi0 * eps * g);
 }

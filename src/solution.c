@@ -164,6 +164,7 @@ double sd_solution_slope(const sd_solution *sol, double u)
 
 static double height_potential(const sd_solution *sol, double u,
                                sd_kernel_workspace *ws);
+#define SD_FAR_MATCH 1e4 /* where the 2D far field fixes the heights' constant */
 
 double sd_solution_height(const sd_solution *sol, double u,
                           sd_kernel_workspace *ws)
@@ -193,8 +194,33 @@ void sd_solution_far_offset(sd_solution *sol)
     sol->height_offset = NAN; /* the heights come out NaN: SD_ENAN */
     return;
   }
-  double uf = sol->lens.x_trunc / 20.0 - 1.0;
-  sol->height_offset = height_potential(sol, uf, ws) - sd_lens_far_height(&sol->lens, uf);
+  if (sol->geometry == SD_GEOMETRY_AXI) {
+    double uf = sol->lens.x_trunc / 20.0 - 1.0;
+    sol->height_offset = height_potential(sol, uf, ws) - sd_lens_far_height(&sol->lens, uf);
+    sd_kernel_workspace_free(ws);
+    return;
+  }
+  /* 2D: h(1) = h(x_m) - Int_1^x_m h', the far field at x_m ~ 1e4 (two
+   * multipoles: 1e-16 h there) and the slopes, which keep their digits;
+   * the constant is what the potential at x = 1 differs from it */
+  const sd_mesh *m = sol->mesh;
+  double r[SD_MAX_ORDER], integral = 0.0, um = 0.0;
+  for (size_t j = 0; j < m->npanels; j++) {
+    if (m->ua[j] < 0.0)
+      continue;
+    const sd_rule *rule = m->prule[j];
+    double mid = 0.5 * (m->ua[j] + m->ub[j]), half = 0.5 * (m->ub[j] - m->ua[j]);
+    for (size_t q = 0; q < rule->order; q++) {
+      double u = mid + half * rule->t[q];
+      integral += half * rule->w[q] *
+                  (sd_solution_running(sol, j, u, ws, r) - sd_solution_forcing(sol, u));
+    }
+    um = m->ub[j];
+    if (um >= SD_FAR_MATCH - 1.0)
+      break;
+  }
+  integral /= sol->G_dry;
+  sol->height_offset = height_potential(sol, 0.0, ws) - (sd_lens_far_height(&sol->lens, um) - integral);
   sd_kernel_workspace_free(ws);
 }
 

@@ -110,27 +110,40 @@ int main(void)
   one_scene(1e2, 0.1, 0.0, 1e-10, 1);
   one_scene(1e3, 0.1, 0.0, 1e-10, 1);
   one_scene(1e4, 0.01, 0.0, 1e-8, 1);
-  one_scene(1e6, 0.1, 0.0, 1e-8, 0);
-  one_scene(1e8, 0.1, 0.0, 1e-8, 0);
-  one_scene(1e8, 0.001, 0.0, 1e-8, 0);
+  /* the heights' constant fixed by the slopes from the far field
+   * (solution.c): these exited 1, or were 1e-8 .. 1e-2 off, when it was read
+   * off the far potential */
+  one_scene(1e6, 0.1, 0.0, 1e-8, 1);
+  one_scene(1e8, 0.1, 0.0, 1e-8, 1);
+  one_scene(1e8, 0.001, 0.0, 1e-8, 1);
+  one_scene(1e8, 0.001, 0.0, 1e-10, 1);
+  one_scene(1e7, 1.0, 1e-6, 1e-10, 1);
+  one_scene(1e8, 0.5, 1e-6, 1e-8, 1);
   one_scene(1e4, 0.1, 1e-3, 1e-10, 1);
   one_scene(1e8, 0.1, 1e-3, 1e-8, 1);
   one_scene(1e6, 1.0, 0.1, 1e-10, 1);
   one_scene(1e5, 0.1, 1e-6, 1e-8, 1);
 
   /* 3. the soft branch: S h(1) linear in ln S, slope 4 c^2 sin(theta) / (9 pi) */
+  /* (the next term is O(ln(S)/S): over 1e4 .. 1e6 the slope is 2.3e-6
+   * off the law, over 1e6 .. 1e8 2.3e-8) */
   {
-    double c = 0.1, Sh[2], th[2], Ss[2] = {1e5, 1e7};
-    for (int i = 0; i < 2; i++) {
-      sd_scene sc = test_scene(SD_GEOMETRY_2D, Ss[i], c, 0.0, 1e-8);
+    double c = 0.1, Sh[3], th[3], Ss[3] = {1e4, 1e6, 1e8}, rtol[2] = {1e-5, 1e-7};
+    for (int i = 0; i < 3; i++) {
+      sd_scene sc = test_scene(SD_GEOMETRY_2D, Ss[i], c, 0.0, 1e-10);
       sd_result r;
-      sd_solve_scene(&sc, &r);
+      int st = sd_solve_scene(&sc, &r);
+      check_true(st == SD_SUCCESS, "soft branch S=%g: status %d", Ss[i], st);
       Sh[i] = Ss[i] * r.h1;
       th[i] = r.theta;
     }
-    double slope = (Sh[1] - Sh[0]) / log(Ss[1] / Ss[0]);
-    double law = 4.0 * c * c * sin(0.5 * (th[0] + th[1])) / (9.0 * M_PI);
-    check_close(slope, law, 1e-4, 0, "soft branch c=%g: d(S h(1))/d(ln S) = 4 c^2 sin(theta)/(9 pi)", c);
+    for (int i = 0; i < 2; i++) {
+      double slope = (Sh[i + 1] - Sh[i]) / log(Ss[i + 1] / Ss[i]);
+      double law = 4.0 * c * c * sin(0.5 * (th[i] + th[i + 1])) / (9.0 * M_PI);
+      check_close(slope, law, rtol[i], 0,
+                  "soft branch c=%g, S=%g..%g: d(S h(1))/d(ln S) = 4 c^2 sin(theta)/(9 pi)", c,
+                  Ss[i], Ss[i + 1]);
+    }
   }
 
   /* 4. loose tolerances are met too (the default scene, and S = 100) */
