@@ -284,18 +284,6 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
-  if (sol->height_offset != 0.0 && res->h1 != 0.0 && sol->geometry == SD_GEOMETRY_AXI) {
-    /* a soft solid (lens.c, solution.c): what is left of the heights' free
-     * constant after the far field fixed it varies with the mesh and not
-     * with the order, so two orders can agree by chance (the difference
-     * was 25 times below the true error at S = 1e6, c = 0.1, tol 1e-8).
-     * Measured over orders 18 .. 22 and S = 1e4 .. 1e8 (c = 0.1, A = 0),
-     * it stayed between 1/160 and 1/35 of the constant taken off: a tenth
-     * of the constant is the estimate */
-    double e = 0.1 * fabs(sol->height_offset * sin(res->theta) / res->h1);
-    if (e > res->error_estimate)
-      res->error_estimate = e;
-  }
   res->ferr = sd_rounding_error(scene, sol, res);
   /* the rounding of the linear solve (sd_rounding_error): above tol, the
    * tolerance is out of reach for this system in double precision,

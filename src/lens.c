@@ -39,6 +39,7 @@
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_bessel.h>
 #include <gsl/gsl_sf_dawson.h>
 #include <gsl/gsl_sf_ellint.h>
 #include <gsl/gsl_sf_erf.h>
@@ -372,13 +373,21 @@ double sd_lens_forcing(const sd_lens *lens, double u, double k)
                         : sd_line_force_cumulative(u, lens->width));
 }
 
-/* The far field of the whole solution, per unit sin theta, at x >> k:
- * the small-q limit of the transform, fh(q) = -(2/3 + A^2) q^2, gives
- *   h1(x) = (2 c eps / (3 pi)) (1 + 3A^2/2) g(eps x),  eps = 1/k,
- * g the auxiliary function of the sine and cosine integrals (A & S 5.2.7;
- * g(z) ~ 1/z^2), with the tension outside.  Read where x = L/20 = k /
- * sqrt(tol) (solution.c), where it is below tol h(1) / ln k, so that even
- * an O(1) error of it would stay within tol. */
+/* The far field of the whole solution, per unit sin theta, for x >> 1 (the
+ * drop seen from afar; solution.c reads it at x = 1e4 to fix the heights'
+ * constant).  The transform of the correction to the lens (zero outside)
+ * is -fh(q)/(G q^2 (1 + k q)); with fh(q)/q^2 = phi0 + phi1 q^2 + ... the
+ * first two terms leave an error O(1/x^4) of h there.
+ *  2D: fh = 2 (exp(-A^2 q^2/2) cos q - sin(q)/q), phi0 = -(2/3)(1 + 3a),
+ *      phi1 = a^2 + a + 1/15, a = A^2/2, and with the auxiliary function g
+ *      of the sine and cosine integrals (A & S 5.2.7), z = eps x, eps = 1/k:
+ *      h1 = (c/pi) (phi1 (eps/x^2 - eps^3 g(z)) - phi0 eps g(z));
+ *  axisymmetric (A = 0): fh = J0(q) - 2 J1(q)/q, phi0 = -1/8, phi1 = 1/96,
+ *      h1 = c (-phi0 I + phi1 (1/(k r^3) - I/k^2)), I = Int q J0(qr)/(1+kq)
+ *      = (1/k^2) (1/z - (pi/2) (H0(z) - Y0(z))), z = r/k (A & S 12.1, the
+ *      Struve function; for r >> k, I -> k/r^3: h1 = 3 S/(16 r^3)). */
+
+/* g(z) = Int_0^inf cos(t)/(t + z) dt */
 static double aux_g(double z)
 {
   if (z >= 50.0) { /* asymptotic series, cut at its smallest term */
@@ -395,18 +404,53 @@ static double aux_g(double z)
   return -gsl_sf_Ci(z) * cos(z) - (gsl_sf_Si(z) - M_PI / 2) * sin(z);
 }
 
+/* 1/z - (pi/2)(H0(z) - Y0(z)), z > 0: for z <= 8 the power series of H0
+ * and GSL's Y0; beyond, from (pi/2)(H0 - Y0) = Int_0^inf exp(-zt)/sqrt(1+t^2)
+ * dt as (1/z) Int exp(-s) (1 - 1/sqrt(1 + w)), w = (s/z)^2, written
+ * without cancellation (20-point Gauss-Legendre on octaves up to s = 64) */
+static double struve_far(double z)
+{
+  if (z <= 8.0) {
+    double z2 = z * z, t = z, h0 = 0.0;
+    for (int n = 0; n < 80; n++) { /* t = (-1)^n z^(2n+1) / ((2n+1)!!)^2 */
+      h0 += t;
+      t *= -z2 / ((2.0 * n + 3.0) * (2.0 * n + 3.0));
+      if (fabs(t) < 1e-18 * fabs(h0))
+        break;
+    }
+    return 1.0 / z - (h0 - 0.5 * M_PI * gsl_sf_bessel_Y0(z));
+  }
+  static const double xg[10] = {0.0765265211334973, 0.2277858511416451, 0.3737060887154195,
+                                0.5108670019508271, 0.6360536807265150, 0.7463319064601508,
+                                0.8391169718222188, 0.9122344282513259, 0.9639719272779138,
+                                0.9931285991850949};
+  static const double wg[10] = {0.1527533871307258, 0.1491729864726037, 0.1420961093183820,
+                                0.1316886384491766, 0.1181945319615184, 0.1019301198172404,
+                                0.0832767415767048, 0.0626720483341091, 0.0406014298003869,
+                                0.0176140071391521};
+  double sum = 0.0, a = 0.0, b = 1.0;
+  while (a < 64.0) {
+    double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    for (int i = 0; i < 10; i++)
+      for (int sg = -1; sg <= 1; sg += 2) {
+        double s = mid + sg * half * xg[i], w = (s / z) * (s / z), r = sqrt(1.0 + w);
+        sum += half * wg[i] * exp(-s) * w / (r * (1.0 + r));
+      }
+    a = b;
+    b *= 2.0;
+  }
+  return sum / z;
+}
+
 double sd_lens_far_height(const sd_lens *lens, double u)
 {
   if (!lens->on)
     return 0.0;
-  if (lens->axi) { /* the Hankel transform near q = 0: h1 = 3 S / (16 r^3) */
-    double r = 1.0 + u;
-    return 3.0 * lens->S / (16.0 * r * r * r);
+  if (lens->axi) {
+    double r = 1.0 + u, k = 1.5 * lens->S / lens->c_dry, z = r / k;
+    double I = struve_far(z) / (k * k);
+    return lens->c_dry * (I / 8.0 + (1.0 / (k * r * r * r) - I / (k * k)) / 96.0);
   }
-  /* the first two multipoles of the drop's forcing, fh(q)/q^2 = phi0 +
-   * phi1 q^2 + ..., phi0 = -(2/3)(1 + 3a), phi1 = a^2 + a + 1/15, a = A^2/2,
-   * against the kernel 1/(1 + k q): h1 = -(c/pi) (phi0 eps g(z) + phi1 eps^3
-   * I3(z)), z = eps x, I3 = 1/z^2 - g (the next term is O(1/x^4)) */
   double eps = 2.0 * lens->c_dry / (3.0 * lens->S), x = 1.0 + u, z = eps * x;
   double a = 0.5 * lens->width * lens->width, g = aux_g(z);
   double phi0 = -(2.0 / 3.0) * (1.0 + 3.0 * a), phi1 = a * a + a + 1.0 / 15.0;

@@ -173,18 +173,20 @@ double sd_solution_height(const sd_solution *sol, double u,
 }
 
 /* For k >> 1 the finite Hilbert transform on [0, L] has a near-null mode
- * whose log potential is constant on the mesh: only the O(1) running
- * integral pins it against the O(k) kernel, so the heights come out with a
- * free additive constant of about eps k ln L times the traction's scale
- * (1.6e-14, or 7e-7 relative, in h(1) at S = 1e6, c = 0.1; it varies with
- * the mesh).  h(inf) = 0 fixes it: far out, at x = L/20 = k / sqrt(tol),
- * the height is known (lens.c, the far field) and tiny, so the difference
- * there is the constant. */
+ * whose log potential is nearly constant on the mesh: only the O(1)
+ * running integral pins it against the O(k) kernel, so the heights come
+ * out with a nearly constant error of about eps k ln L times the
+ * traction's scale (1.6e-14, or 7e-7 relative, in h(1) at S = 1e6,
+ * c = 0.1).  The slopes, from the running integrals, keep their digits, and
+ * h(inf) = 0: so h(1) = h(x_m) - Int_1^x_m h', with the far field h(x_m)
+ * in closed form (lens.c), and the constant is what the potential at x = 1
+ * differs from that.  (Read at one far point instead, x = L/20, the
+ * constant kept 1/35 .. 1/160 of its error: the potential's error is not
+ * exactly constant.) */
 void sd_solution_far_offset(sd_solution *sol)
 {
   sol->height_offset = 0.0;
-  /* below k = 300 the constant is smaller than what reading the far
-   * potential costs (measured at c = 1, tol 1e-10: h(1) 1e-13 relative
+  /* below k = 300 the constant is smaller than what fixing it costs (measured at c = 1, tol 1e-10: h(1) 1e-13 relative
    * without it at k = 1.5 .. 150, 6e-13 with it at k = 1.5; from k = 1500
    * on 1.2e-13 with it against 1.9e-12 without) */
   if (!sol->lens.on || 1.5 * sol->softness * sol->G_dry < SD_LENS_OFFSET_K)
@@ -194,16 +196,11 @@ void sd_solution_far_offset(sd_solution *sol)
     sol->height_offset = NAN; /* the heights come out NaN: SD_ENAN */
     return;
   }
-  if (sol->geometry == SD_GEOMETRY_AXI) {
-    double uf = sol->lens.x_trunc / 20.0 - 1.0;
-    sol->height_offset = height_potential(sol, uf, ws) - sd_lens_far_height(&sol->lens, uf);
-    sd_kernel_workspace_free(ws);
-    return;
-  }
-  /* 2D: h(1) = h(x_m) - Int_1^x_m h', the far field at x_m ~ 1e4 (two
+  /* h(1) = h(x_m) - Int_1^x_m h', the far field at x_m ~ 1e4 (two
    * multipoles: 1e-16 h there) and the slopes, which keep their digits;
    * the constant is what the potential at x = 1 differs from it */
   const sd_mesh *m = sol->mesh;
+  int axi = sol->geometry == SD_GEOMETRY_AXI;
   double r[SD_MAX_ORDER], integral = 0.0, um = 0.0;
   for (size_t j = 0; j < m->npanels; j++) {
     if (m->ua[j] < 0.0)
@@ -213,7 +210,8 @@ void sd_solution_far_offset(sd_solution *sol)
     for (size_t q = 0; q < rule->order; q++) {
       double u = mid + half * rule->t[q];
       integral += half * rule->w[q] *
-                  (sd_solution_running(sol, j, u, ws, r) - sd_solution_forcing(sol, u));
+                  (sd_solution_running(sol, j, u, ws, r) - sd_solution_forcing(sol, u)) /
+                  (axi ? 1.0 + u : 1.0);
     }
     um = m->ub[j];
     if (um >= SD_FAR_MATCH - 1.0)

@@ -237,12 +237,13 @@ if ! grep -qi nan "$tmp/a0.prof" && "$SOFTDROP" validate --width 0 --softness 0.
 else bad "A = 0 profile: $(grep -ci nan "$tmp/a0.prof") NaN lines; validate: $(grep "h' - h'" "$tmp/va")"; fi
 
 # validate does not say 'agree' when a method missed --tol
-# (a scene the real-space solve cannot bring to --tol, whose methods agree
-# within its estimate: S = 1e3, A = 1e-9 at 1e-12)
-"$SOFTDROP" validate --softness 1e3 --width 1e-9 --tol 1e-12 >"$tmp/v" 2>"$tmp/ve"; rc=$?
+# (a Fourier grid far too coarse for --tol: 2^12 points at 1e-10)
+"$SOFTDROP" validate --grid 4096 --tol 1e-10 >"$tmp/v" 2>"$tmp/ve"; rc=$?
 [ $rc -eq 1 ] && ! grep -q agree "$tmp/v" && grep -q "did not reach --tol" "$tmp/ve" &&
   ok "validate: a missed --tol is exit 1 with a warning, not 'agree'" || bad "validate missed tol: rc=$rc $(cat "$tmp/ve")"
-"$SOFTDROP" validate --softness 1e8 --gamma-ratio 1e-3 --width 0 --tol 1e-8 --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
+# (a scene the real-space solve cannot yet bring to --tol: the axisymmetric
+# drop with A > 0 at S = 1e5, whose lens is not split off)
+"$SOFTDROP" validate --geometry axi --softness 1e5 --width 1e-6 --tol 1e-12 --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
 [ $rc -eq 1 ] && grep -q "did not reach --tol" "$tmp/ve" && ok "validate --against: a missed --tol is exit 1 with a warning" ||
   bad "validate --against missed tol: rc=$rc $(cat "$tmp/ve")"
 # the rigid solid against a file: compared with the flat profile

@@ -19,6 +19,8 @@
  * top of the range of A. */
 #include <math.h>
 #include <stdlib.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_bessel.h>
 #include "softdrop.h"
 #include "reference.h"
 #include "check.h"
@@ -45,6 +47,29 @@ static double soft_extremum(double S, double c, double A, int wet)
   }
   ref_soft_slope(S, c, A, 0.5 * (a + b), 1, &m);
   return fmax(best, sign * m) * sign;
+}
+
+static double limit_integrand(double q, void *p)
+{
+  (void)p;
+  if (q < 1e-3) /* J0 - 2 J1/q = -q^2/8 + q^4/96 - ..., J0 = 1 - q^2/4 */
+    return (-1.0 / 8.0 + q * q / 96.0) * (1.0 - q * q / 4.0);
+  double j0 = gsl_sf_bessel_J0(q);
+  return (j0 - 2.0 * gsl_sf_bessel_J1(q) / q) * j0 / (q * q);
+}
+
+static double axi_soft_limit(double c)
+{
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(20000);
+  gsl_function F = {limit_integrand, NULL};
+  double Q = 2e4, sum = 0.0, v, err;
+  for (double a = 0.0; a < Q; a += 100.0) {
+    gsl_integration_qag(&F, a, a + 100.0, 1e-15, 1e-13, 20000, GSL_INTEG_GAUSS61, w, &v, &err);
+    sum += v;
+  }
+  gsl_integration_workspace_free(w);
+  sum += 1.0 / (2.0 * M_PI * Q * Q);
+  return -2.0 * c * c / 3.0 * sum;
 }
 
 static void soft_values(double S, double c, double A, struct ref_values *v)
@@ -144,6 +169,29 @@ int main(void)
                   "soft branch c=%g, S=%g..%g: d(S h(1))/d(ln S) = 4 c^2 sin(theta)/(9 pi)", c,
                   Ss[i], Ss[i + 1]);
     }
+  }
+
+  /* 3b. the axisymmetric soft branch: S h1(1) tends to a constant, the
+   * leading elastic correction of the lens at r = 1,
+   *   S h1(1) -> -(2 c^2/3) Int_0^inf (J0(q) - 2 J1(q)/q) J0(q) / q^2 dq
+   * (the correction's transform -c fh/(q^2 (1 + k q)), k q >> 1), here by
+   * QAG on [0, Q] and the tail's mean 1/(2 pi Q^2) (J0^2 ~ (1 + sin 2q)/(pi q)) */
+  {
+    double c = 0.1, Sa[3] = {1e6, 1e7, 1e8}, lim = axi_soft_limit(c);
+    for (int i = 0; i < 3; i++) {
+      sd_scene sc = test_scene(SD_GEOMETRY_AXI, Sa[i], c, 0.0, i == 2 ? 1e-10 : 1e-8);
+      sd_result r;
+      int st = sd_solve_scene(&sc, &r);
+      check_true(st == SD_SUCCESS, "axi soft branch S=%g: status %d, estimate %.2e", Sa[i], st,
+                 r.error_estimate);
+      /* the next term falls like 1/S: measured 0.98/S relative */
+      check_close(Sa[i] * r.h1 / sin(r.theta), lim, 3.0 / Sa[i], 0,
+                  "axi soft branch c=%g: S h1(1) at S=%g against its limit", c, Sa[i]);
+    }
+    sd_scene sc = test_scene(SD_GEOMETRY_AXI, 1e8, 1e-3, 0.0, 1e-8);
+    sd_result r;
+    int st = sd_solve_scene(&sc, &r);
+    check_true(st == SD_SUCCESS, "axi S=1e8 c=1e-3: status %d, estimate %.2e", st, r.error_estimate);
   }
 
   /* 4. loose tolerances are met too (the default scene, and S = 100) */
