@@ -169,8 +169,11 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
   sd_scene_tensions(scene, &Gw, &Gd);
   double S = scene->softness;
   lens->axi = scene->geometry == SD_GEOMETRY_AXI;
+  /* axisymmetric, A > 0: the Dirac lens with its log taken back (system.c),
+   * from k = 300 on (below, the traction's rounding costs less than the
+   * split: at k = 1.5, A = 1e-2 it left 2e-9 in h(1) against 1e-12) */
   lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K && !scene->nonlinear &&
-             (!lens->axi || scene->width == 0.0);
+             (!lens->axi || scene->width == 0.0 || 1.5 * S * Gw >= SD_LENS_OFFSET_K);
   lens->c_wet = 1.0 / Gw;
   lens->c_dry = 1.0 / Gd;
   lens->width = scene->width;
@@ -180,7 +183,7 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
   lens->tail = 1.0 + 1.5 * scene->width * scene->width;
   lens->gl = NULL;
   lens->pole_1 = 0.0;
-  if (lens->on && scene->width > 0.0) {
+  if (lens->on && scene->width > 0.0 && !lens->axi) {
     /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
     lens->gl = gsl_integration_glfixed_table_alloc(20);
     if (!lens->gl) {
@@ -382,7 +385,8 @@ double sd_lens_forcing(const sd_lens *lens, double u, double k)
  *      phi1 = a^2 + a + 1/15, a = A^2/2, and with the auxiliary function g
  *      of the sine and cosine integrals (A & S 5.2.7), z = eps x, eps = 1/k:
  *      h1 = (c/pi) (phi1 (eps/x^2 - eps^3 g(z)) - phi0 eps g(z));
- *  axisymmetric (A = 0): fh = J0(q) - 2 J1(q)/q, phi0 = -1/8, phi1 = 1/96,
+ *  axisymmetric: fh = exp(-a q^2) J0(q) - 2 J1(q)/q, phi0 = -(a + 1/8),
+ *      phi1 = a^2/2 + a/4 + 1/96,
  *      h1 = c (-phi0 I + phi1 (1/(k r^3) - I/k^2)), I = Int q J0(qr)/(1+kq)
  *      = (1/k^2) (1/z - (pi/2) (H0(z) - Y0(z))), z = r/k (A & S 12.1, the
  *      Struve function; for r >> k, I -> k/r^3: h1 = 3 S/(16 r^3)). */
@@ -448,8 +452,9 @@ double sd_lens_far_height(const sd_lens *lens, double u)
     return 0.0;
   if (lens->axi) {
     double r = 1.0 + u, k = 1.5 * lens->S / lens->c_dry, z = r / k;
-    double I = struve_far(z) / (k * k);
-    return lens->c_dry * (I / 8.0 + (1.0 / (k * r * r * r) - I / (k * k)) / 96.0);
+    double I = struve_far(z) / (k * k), a = 0.5 * lens->width * lens->width;
+    double phi0 = -(a + 0.125), phi1 = 0.5 * a * a + 0.25 * a + 1.0 / 96.0;
+    return lens->c_dry * (-phi0 * I + phi1 * (1.0 / (k * r * r * r) - I / (k * k)));
   }
   double eps = 2.0 * lens->c_dry / (3.0 * lens->S), x = 1.0 + u, z = eps * x;
   double a = 0.5 * lens->width * lens->width, g = aux_g(z);

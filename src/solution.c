@@ -277,6 +277,18 @@ static double curvature(double u, void *vp)
   if (sol->geometry != SD_GEOMETRY_AXI)
     return p + sd_lens_traction(&sol->lens, u) - sd_line_force(u, sol->width);
   double x = 1.0 + u;
+  if (sol->lens.on) {
+    /* the lens's traction (elliptic integrals) is not at hand: the slope's
+     * central difference, whose sign and zero are the curvature's */
+    const sd_mesh *m = sol->mesh;
+    double d = 1e-6 * (m->ub[cp->panel] - m->ua[cp->panel]), v[2];
+    for (int i = 0; i < 2; i++) {
+      double ui = u + (i ? d : -d);
+      v[i] = (sd_solution_running(sol, cp->panel, ui, cp->ws, cp->r) -
+              sd_solution_forcing(sol, ui)) / (1.0 + ui);
+    }
+    return (v[1] - v[0]) / (2.0 * d);
+  }
   return p - sd_line_force_axi(u, sol->width) -
          (sd_solution_running(sol, cp->panel, u, cp->ws, cp->r) - sd_solution_forcing(sol, u)) /
              (x * x);

@@ -441,6 +441,9 @@ void sd_solution_running_ends(sd_solution *sol)
   sd_solution_far_offset(sol);
 }
 
+#ifndef SD_AXI_LOG_B
+#define SD_AXI_LOG_B 8.0
+#endif
 static void solution_scene(const sd_scene *scene, sd_solution *sol)
 {
   sd_scene_tensions(scene, &sol->G_wet, &sol->G_dry);
@@ -453,6 +456,17 @@ static void solution_scene(const sd_scene *scene, sd_solution *sol)
   sd_lens_set(&sol->lens, scene, 1.0 + sol->mesh->ub[sol->mesh->npanels - 1]);
   if (sol->lens.on)
     sol->sing.alpha = 0.0; /* the lens carries the contact line's log */
+  if (sol->lens.on && sol->lens.axi && scene->width > 0.0) {
+    /* axisymmetric, A > 0: the lens is the Dirac one (lens.c), whose log at
+     * the contact line the smoothed traction does not have: the split-off
+     * singular traction takes it back, -coef ln|u| + coef s(u) is smooth,
+     * and what the solve looks for varies on the scale A only */
+    sd_singular_set(&sol->sing, scene->softness, scene->gamma_ratio, 0.0);
+    sol->sing.alpha = sol->lens.coef;
+    /* on the scale A: a wider s would add heights O(c b) that the solve
+     * must cancel */
+    sol->sing.b = fmin(sol->sing.b, SD_AXI_LOG_B * scene->width);
+  }
 }
 
 /* The two parts of the rows apart (R: running integral, K: kernel) and the

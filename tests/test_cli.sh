@@ -241,9 +241,9 @@ else bad "A = 0 profile: $(grep -ci nan "$tmp/a0.prof") NaN lines; validate: $(g
 "$SOFTDROP" validate --grid 4096 --tol 1e-10 >"$tmp/v" 2>"$tmp/ve"; rc=$?
 [ $rc -eq 1 ] && ! grep -q agree "$tmp/v" && grep -q "did not reach --tol" "$tmp/ve" &&
   ok "validate: a missed --tol is exit 1 with a warning, not 'agree'" || bad "validate missed tol: rc=$rc $(cat "$tmp/ve")"
-# (a scene the real-space solve cannot yet bring to --tol: the axisymmetric
-# drop with A > 0 at S = 1e5, whose lens is not split off)
-"$SOFTDROP" validate --geometry axi --softness 1e5 --width 1e-6 --tol 1e-12 --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
+# (a scene the real-space solve cannot yet bring to --tol: the nonlinear
+# model on a soft solid, k = 1.5e6, whose lens is not split off)
+"$SOFTDROP" validate --nonlinear --softness 1e3 --gamma-ratio 1e-3 --width 0 --tol 1e-6 --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
 [ $rc -eq 1 ] && grep -q "did not reach --tol" "$tmp/ve" && ok "validate --against: a missed --tol is exit 1 with a warning" ||
   bad "validate --against missed tol: rc=$rc $(cat "$tmp/ve")"
 # the rigid solid against a file: compared with the flat profile

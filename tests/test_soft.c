@@ -194,6 +194,26 @@ int main(void)
     check_true(st == SD_SUCCESS, "axi S=1e8 c=1e-3: status %d, estimate %.2e", st, r.error_estimate);
   }
 
+  /* 3c. the axisymmetric drop with A > 0 on soft solids (the Dirac lens
+   * with its log taken back), against the Hankel transform where it holds
+   * (k = 3S/(2c) up to 1.5e6); these exited 1, 1e-9 .. 2e-4 off, without */
+  {
+    double Sx[4] = {1e3, 1e5, 1e5, 1e4}, cx[4] = {1e-3, 0.1, 0.1, 1.0};
+    double Ax[4] = {1e-9, 1e-6, 1e-3, 1e-12}, tx[4] = {1e-8, 1e-8, 1e-10, 1e-8};
+    for (int i = 0; i < 4; i++) {
+      sd_scene sc = test_scene(SD_GEOMETRY_AXI, Sx[i], cx[i], Ax[i], tx[i]);
+      sd_result r;
+      int st = sd_solve_scene(&sc, &r);
+      double h0, h1, mw, md;
+      int sh = sd_hankel_point_values(&sc, &h0, &h1, &mw, &md);
+      check_true(st == SD_SUCCESS && sh == SD_SUCCESS, "axi S=%g c=%g A=%g tol=%g: status %d (estimate %.2e), reference %d",
+                 Sx[i], cx[i], Ax[i], tx[i], st, r.error_estimate, sh);
+      double s = sin(r.theta);
+      check_close(r.h0, s * h0, tx[i], 0, "axi S=%g c=%g A=%g: h(0) against the Hankel transform", Sx[i], cx[i], Ax[i]);
+      check_close(r.h1, s * h1, tx[i], 0, "axi S=%g c=%g A=%g: h(1) against the Hankel transform", Sx[i], cx[i], Ax[i]);
+    }
+  }
+
   /* 4. loose tolerances are met too (the default scene, and S = 100) */
   double tols[] = {1e-2, 1e-3, 1e-4, 1e-5};
   for (int i = 0; i < 4; i++) {
