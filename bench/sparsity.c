@@ -1,11 +1,11 @@
-/* sparsity.c: how sparse the system can be made (issue 6, NUMERICS.md).
+/* sparsity.c: how sparse the system can be made (doc/model.md, Numerical facts).
  *
  * For a few scenes (2D) it builds two matrices on the solver's own mesh and
  * counts, after row and column equilibration (LAPACK dgeequ), the entries
  * above a drop tolerance delta:
  *  - "integrated": the matrix the solver factors, rows of
  *    P + k Hilb[p] = F (running integral plus Cauchy kernel);
- *  - "hypersingular": the candidate of NUMERICS.md, the inverse operator on
+ *  - "hypersingular": the candidate of doc/model.md, the inverse operator on
  *    h, p = -(2 / (3 pi S)) FP Int h(y) (1/(x-y)^2 + 1/(x+y)^2) dy, plus the
  *    local G h'' of the panel interpolant.  Its finite-part weights are the
  *    X-derivatives of the Cauchy weights (central differences), h'' the

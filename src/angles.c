@@ -1,5 +1,5 @@
 /* angles.c: the macroscopic angle theta from the horizontal Neumann
- * condition (MODEL.md, Angles),
+ * condition (doc/model.md, Angles),
  *
  *     cos(theta) = G_SV cos(theta_SV) - G_SL cos(theta_SL)  (G_SV = G_SL = G
  *     in the paper),

@@ -22,7 +22,7 @@ double sd_clock(void)
 
 /* S = 0: the flat solid, the drop at Young's angle (the limit S/A -> 0
  * of the soft solid; with A = 0 that limit keeps a Neumann cusp of
- * O(c^2), MODEL.md) */
+ * O(c^2), doc/model.md) */
 static void rigid_result(const sd_scene *scene, sd_result *r)
 {
   int axi = scene->geometry == SD_GEOMETRY_AXI;
@@ -169,7 +169,7 @@ done:
   return status;
 }
 
-/* the compared quantities (INTERFACE.md, error_estimate): h0 and h1
+/* the compared quantities (doc/interface.md, error_estimate): h0 and h1
  * relatively, the angles absolutely in radians */
 #define NQ 6
 static void quantities(const sd_result *r, double *q)

@@ -1,4 +1,4 @@
-/* energy.c: energies and area of one 2D solve (MODEL.md, Energies).
+/* energy.c: energies and area of one 2D solve (doc/model.md, Energies).
  *
  * All three are written with the slope alone, which the solution has
  * exactly (h' = c (P - F)), so no height is needed on the whole line:

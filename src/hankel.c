@@ -1,5 +1,5 @@
 /* hankel.c: the Hankel-transform solution of the axisymmetric drop
- * (MODEL.md, Axisymmetric drop), the reference the real-space solver is
+ * (doc/model.md, Axisymmetric drop), the reference the real-space solver is
  * checked against, by oscillatory quadrature of the Bessel integrals:
  *
  *   h1(r)  = S Int_0^inf (e J0(k) - 2 J1(k)/k) 3 J0(k r) / (2 + 3 S G k) dk,

@@ -1,5 +1,5 @@
 /* kernel.c: panel quadrature of the Cauchy kernel 1/(X-y) and the log
- * kernel ln|X-y| (MODEL.md: the log-kernel Green's function of the
+ * kernel ln|X-y| (doc/model.md: the log-kernel Green's function of the
  * incompressible half-space, and its derivative, the Hilbert transform).
  *
  * The traction on a panel is its Legendre interpolant.  For a target

@@ -4,7 +4,7 @@
  * a floating lens, G h'' = -f, and the traction p = f + G h'' is only its
  * elastic correction, O(1/k).  Heights read as the log potential
  * S (3/2pi) Int ln(1/|x-y|) p then cancel terms O(c) down to h(1) ~ c^2
- * ln(S)/S (MODEL.md, the soft limit): every digit of the traction's
+ * ln(S)/S (doc/model.md, the soft limit): every digit of the traction's
  * rounding counts k times there.  So the lens of the Dirac line forces is
  * taken out in closed form (per unit sin theta, c_w = 1/G on the wet side):
  *

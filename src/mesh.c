@@ -1,7 +1,7 @@
 /* mesh.c: panels graded from the scene's own length scales.
  *
  * The scales are the force width A, the elastocapillary length
- * k = 3 S G / 2 and the drop size 1 (MODEL.md).  Panels are uniform over a
+ * k = 3 S G / 2 and the drop size 1 (doc/model.md).  Panels are uniform over a
  * core of a few A round the contact line (A > 0), graded inside toward the
  * step of the Laplace pressure when A is large, or start from a smallest
  * panel far below k (A = 0, where the traction has a log singularity),

@@ -1,7 +1,7 @@
-/* nonlinear.c: the capillary nonlinearity (MODEL.md, Beyond the paper).
+/* nonlinear.c: the capillary nonlinearity (doc/model.md, Beyond the paper).
  *
  * The solid tension term in its exact form, integrated once like the
- * linear one (NUMERICS.md, "Unknown p"):
+ * linear one (doc/model.md, "Unknown p"):
  *     P(x) - sin(theta) F(x) = G(x) phi(h'(x)),   phi(v) = v / sqrt(1 + v^2),
  * axisymmetric Q(r) - sin(theta) F(r) = G r phi(h'(r)); the elastic slope
  * h' = -(3 S/2) Hilb[p] (or S D[p]) stays linear in p: the kernel is not

@@ -1,7 +1,7 @@
 /* profile.c: the solid profile h, its slope h' and the liquid arc H on a
  * set of points that shows the ridge: log-spaced in |x - 1| on both sides
  * of the contact line (from below the finest scale of the scene to the drop
- * size), uniform across the drop, log-spaced far out (MODEL.md, Outputs). */
+ * size), uniform across the drop, log-spaced far out (doc/model.md, Outputs). */
 #include <math.h>
 #include <stdlib.h>
 #include "softdrop.h"

@@ -1,4 +1,4 @@
-/* ring.c: panel quadrature of the axisymmetric ring-load kernel (MODEL.md,
+/* ring.c: panel quadrature of the axisymmetric ring-load kernel (doc/model.md,
  * Axisymmetric drop).
  *
  * A unit ring load of radius s displaces the surface at radius r by S times

@@ -1,5 +1,5 @@
-/* scene.c: the inputs of one configuration, their defaults (INTERFACE.md)
- * and their allowed ranges (MODEL.md, Scene and units). */
+/* scene.c: the inputs of one configuration, their defaults (doc/interface.md)
+ * and their allowed ranges (doc/model.md, Scene and units). */
 #include <math.h>
 #include <stdio.h>
 #include "softdrop.h"

@@ -4,7 +4,7 @@
  * line, alpha = -1/(pi k), k = 3 S G / 2: the only way the running force F
  * can jump by 1 while P stays continuous (k Hilb[p] must jump by 1 and
  * Hilb[ln|u|] = -(pi/2) sgn u).  Left in the unknowns it costs a mesh
- * graded to 1e-15 and still converges only like delta^0.6 (NUMERICS.md).
+ * graded to 1e-15 and still converges only like delta^0.6 (doc/model.md).
  * Here it is split off with a function whose transforms are closed forms,
  *     s(u) = ln|u| - ln sqrt(u^2 + b^2) + (b^2/2) / (u^2 + b^2),
  * the boundary values of ln(z + ib) and i/(z + ib), analytic in the upper

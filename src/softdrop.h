@@ -1,6 +1,6 @@
 /* softdrop.h: public interface of libsoftdrop.
  *
- * A liquid drop on a thick incompressible elastic solid (MODEL.md): the
+ * A liquid drop on a thick incompressible elastic solid (doc/model.md): the
  * scene (dimensionless inputs), the graded panel mesh, the boundary-integral
  * solve for the normal traction p, and what follows from it (slopes,
  * heights, contact angles, energies).  Every name carries the prefix sd_.
@@ -44,7 +44,7 @@ typedef enum {
   SD_COMPRESSION_OFF = 1   /* solve the fine system */
 } sd_compression;
 
-/* ---- scene: the inputs of one configuration (MODEL.md, Scene and units) */
+/* ---- scene: the inputs of one configuration (doc/model.md, Scene and units) */
 typedef struct {
   sd_geometry geometry;
   double softness;    /* S = gamma/(E R) >= 0 */
@@ -61,7 +61,7 @@ typedef struct {
 
 void sd_scene_set_default(sd_scene *scene);
 /* Solid tensions over gamma on the wet and dry sides: gamma_s/gamma = 1/c
- * on average, gamma_SV - gamma_SL = gamma cos(young) (MODEL.md, Beyond). */
+ * on average, gamma_SV - gamma_SL = gamma cos(young) (doc/model.md, Beyond). */
 void sd_scene_tensions(const sd_scene *scene, double *G_wet, double *G_dry);
 /* Checks ranges; on failure writes a one-line message naming the option
  * and its allowed range into msg and returns SD_EINVAL. */
@@ -300,7 +300,7 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *result,
 
 /* largest difference between two results among h0, h1 (relative) and the
  * angles theta, theta_SL, theta_SV, epsilon (absolute, radians): the measure
- * of error_estimate (INTERFACE.md) */
+ * of error_estimate (doc/interface.md) */
 double sd_result_distance(const sd_result *a, const sd_result *b);
 
 /* The same, keeping the reported solution, its mesh and rule for profiles

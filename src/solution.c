@@ -1,7 +1,7 @@
 /* solution.c: what is read from the traction p1 = p / sin(theta).
  *
- * Line forces f and their running integral F (MODEL.md, 2D equations);
- * the slope h1' = c (P1 - F) exactly (NUMERICS.md), so slopes need no
+ * Line forces f and their running integral F (doc/model.md, 2D equations);
+ * the slope h1' = c (P1 - F) exactly (doc/model.md), so slopes need no
  * kernel at all; heights by the log kernel at the requested points only,
  * h1(x) = S (3 / 2 pi) Int_0^inf p1(y) (ln 1/|x-y| + ln 1/|x+y|) dy; and
  * the extreme solid slopes on either side of the contact line, which
@@ -42,7 +42,7 @@ double sd_line_force_cumulative(double u, double A)
 
 /* Axisymmetric line force: the unit ring at r = 1 smoothed by the planar
  * Gaussian of width A, whose Hankel transform is exp(-A^2 k^2/2) J0(k)
- * (MODEL.md's transform; its real-space g(r-1) agrees with it only to
+ * (doc/model.md's transform; its real-space g(r-1) agrees with it only to
  * O(A^2)): ring(r) = exp(-(r-1)^2/(2A^2)) I0s(r/A^2) / A^2, with the scaled
  * Bessel function I0s(x) = exp(-x) I0(x); ring -> g(r-1)/sqrt(r) as A -> 0.
  * f(r) = ring(r) - 2 1{r<1} at r = 1 + u. */

@@ -23,7 +23,7 @@
  * delta = sqrt(tol) / 100 keeps the contraction well below 1 per step, so
  * a few steps suffice (measured, README).
  *
- * Sparsity: NUMERICS.md measured 3-26 % zeros for this formulation; the
+ * Sparsity: doc/model.md measured 3-26 % zeros for this formulation; the
  * equilibrated entries decay only like (panel length / distance), one
  * factor 2 per grading level, so at a drop tolerance delta each row keeps
  * about 2 log2(1/delta) levels of a mesh that has 2 log2(L/A) of them.

@@ -1,5 +1,5 @@
 /* spectral.c: the paper's Fourier method, as the independent reference
- * (MODEL.md, Reference method), and point values of the inverse transform
+ * (doc/model.md, Reference method), and point values of the inverse transform
  * by oscillatory quadrature.
  *
  * Per unit sin(theta) the transform of the deflection is
@@ -7,7 +7,7 @@
  *     fhat(q) = 2 (exp(-A^2 q^2 / 2) cos q - sin(q)/q).
  * On a periodic grid of half-period L and spacing dx (x = 1 a grid point),
  * one complex-to-real FFT of F + i q F gives h + h' at once: h is even and
- * h' odd, so they are the even and odd parts of the output (NUMERICS.md).
+ * h' odd, so they are the even and odd parts of the output (doc/model.md).
  *
  * Far field: the non-analytic terms -a2 |q| and a4 |q|^3 of the small-q
  * expansion of F are the algebraic tail of h (1/x^2, 1/x^4), whose

@@ -1,5 +1,5 @@
 /* system.c: assembly and direct solution of the integrated traction
- * equation (NUMERICS.md, "Unknown p"):
+ * equation (doc/model.md, "Unknown p"):
  *
  *     P(x) + k Hilb[p](x) = F(x),   k = 3 S G / 2,
  *
@@ -307,7 +307,7 @@ void sd_system_workspace_free(sd_system_workspace *w)
 
 /* --assembly auto: the cost model.  Dense LU costs about N^3 / 3 flops at
  * the machine's rate; the sparse path keeps 74 to 97 % of the entries
- * (NUMERICS.md, README) and UMFPACK on a matrix that dense is slower than
+ * (doc/model.md, README) and UMFPACK on a matrix that dense is slower than
  * LAPACK at every size measured (bench), so auto means dense. */
 int sd_assembly_choice(const sd_scene *scene, size_t N)
 {

@@ -1,4 +1,4 @@
-/* volume.c: the drop at fixed volume (MODEL.md, Energies, fixed volume).
+/* volume.c: the drop at fixed volume (doc/model.md, Energies, fixed volume).
  *
  * The scene's softness and width are then S0 = gamma/(E R0) and a/R0,
  * with R0 the half-width of the drop of the same area on a rigid solid

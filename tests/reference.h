@@ -2,7 +2,7 @@
 #ifndef SD_REFERENCE_H
 #define SD_REFERENCE_H
 /* A = 0, 2D: closed form of h1 = h/sin(theta) and h1' (sine and cosine
- * integrals), MODEL.md with the line forces as Dirac deltas */
+ * integrals), doc/model.md with the line forces as Dirac deltas */
 double ref_dirac_height(double S, double c, double x);
 double ref_dirac_slope(double S, double c, double x, int side);
 /* A > 0, 2D: the same Green's function convolved with the Gaussian, by

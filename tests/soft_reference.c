@@ -3,7 +3,7 @@
  * elastic correction (no solver code).
  *
  * With k = 3 S G / 2 and eps = 1/k the transform of h1 = h / sin(theta)
- * (MODEL.md) is
+ * (doc/model.md) is
  *     F[h1](q) = S fh(q) 3 / (2 q + 3 S G q^2) = c fh(q) / (q (q + eps)),
  *     fh(q) = 2 (exp(-A^2 q^2 / 2) cos q - sin(q) / q),
  * which splits exactly into

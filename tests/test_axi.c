@@ -1,4 +1,4 @@
-/* test_axi.c: the axisymmetric drop (MODEL.md, Axisymmetric drop) against
+/* test_axi.c: the axisymmetric drop (doc/model.md, Axisymmetric drop) against
  * references computed here or by another method:
  *  - the ring-kernel panel weights against adaptive quadrature (QAGS on a
  *    breakpoint ladder) of the kernel written with GSL's Carlson integrals,

@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_cli.sh: the command-line contract (INTERFACE.md): exit codes, JSON
+# test_cli.sh: the command-line contract (doc/interface.md): exit codes, JSON
 # keys, and bad input (exit 2, one line on stderr naming the option,
 # nothing on stdout, no file created or overwritten).
 SOFTDROP=${SOFTDROP:-./src/softdrop}
@@ -65,7 +65,7 @@ rc=$?
 [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q /nonexistent-dir "$tmp/err" &&
   ok "unwritable profile path: exit 2 naming it" || bad "unwritable profile: rc=$rc"
 
-# the default scene runs; JSON carries every key of INTERFACE.md
+# the default scene runs; JSON carries every key of doc/interface.md
 "$SOFTDROP" solve --format json --profile "$tmp/p.txt" >"$tmp/j" 2>"$tmp/err"
 rc=$?
 [ $rc -eq 0 ] && ok "default scene solves (exit 0)" || bad "default scene: rc=$rc $(cat "$tmp/err")"

@@ -3,7 +3,7 @@
  * no code with the solver.  Over c in [0.01, 1] and S in [1e-10, 1e4]:
  * at --tol 1e-10, h(0) and h(1) within 1e-10 relative (or 1e-12 absolute)
  * and every angle within 1e-8 degrees; the reported error estimate must
- * bound the true error.  Plus the limits of MODEL.md: the rigid solid
+ * bound the true error.  Plus the limits of doc/model.md: the rigid solid
  * (theta = 90) and the Neumann slope jump -c sin(theta). */
 #include <stdlib.h>
 #include "softdrop.h"

@@ -1,5 +1,5 @@
 /* test_energy.c: the energies of a 2D solve (A = 0) against the Fourier
- * transform of MODEL.md, independently of the real-space solver:
+ * transform of doc/model.md, independently of the real-space solver:
  *  - F_el = (1/2) Int p h = s^2 (1/2pi) Int_0^inf (3S/2) fhat^2 / (q (1+kq)^2) dq
  *    (Parseval, with p^ = s fhat/(1+k|q|) and h^ = s (3S/2) fhat/(|q|(1+k|q|)));
  *  - F_S against its quadratic approximation (G/2) Int h'^2, with

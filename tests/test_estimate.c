@@ -1,6 +1,6 @@
 /* test_estimate.c: error_estimate against the true error, beyond the 2D
  * A = 0 scenes of test_closed_form.  The true error is measured the way the
- * estimate is defined (INTERFACE.md): the largest of the relative errors of
+ * estimate is defined (doc/interface.md): the largest of the relative errors of
  * h0 and h1 and the absolute errors of the angles in radians.  It must not
  * exceed the estimate, and the estimate must not exceed it absurdly (by
  * more than RATIO, or sit above the scene's tol when the true error is far

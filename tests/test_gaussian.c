@@ -2,7 +2,7 @@
  * an independent real-space reference: the closed-form Green's function of
  * reference.c convolved with the Gaussian by adaptive quadrature, its slope
  * extrema located by a scan and Brent's minimiser.  Plus two limits of
- * MODEL.md: S/A << 1 leaves the solid flat at the contact line
+ * doc/model.md: S/A << 1 leaves the solid flat at the contact line
  * (theta_S -> 180 deg), S/A >> 1 with S << 1 gives the symmetric Neumann
  * cusp (theta_SL = theta_SV). */
 #include <stdlib.h>

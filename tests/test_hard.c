@@ -1,4 +1,4 @@
-/* test_hard.c: hard scenes (issue list of NUMERICS.md): A = 1e-12,
+/* test_hard.c: hard scenes (the pitfalls of doc/model.md, Numerical facts): A = 1e-12,
  * S = 1e-12 and 1e8, c = 1e-3 and 1, S/A from 1e-3 to 1e9, and colliding
  * scales (A = 3SG/2).  Each must give finite numbers and either meet --tol
  * (checked against the closed form or the Gaussian convolution where those

@@ -1,5 +1,5 @@
 /* test_library.c: the library called the way another program calls it
- * (softdrop.h only, INTERFACE.md "Library"):
+ * (softdrop.h only, doc/interface.md "Library"):
  *  - bad scenes come back as SD_EINVAL with the command line's one-line
  *    message (sd_scene_check's text), never as numbers or "singular";
  *  - combinations no method implements come back as SD_ENOTIMPL with the

@@ -1,5 +1,5 @@
 /* test_nonlinear.c: the exact solid-tension term (--nonlinear), against
- * what MODEL.md (Beyond the paper) and the issue ask it to show:
+ * what doc/model.md (Beyond the paper) says it should show:
  *  - agreement with the linear model to O(c^2) as c -> 0: the fitted order
  *    of the relative difference in theta_SL over c = 0.2, 0.1, 0.05;
  *  - the exact floating-lens limit S -> infinity: the Neumann triangle of

@@ -1,5 +1,5 @@
 /* test_stationary.c: the reported state against the free energy it must
- * minimise, an independent route to theta (MODEL.md: minimising
+ * minimise, an independent route to theta (doc/model.md: minimising
  * F_el + F_S + F_gamma at fixed drop volume yields the Neumann conditions).
  *
  * The energy.  A drop of half-width R (radius, axisymmetric) and angle
@@ -10,7 +10,7 @@
  * d = 1, w = 2 (the wet length) in 2D; d = 2, w = pi (the wet area) axi;
  * G_SL - G_SV = -cos(theta_Y) (scene.c), so the last term is -w cos(theta_Y).
  * The volume rho^2 area = V (rho^3 volume = V) is held with
- *     area = cap(theta) + 2 h(1) - Int_{-1}^{1} h     (MODEL.md),
+ *     area = cap(theta) + 2 h(1) - Int_{-1}^{1} h     (doc/model.md),
  * and for each rho the solid is relaxed: the linear solve at S0/rho gives
  * h = sin(theta) h1, so area(theta) = cap(theta) + sin(theta) a1 and
  * F_el = sin^2(theta) F_el1 with a1, F_el1 of that solve; theta(rho) is the
@@ -33,7 +33,7 @@
  * (2 pi [...] axi): the linear model's energy is stationary exactly at the
  * Neumann condition with the cosines to second order in the slopes.  The
  * library reports the state of cos(theta) = G_SV cos(theta_SV) -
- * G_SL cos(theta_SL) with the exact cosines (MODEL.md), so its state is
+ * G_SL cos(theta_SL) with the exact cosines (doc/model.md), so its state is
  * stationary only up to the quartic terms: there dE/drho must be
  *     2 [G_SV (cos(theta_SV) - 1 + t_SV^2/2) - G_SL (cos(theta_SL) - 1 + t_SL^2/2)]
  *   = (3/4) (G_SV t_SV^4 - G_SL t_SL^4) + O(t^6),   G t^4 ~ c^3 (t ~ c sin(theta)),

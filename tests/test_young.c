@@ -1,5 +1,5 @@
 /* test_young.c: unequal solid tensions (gamma_SV - gamma_SL = gamma
- * cos(theta_Y)), A > 0, against the limits of MODEL.md (Beyond the paper):
+ * cos(theta_Y)), A > 0, against the limits of doc/model.md (Beyond the paper):
  *  - theta_Y -> 90 joins the symmetric solution continuously;
  *  - S/A -> 0: Young's law, cos(theta) = cos(theta_Y);
  *  - S -> infinity: the floating-lens Neumann triangle of the linear model,
@@ -10,9 +10,9 @@
  * The axisymmetric drop is held to Young's law and the lens as well; and
  * the Dirac line (A = 0) between unequal tensions, whose log coefficient is
  * solved for, to the symmetric limit and the rigid limit.
- * MODEL.md also states Limat's theta_SL / theta_SV = gamma_SV / gamma_SL for
+ * Limat's macroscopic theory gives theta_SL / theta_SV = gamma_SV / gamma_SL for
  * that regime; this model gives about the square root of it instead (see
- * the notes of issue 7), so that is not asserted here. */
+ * doc/model.md, Unequal solid tensions), so that is not asserted here. */
 #include <stdlib.h>
 #include "softdrop.h"
 #include "check.h"

@@ -1,5 +1,5 @@
 /* options.c: command-line options and scene files of `softdrop solve`
- * (INTERFACE.md).  Every value is checked whole: a number must parse to
+ * (doc/interface.md).  Every value is checked whole: a number must parse to
  * its last character and be finite; the library then checks the ranges. */
 #include <errno.h>
 #include <math.h>

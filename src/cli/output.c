@@ -1,4 +1,4 @@
-/* output.c: what `softdrop solve` prints (INTERFACE.md keys) and the
+/* output.c: what `softdrop solve` prints (doc/interface.md keys) and the
  * profile table, written to a temporary file and renamed into place so
  * that no partial file is ever left under the requested name. */
 #include <errno.h>
@@ -16,7 +16,7 @@
 static const char *geometry_name(sd_geometry g) { return g == SD_GEOMETRY_AXI ? "axi" : "2d"; }
 static const char *method_name(sd_method m) { return m == SD_METHOD_FFT ? "fft" : "bie"; }
 
-/* the keys of one solve (INTERFACE.md) in one place: JSON objects, sweep
+/* the keys of one solve (doc/interface.md) in one place: JSON objects, sweep
  * tables and their header all read this list.  MAXF bounds the longest
  * list (9 inputs, 29 outputs with --nonlinear and --fixed-volume, status);
  * add() refuses to write past it, and test_output checks every combination */

@@ -1,4 +1,4 @@
-/* sweep.c: `softdrop sweep`: many scenes, one table (INTERFACE.md).  One
+/* sweep.c: `softdrop sweep`: many scenes, one table (doc/interface.md).  One
  * scene option varies (log-spaced unless --linear), the rest are fixed;
  * rows come in order, each flushed as soon as it and all before it are
  * done, so an interrupted sweep keeps every finished row.  Real-space
