@@ -1,5 +1,6 @@
 # figures.gp: draws the figures from the tables written by figures.sh
-# sweep table columns: 2 softness, 10 theta, 13 theta_s, 14 epsilon, 16 h1,
+# sweep table columns: 2 softness, 10 theta, 11 theta_sl, 12 theta_sv,
+# 13 theta_s (180 - theta_s = theta_sl + theta_sv), 14 epsilon, 16 h1,
 # 29-32 dF_el dF_S dF_gamma dF_total (with --fixed-volume)
 set terminal pngcairo size 1000,700 font ",11" noenhanced
 set datafile separator "\t"
@@ -23,14 +24,15 @@ set output dir."/fig3.png"
 set logscale x; set format x "1e%T"
 set xlabel "softness S = gamma/(E R)"; set ylabel "degrees"
 set title "Fig. 3: double transition, c = 0.1, A = 1e-5 (points 2D, lines axisymmetric)"
-set key top left
-plot dir."/fig3.tsv" using 2:(180-$13) skip 1 with points pt 7 ps 0.7 lc 1 title "pi - theta_S, 2D (cusp: S ~ A)", \
-     dir."/fig3.tsv" using 2:14 skip 1 with points pt 5 ps 0.7 lc 2 title "epsilon, 2D (rotation: S ~ 1)", \
+set key at graph 0.98, graph 0.88 right top
+plot dir."/fig3.tsv" using 2:(180-$13) skip 1 with points pt 7 ps 0.7 lc 1 title "pi - theta_S = theta_SL + theta_SV, 2D (cusp: half formed at gamma_s/(E a) = S/(c A) = 2.2)", \
+     dir."/fig3.tsv" using 2:14 skip 1 with points pt 5 ps 0.7 lc 2 title "epsilon, 2D (rotation: half done at gamma_s/(E R) = S/c = 0.34)", \
      dir."/fig3.tsv" using 2:(90-$10) skip 1 with points pt 9 ps 0.7 lc 3 title "90 - theta, 2D", \
      dir."/fig3_axi.tsv" using 2:(180-$13) skip 1 with lines lw 2 lc 1 title "pi - theta_S, axisymmetric", \
      dir."/fig3_axi.tsv" using 2:14 skip 1 with lines lw 2 lc 2 title "epsilon, axisymmetric", \
      dir."/fig3_axi.tsv" using 2:(90-$10) skip 1 with lines lw 2 lc 3 title "90 - theta, axisymmetric"
 
+set key default
 set output dir."/fig4a.png"
 set logscale xy; set format y "1e%T"
 set ylabel "h(1) / R"

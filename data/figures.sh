@@ -9,11 +9,15 @@ if ! command -v gnuplot >/dev/null 2>&1; then
   exit 0
 fi
 # a sweep exits 1 when a scene missed --tol (its row says so, status tol);
-# anything else (bad input, a crash) stops the figures
+# anything else (bad input, a crash) stops the figures.  The known misses
+# are the heights of very soft solids (S >~ 3 with --young, S >~ 50
+# axisymmetric), whose error estimate h(1) drives while the angles drawn
+# keep their digits: their warnings go to sweeps.log, counted in one line
+: >"$out/sweeps.log"
 sweep() {
   rc=0
-  "$sd" sweep "$@" || rc=$?
-  [ $rc -le 1 ] || { echo "make figures: softdrop sweep $* failed (exit $rc)" >&2; exit 1; }
+  "$sd" sweep "$@" 2>>"$out/sweeps.log" || rc=$?
+  [ $rc -le 1 ] || { cat "$out/sweeps.log" >&2; echo "make figures: softdrop sweep $* failed (exit $rc)" >&2; exit 1; }
 }
 for S in 0.01 0.1 1 10; do
   "$sd" solve --scene "$src/fig2.scene" --softness $S --profile "$out/fig2_S$S.prof" >/dev/null
@@ -25,7 +29,9 @@ sweep --scene "$src/fig4a.scene" --geometry axi --from 1e-4 --to 1e4 --points 33
 sweep --scene "$src/fig4b.scene" --from 1e-3 --to 1e2 --points 21 --output "$out/fig4b.tsv"
 for Y in 60 90 120; do
   sweep --scene "$src/young.scene" --young $Y --from 1e-6 --to 1e4 --points 21 --output "$out/young$Y.tsv"
-  sweep --scene "$src/young.scene" --young $Y --nonlinear --from 1e-6 --to 1e4 --points 21 --output "$out/young${Y}_nl.tsv"
+  sweep --scene "$src/young.scene" --young $Y --nonlinear --from 1e-6 --to 1e4 --points 11 --output "$out/young${Y}_nl.tsv"
 done
 gnuplot -e "dir='$out'" "$src/figures.gp"
-echo "make figures: wrote $out/fig2.png fig3.png fig4a.png fig4b.png young.png"
+rows=$(cat "$out"/fig3*.tsv "$out"/fig4*.tsv "$out"/young*.tsv | grep -c -v '^geometry' || true)
+missed=$(cat "$out"/fig3*.tsv "$out"/fig4*.tsv "$out"/young*.tsv | grep -c "$(printf '\t')tol$" || true)
+echo "make figures: wrote $out/fig2.png fig3.png fig4a.png fig4b.png young.png ($missed of $rows rows with status tol: soft-end heights, see $out/sweeps.log)"
