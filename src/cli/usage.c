@@ -125,7 +125,7 @@ void cli_usage(FILE *out, const char *command)
     "constant of the heights, read off the far field, that limits h(1) to about\n"
     "1e-22 k^2 relative for A = 0 and small A (2D: tol 1e-8 out of reach from\n"
     "S ~ 1e6 at C = 0.1, S ~ 1e4 at C = 1e-3), and axisymmetric scenes with\n"
-    "A > 0 beyond k ~ 1e4 are not split yet: such scenes exit 1 and the\n"
+    "A > 0 beyond k ~ 1e4 are not split: such scenes exit 1 and the\n"
     "estimate says how far off they are.\n");
 }
 
