@@ -415,26 +415,91 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
   return r->error_estimate <= sc->tol ? SD_SUCCESS : SD_ETOL;
 }
 
-/* ---- point values by oscillatory quadrature (GSL QAWF) */
-struct pv { double S, k, A, x; int slope; };
+/* ---- point values by oscillatory quadrature (GSL QAWF)
+ *
+ * For k >= 1 (soft solids) the transform is split as the heights' of the
+ * solver are (lens.c): F = c fh/q^2 - c eps fh/(q^2 (q + eps)), eps = 1/k,
+ * the floating lens in closed form and only its elastic correction, O(eps),
+ * integrated; whole, the integrand's terms O(S) cancel down to h(1) ~ c eps
+ * ln k and QAWF lost the point values from k ~ 1e4 on. */
+struct pv { double S, k, A, x; int slope, soft; };
 
-/* the whole integrand on [0, q0]: F(q) cos(qx) or -q F(q) sin(qx) */
+/* fh(q)/q^2 = 2 (exp(-a q^2) cos q - sin(q)/q)/q^2, a = A^2/2, by its
+ * power series below q = 1/2 (the difference cancels q^2 there) */
+static double fh_over_q2(double q, double A)
+{
+  double a = 0.5 * A * A;
+  if (q >= 0.5)
+    return 2.0 * (exp(-a * q * q) * cos(q) - sin(q) / q) / (q * q);
+  /* coefficient of q^2n: sum_j (-a)^j/j! (-1)^(n-j)/(2(n-j))! - (-1)^n/(2n+1)! */
+  double q2 = q * q, pw = 1.0, sum = 0.0;
+  for (int n = 1; n < 16; n++) {
+    double cn = 0.0, ej = 1.0;
+    for (int j = 0; j <= n; j++) {
+      int m = n - j;
+      double cm = 1.0;
+      for (int i = 1; i <= 2 * m; i++)
+        cm /= i;
+      cn += ej * (m % 2 ? -cm : cm);
+      ej *= -a / (j + 1.0);
+    }
+    double sn = 1.0;
+    for (int i = 1; i <= 2 * n + 1; i++)
+      sn /= i;
+    cn -= n % 2 ? -sn : sn;
+    sum += cn * pw;
+    pw *= q2;
+  }
+  return 2.0 * sum;
+}
+
+/* the whole integrand on [0, q0]: F(q) cos(qx) or -q F(q) sin(qx); for a
+ * soft solid the correction's -c eps fh/(q^2 (q + eps)) */
 static double pv_full(double q, void *vp)
 {
   struct pv *p = vp;
-  double F = transform(q, p->S, p->k, p->A);
+  double F;
+  if (p->soft) {
+    double eps = 1.0 / p->k, c = 1.5 * p->S / p->k;
+    F = -c * eps * fh_over_q2(q, p->A) / (q + eps);
+  } else {
+    F = transform(q, p->S, p->k, p->A);
+  }
   return p->slope ? -q * F * sin(q * p->x) : F * cos(q * p->x);
+}
+
+/* the lens c fh/q^2 in real space (per unit sin theta): c (x^2 - 1)/2 on
+ * the drop, smoothed by the Gaussian, ierfc(z) = exp(-z^2)/sqrt(pi) - z
+ * erfc(z), s = sqrt(2) A; or its slope (x = 1, A = 0: the mean of the two
+ * sides, c/2) */
+static double pv_lens(double c, double A, double x, int slope)
+{
+  if (A == 0.0) {
+    if (slope)
+      return x < 1.0 ? c * x : (x == 1.0 ? 0.5 * c : 0.0);
+    return x < 1.0 ? 0.5 * c * (x * x - 1.0) : 0.0;
+  }
+  double s = M_SQRT2 * A, z1 = fabs(x - 1.0) / s, z2 = (x + 1.0) / s;
+  if (slope) {
+    double sg = x > 1.0 ? 1.0 : (x < 1.0 ? -1.0 : 0.0);
+    return (x < 1.0 ? c * x : 0.0) + 0.5 * c * (sg * erfc(z1) + erfc(z2));
+  }
+  double i1 = exp(-z1 * z1) / sqrt(M_PI) - z1 * erfc(z1);
+  double i2 = exp(-z2 * z2) / sqrt(M_PI) - z2 * erfc(z2);
+  return (x < 1.0 ? 0.5 * c * (x * x - 1.0) : 0.0) - 0.5 * c * s * (i1 + i2);
 }
 
 /* pieces of the product on [q0, inf), each a smooth amplitude times one
  * trigonometric weight: F(q) cos(qx) = amp_g [cos(q(1+x)) + cos(q(1-x))]/2
  *   - amp_s [sin(q(1+x)) + sin(q(1-x))]/2,  amp_g = (3S/2) 2 e^{-A^2q^2/2}/(q(1+kq)),
  * amp_s = (3S/2) 2/(q^2 (1+kq)); with q sin(qx) for the slope */
-struct amp { double S, k, A; int which, slope; };
+struct amp { double S, k, A; int which, slope, soft; };
 static double amp_f(double q, void *vp)
 {
   struct amp *a = vp;
-  double base = 3.0 * a->S / (q * (1.0 + a->k * q));
+  /* soft: the correction, -c eps 2 (...)/(q^2 (q + eps)), c eps = 3S/(2k^2) */
+  double base = a->soft ? -3.0 * a->S / (a->k * a->k * q * q * (q + 1.0 / a->k))
+                        : 3.0 * a->S / (q * (1.0 + a->k * q));
   double v = a->which == 0 ? base * exp(-0.5 * a->A * a->A * q * q) : base / q;
   return a->slope ? q * v : v;
 }
@@ -452,7 +517,7 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
                         gsl_integration_qawo_table **tab, int *status)
 {
   gsl_function F = {amp_f, a};
-  double r = 0.0, e = 0.0;
+  double r = 0.0, e = INFINITY; /* a call that fails before it estimates leaves e alone */
   if (omega == 0.0) {
     if (sine)
       return 0.0;
@@ -468,10 +533,12 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
           pts[np++] = b[i] / a->A;
       if (np == 1)
         pts[np++] = 40.0 / a->A + q0;
-      quad_status(gsl_integration_qagp(&F, pts, np, 0.0, 1e-13, 2000, w, &r, &e), e, a->S, status);
+      quad_status(gsl_integration_qagp(&F, pts, np, 0.0, 1e-13, 2000, w, &r, &e), e,
+                  a->soft ? 1.5 * a->S / (a->k * a->k) : a->S, status);
       return r;
     }
-    quad_status(gsl_integration_qagiu(&F, q0, 0.0, 1e-13, 2000, w, &r, &e), e, a->S, status);
+    quad_status(gsl_integration_qagiu(&F, q0, 0.0, 1e-13, 2000, w, &r, &e), e,
+                a->soft ? 1.5 * a->S / (a->k * a->k) : a->S, status);
     return r;
   }
   if (*tab)
@@ -482,7 +549,10 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
     *status = SD_ENOMEM;
     return NAN;
   }
-  quad_status(gsl_integration_qawf(&F, q0, 1e-15, 2000, w, cw, *tab, &r, &e), e, a->S, status);
+  /* the scale of the integrand: S, or c eps = 3S/(2k^2) for the correction */
+  double scale = a->soft ? 1.5 * a->S / (a->k * a->k) : 1.0;
+  quad_status(gsl_integration_qawf(&F, q0, 1e-15 * scale, 2000, w, cw, *tab, &r, &e), e,
+              a->soft ? scale : a->S, status);
   return r;
 }
 
@@ -500,17 +570,35 @@ static double point_value(double S, double k, double A, double x, int slope,
     *status = SD_ENOMEM;
     return NAN;
   }
-  double q0 = 2.0 * M_PI, r, e;
-  struct pv p = {S, k, A, x, slope};
+  double q0 = 2.0 * M_PI, r = 0.0, e = INFINITY;
+  int soft = k >= 1.0;
+  struct pv p = {S, k, A, x, slope, soft};
   gsl_function Ff = {pv_full, &p};
-  quad_status(gsl_integration_qag(&Ff, 0.0, q0, 1e-16, 1e-14, 2000, GSL_INTEG_GAUSS61, w, &r, &e),
-              e, S, status);
-  double total = r;
+  double total;
+  if (soft) {
+    /* the correction varies on the scale eps = 1/k near q = 0: dyadic
+     * pieces from eps up to q0 */
+    double pts[80];
+    size_t np = 0;
+    pts[np++] = 0.0;
+    for (double b = 1.0 / k; b < q0 && np < 78; b *= 2.0)
+      pts[np++] = b;
+    pts[np++] = q0;
+    double scale = 1.5 * S / (k * k); /* c eps, the correction's size */
+    e = INFINITY; /* a call that fails before it estimates leaves e alone */
+    quad_status(gsl_integration_qagp(&Ff, pts, np, 1e-16 * scale, 1e-13, 2000, w, &r, &e), e,
+                scale, status);
+    total = r + M_PI * pv_lens(1.5 * S / k, A, x, slope);
+  } else {
+    quad_status(gsl_integration_qag(&Ff, 0.0, q0, 1e-16, 1e-14, 2000, GSL_INTEG_GAUSS61, w, &r, &e),
+                e, S, status);
+    total = r;
+  }
   double om[2] = {1.0 + x, fabs(1.0 - x)};
   double sg1 = (1.0 - x) < 0.0 ? -1.0 : 1.0;
   for (int t = 0; t < 2; t++) {
     double o = om[t], s1 = t == 0 ? 1.0 : sg1;
-    struct amp ag = {S, k, A, 0, slope}, as = {S, k, A, 1, slope};
+    struct amp ag = {S, k, A, 0, slope, soft}, as = {S, k, A, 1, slope, soft};
     if (!slope) {
       total += 0.5 * qawf_term(&ag, o, 0, q0, w, cw, &tab, status);
       total -= 0.5 * s1 * qawf_term(&as, o, 1, q0, w, cw, &tab, status);

@@ -236,6 +236,17 @@ if ! grep -qi nan "$tmp/a0.prof" && "$SOFTDROP" validate --width 0 --softness 0.
   ok "A = 0 profile: no NaN, validate --against reads it (max |h' - h'_bie| $dmax)"
 else bad "A = 0 profile: $(grep -ci nan "$tmp/a0.prof") NaN lines; validate: $(grep "h' - h'" "$tmp/va")"; fi
 
+# validate on a soft solid: the quadrature splits the lens off and compares
+"$SOFTDROP" validate --softness 1e6 --width 0 >"$tmp/v" 2>"$tmp/ve"; rc=$?
+dq=$(awk '$1 == "h1" { print $NF }' "$tmp/v")
+[ $rc -eq 0 ] && [ ! -s "$tmp/ve" ] && awk -v d="$dq" 'BEGIN { exit !(d ~ /^[0-9.e+-]+$/ && d + 0 < 1e-9) }' &&
+  ok "validate S = 1e6: the quadrature compares (h1 differs by $dq)" || bad "validate S = 1e6: rc=$rc h1 '$dq' $(cat "$tmp/ve")"
+# and nothing compared is no agreement: exit 1 (the quadrature cannot
+# resolve A = 1e-12 at S = 1e8, and the grid would not fit)
+"$SOFTDROP" validate --softness 1e8 --gamma-ratio 1 --width 1e-12 >"$tmp/v" 2>"$tmp/ve"; rc=$?
+[ $rc -eq 1 ] && grep -q "nothing was compared" "$tmp/ve" && ! grep -q agree "$tmp/v" &&
+  ok "validate with no reference: exit 1, not 'agree'" || bad "validate with no reference: rc=$rc $(cat "$tmp/ve")"
+
 # validate does not say 'agree' when a method missed --tol
 # (a Fourier grid far too coarse for --tol: 2^12 points at 1e-10)
 "$SOFTDROP" validate --grid 4096 --tol 1e-10 >"$tmp/v" 2>"$tmp/ve"; rc=$?

@@ -214,6 +214,30 @@ int main(void)
     }
   }
 
+  /* 3d. the library's own quadrature (sd_fourier_point_values, validate's
+   * QAWF column) splits the lens off the same way: against the soft
+   * reference; whole, it failed from k ~ 1e4 on */
+  {
+    double Sp[4] = {1e4, 1e6, 1e8, 1e5}, cp[4] = {0.1, 0.1, 1e-3, 1.0}, Ap[4] = {0.0, 0.0, 0.0, 1e-3};
+    for (int i = 0; i < 4; i++) {
+      sd_scene sc = test_scene(SD_GEOMETRY_2D, Sp[i], cp[i], Ap[i], 1e-8);
+      double h0, h1, mw, md, r0, r1;
+      int st = sd_fourier_point_values(&sc, &h0, &h1, &mw, &md);
+      ref_soft_height(Sp[i], cp[i], Ap[i], 0.0, &r0);
+      ref_soft_height(Sp[i], cp[i], Ap[i], 1.0, &r1);
+      check_true(st == SD_SUCCESS, "QAWF point values S=%g c=%g A=%g: status %d", Sp[i], cp[i], Ap[i], st);
+      check_close(h0, r0, 1e-12, 0, "QAWF point values S=%g c=%g A=%g: h1(0)", Sp[i], cp[i], Ap[i]);
+      check_close(h1, r1, 1e-12, 0, "QAWF point values S=%g c=%g A=%g: h1(1)", Sp[i], cp[i], Ap[i]);
+      if (Ap[i] == 0.0) {
+        double m1, m2;
+        ref_soft_slope(Sp[i], cp[i], 0.0, 1.0, -1, &m1);
+        ref_soft_slope(Sp[i], cp[i], 0.0, 1.0, 1, &m2);
+        check_close(mw, m1, 1e-12, 0, "QAWF point values S=%g c=%g: h1'(1-)", Sp[i], cp[i]);
+        check_close(md, m2, 1e-12, 1e-16, "QAWF point values S=%g c=%g: h1'(1+)", Sp[i], cp[i]);
+      }
+    }
+  }
+
   /* 4. loose tolerances are met too (the default scene, and S = 100) */
   double tols[] = {1e-2, 1e-3, 1e-4, 1e-5};
   for (int i = 0; i < 4; i++) {

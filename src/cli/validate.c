@@ -272,6 +272,8 @@ int cli_validate(int argc, char **argv, int first)
     if (isfinite(dq) && dq > 2.0 * (b.error_estimate + qest) + 1e-14) { fail = 1; if (!bad) bad = rows[i].name; }
   }
   printf("(angles in degrees; differences: angles in radians, heights relative)\n");
+  if (sc.softness > 0 && sq != 0)
+    printf("# quadrature: %s\n", sd_strerror(sq));
   if (fail) {
     fprintf(stderr, "softdrop: validate: the methods disagree beyond their estimates in %s\n", bad);
     return EXIT_TOL;
@@ -281,6 +283,12 @@ int cli_validate(int argc, char **argv, int first)
     fprintf(stderr, "softdrop: validate: %s did not reach --tol %.2e (estimate %.2e): agreement within that estimate is no check\n",
             sb == SD_ETOL ? "the real-space solve" : "the Fourier solve", sc.tol,
             sb == SD_ETOL ? b.error_estimate : f.error_estimate);
+    return EXIT_TOL;
+  }
+  /* agreement with no reference compared checks nothing either */
+  if (!have_f && sq != 0 && sc.softness > 0) {
+    fprintf(stderr, "softdrop: validate: neither the Fourier solve nor the %s quadrature could be had for this scene (%s): nothing was compared\n",
+            axi ? "Hankel" : "QAWF", sd_strerror(sq));
     return EXIT_TOL;
   }
   printf("agree within the combined error estimates\n");
