@@ -391,5 +391,53 @@ expect_bad "is a directory" validate --against "$scratch/dir"
 printf '0 1e-310 0\n0.5 0 0\n2 0 0\n' >"$tmp/sub.prof"
 "$SOFTDROP" validate --tol 1e-4 --against "$tmp/sub.prof" >/dev/null 2>&1; rc=$?
 [ $rc -ne 2 ] && ok "validate --against reads subnormal numbers (exit $rc)" || bad "validate --against subnormal: exit 2"
+
+# ---- red-team findings (each check failed on the binary before its fix)
+# 2. a FIFO (or any file but a regular one) as an input is refused at once,
+#    never waited on (the old binary blocked for ever: timeout 20)
+if mkfifo "$scratch/in.fifo" 2>/dev/null && command -v timeout >/dev/null; then
+  for c in "--scene $scratch/in.fifo" "validate --against $scratch/in.fifo" "sweep --scene $scratch/in.fifo --from 1 --to 2 --points 2"; do
+    set -- $c
+    opt=--scene; [ "$1" = validate ] && opt=--against
+    timeout 20 "$SOFTDROP" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
+    [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- "$opt .*must be a regular file" "$tmp/err" &&
+      ok "$c: refused at once ($(cat "$tmp/err"))" || bad "$c: rc=$rc $(cat "$tmp/err")"
+  done
+else for k in 1 2 3; do skipped "FIFO inputs (mkfifo or timeout not usable here)"; done; fi
+
+# 3. an empty value in a scene file is an error for every key (nonlinear =
+#    once turned the option on)
+for k in nonlinear fixed-volume softness gamma-ratio width tol young period grid geometry method assembly compression fft-far-field format; do
+  printf '# an empty value\n%s =   # nothing\n' "$k" >"$tmp/empty.scene"
+  expect_bad "empty.scene:2: key $k has an empty value (it takes " --scene "$tmp/empty.scene" $P
+done
+expect_bad "--softness has an empty value" --softness= $P
+
+# 4. a NUL byte is reported as such, with its line
+printf 'tol = 1e-4\nsoftness = 1\000\n' >"$tmp/nul.scene"
+expect_bad "nul.scene:2: NUL byte" --scene "$tmp/nul.scene" $P
+printf '0 1e-3\n1 1\000e-3\n' >"$tmp/nul.prof"
+expect_bad "nul.prof:2: NUL byte" validate --against "$tmp/nul.prof"
+
+# 6. numbers are plain decimal: no hexadecimal, no padding
+for v in 0x1p-3 0x10 " 1" "1 " "	1" "+ 1" 1e 0x "1,5"; do
+  expect_bad "--softness must be a finite number" --softness "$v" $P
+done
+printf 'softness = 0x1p-3\n' >"$tmp/hex.scene"
+expect_bad "hex.scene:1: --softness must be a finite number" --scene "$tmp/hex.scene" $P
+printf 'softness = \0141\n' | tr '\141' '\f' >"$tmp/ff.scene"
+expect_bad "ff.scene:1: --softness must be a finite number" --scene "$tmp/ff.scene" $P
+expect_bad "--grid must be a whole number" --method fft --grid 0x100
+expect_bad "--from needs a finite number" sweep --from 0x1p-3 --to 1 --points 2
+expect_bad "--to needs a finite number" sweep --from 1e-3 --to " 1" --points 2
+expect_bad "--points must be a whole number" sweep --from 1e-3 --to 1 --points " 2"
+expect_bad "--points must be a whole number" sweep --from 1e-3 --to 1 --points 0x2
+expect_bad "--shard must be K/N" sweep --from 1e-3 --to 1 --points 2 --shard " 1/2"
+printf '0 0x1p-3\n1 0\n' >"$tmp/hex.prof"
+expect_bad "hex.prof:1: expected numbers" validate --against "$tmp/hex.prof"
+# INTERFACE.md's own forms still read
+"$SOFTDROP" solve --softness 1e-3 --gamma-ratio 0.5 --young 120 --width 1e-5 --tol 1e-4 --format json >"$tmp/j" 2>"$tmp/err"; rc=$?
+[ $rc -le 1 ] && "$STRICT_READ" json "$tmp/j" >/dev/null && ok "1e-3, 0.5, 120 still read (exit $rc)" || bad "plain numbers: rc=$rc $(cat "$tmp/err")"
+
 echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]

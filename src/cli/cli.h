@@ -67,8 +67,16 @@ int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t l
  * method): 0, or EXIT_INPUT with the message; command "validate" and
  * "bench" run both methods and take the FFT options with either */
 int cli_check_scene(const cli_options *o, const char *command, char *err, size_t len);
-/* a number written whole: finite, nothing after it (subnormals accepted) */
+/* a number written whole in plain decimal (no hexadecimal, no spaces):
+ * finite, nothing after it (subnormals accepted) */
 int cli_parse_number(const char *s, double *v);
+/* the length of the plain decimal number at the start of s (0: none) */
+size_t cli_decimal_len(const char *s);
+/* an input file (--scene, --against) opened for reading: NULL with the
+ * message in err unless it is a regular file (never blocks on a FIFO) */
+FILE *cli_open_input(const char *opt, const char *path, const char *what, char *err, size_t len);
+/* one line into buf: 1, 0 at the end, -1 too long for cap, -2 a NUL byte */
+int cli_read_line(FILE *f, char *buf, size_t cap);
 /* a user's profile (validate --against) */
 typedef struct { size_t n; int has_slope; double *x, *h, *dh; } cli_profile;
 int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_t len);

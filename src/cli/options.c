@@ -5,26 +5,115 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include "cli.h"
 
-/* strtod sets ERANGE on underflow too: a subnormal or a value that
- * rounds to zero is still a number; overflow is refused */
+/* the length of the longest prefix of s in the grammar of a plain decimal
+ * number: [+-] digits [. [digits]] | [+-] . digits, then [eE [+-] digits];
+ * no spaces, no hexadecimal (0x1p-3), no inf or nan.  0: none */
+size_t cli_decimal_len(const char *s)
+{
+  size_t i = 0, d = 0;
+  if (s[i] == '+' || s[i] == '-')
+    i++;
+  while (s[i] >= '0' && s[i] <= '9')
+    i++, d++;
+  if (s[i] == '.') {
+    i++;
+    while (s[i] >= '0' && s[i] <= '9')
+      i++, d++;
+  }
+  if (!d)
+    return 0;
+  if (s[i] == 'e' || s[i] == 'E') {
+    size_t j = i + 1;
+    if (s[j] == '+' || s[j] == '-')
+      j++;
+    if (s[j] >= '0' && s[j] <= '9') {
+      while (s[j] >= '0' && s[j] <= '9')
+        j++;
+      i = j;
+    }
+  }
+  return i;
+}
+
+/* a number written whole in plain decimal (cli_decimal_len), finite.
+ * strtod sets ERANGE on underflow too: a subnormal or a value that rounds
+ * to zero is still a number; overflow is refused */
 int cli_parse_number(const char *s, double *v)
 {
-  if (!s || !*s)
+  if (!s || !*s || cli_decimal_len(s) != strlen(s))
     return -1;
   char *end;
   errno = 0;
   double x = strtod(s, &end);
-  if (end == s)
-    return -1;
-  while (*end == ' ' || *end == '\t')
-    end++;
-  if (*end != '\0' || !isfinite(x) || (errno == ERANGE && fabs(x) > 1.0))
+  if (end == s || *end != '\0' || !isfinite(x) || (errno == ERANGE && fabs(x) > 1.0))
     return -1;
   *v = x;
   return 0;
+}
+
+/* an input file (--scene, --against): a regular file only.  Opened without
+ * blocking (a FIFO would wait for a writer for ever), checked with fstat,
+ * then read as usual.  NULL with err set (naming opt) when refused. */
+FILE *cli_open_input(const char *opt, const char *path, const char *what, char *err, size_t len)
+{
+  if (!path || !*path) {
+    snprintf(err, len, "%s needs a file name", opt);
+    return NULL;
+  }
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) {
+    snprintf(err, len, "%s: cannot open '%s': %s", opt, path, strerror(errno));
+    return NULL;
+  }
+  struct stat st;
+  if (fstat(fd, &st) != 0) {
+    snprintf(err, len, "%s: cannot open '%s': %s", opt, path, strerror(errno));
+    close(fd);
+    return NULL;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    snprintf(err, len, "%s '%s' is %s: a %s must be a regular file", opt, path,
+             S_ISDIR(st.st_mode) ? "a directory" : "a device, pipe or socket", what);
+    close(fd);
+    return NULL;
+  }
+  int fl = fcntl(fd, F_GETFL);
+  FILE *f = fl < 0 || fcntl(fd, F_SETFL, fl & ~O_NONBLOCK) < 0 ? NULL : fdopen(fd, "r");
+  if (!f) {
+    snprintf(err, len, "%s: cannot read '%s': %s", opt, path, strerror(errno ? errno : EIO));
+    close(fd);
+  }
+  return f;
+}
+
+/* one line of a text file into buf (NUL-terminated, the newline kept):
+ * 1, or 0 at the end of the file; -1 when the line does not fit in cap - 1
+ * bytes, -2 when it holds a NUL byte (the rest of the line is consumed) */
+int cli_read_line(FILE *f, char *buf, size_t cap)
+{
+  size_t n = 0;
+  int c, nul = 0;
+  while ((c = getc(f)) != EOF) {
+    if (c == '\0')
+      nul = 1;
+    else if (n + 1 < cap)
+      buf[n++] = (char)c;
+    else {
+      buf[n] = '\0';
+      return nul ? -2 : -1;
+    }
+    if (c == '\n')
+      break;
+  }
+  buf[n] = '\0';
+  if (nul)
+    return -2;
+  return n > 0 || c != EOF ? 1 : 0;
 }
 #define parse_number cli_parse_number
 
@@ -62,6 +151,23 @@ static void note_source(cli_options *o, const char *key, const char *where)
   snprintf(o->from_file[i].where, sizeof o->from_file[i].where, "%s", where);
 }
 
+/* what a key takes, for the message on an empty value */
+static const char *allowed(const char *k)
+{
+  static const char *const tab[][2] = {
+    {"softness", "0 or [1e-12, 1e8]"}, {"gamma-ratio", "[1e-3, 1]"},
+    {"width", "0 or [1e-12, 0.1]"}, {"tol", "[1e-12, 1e-2]"}, {"young", "(0, 180) degrees"},
+    {"period", "> 0"}, {"grid", "a whole number in [16, 4e9]"}, {"geometry", "2d or axi"},
+    {"method", "bie or fft"}, {"assembly", "dense, sparse or auto"},
+    {"compression", "auto or off"}, {"fft-far-field", "subtract or none"},
+    {"format", "text or json"}, {"nonlinear", "true or false"},
+    {"fixed-volume", "true or false"}};
+  for (size_t i = 0; i < sizeof tab / sizeof tab[0]; i++)
+    if (!strcmp(k, tab[i][0]))
+      return tab[i][1];
+  return NULL;
+}
+
 static int apply(cli_options *o, const char *key, const char *value,
                  const char *where);
 int cli_apply(cli_options *o, const char *key, const char *value,
@@ -85,6 +191,13 @@ static int apply(cli_options *o, const char *key, const char *value,
   double v;
   const char *w = where ? where : "";
   const char *sep = where ? ": " : "";
+  /* an empty value is an error for every key (a scene file's "nonlinear ="
+   * once turned the option on); a flag on the command line has no value */
+  if (value && !*value && allowed(key)) {
+    if (!where && (!strcmp(key, "nonlinear") || !strcmp(key, "fixed-volume")))
+      BAD("--%s takes no value (in a scene file: %s = true or false), got '--%s='", key, key, key);
+    BAD("%s%s%s%s has an empty value (it takes %s)", w, sep, where ? "key " : "--", key, allowed(key));
+  }
   if (!strcmp(key, "nonlinear") || !strcmp(key, "fixed-volume")) {
     int on;
     if (!value || !strcmp(value, "true") || !strcmp(value, "1") || !strcmp(value, "yes"))
@@ -185,14 +298,9 @@ static char *trim(char *s)
 
 int cli_read_scene_file(cli_options *o, const char *path)
 {
-  FILE *f = fopen(path, "r");
+  FILE *f = cli_open_input("--scene", path, "scene file", o->err, sizeof o->err);
   if (!f)
-    BAD("--scene: cannot open '%s': %s", path, strerror(errno));
-  struct stat st;
-  if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-    fclose(f);
-    BAD("--scene '%s' is a directory, not a scene file", path);
-  }
+    return EXIT_INPUT;
   int rc = cli_read_scene_stream(o, f, path);
   if (!rc && ferror(f)) {
     fclose(f);
@@ -206,11 +314,16 @@ int cli_read_scene_stream(cli_options *o, FILE *f, const char *path)
 {
   char line[1024], where[512];
   char seen[32][32];
-  int nseen = 0, lineno = 0, rc = 0;
-  while (fgets(line, sizeof line, f)) {
+  int nseen = 0, lineno = 0, rc = 0, got;
+  while ((got = cli_read_line(f, line, sizeof line)) != 0) {
     lineno++;
     snprintf(where, sizeof where, "%s:%d", path, lineno);
-    if (!strchr(line, '\n') && !feof(f)) {
+    if (got == -2) {
+      snprintf(o->err, sizeof o->err, "%s: NUL byte in the line (a scene file is text: key = value lines)", where);
+      rc = EXIT_INPUT;
+      break;
+    }
+    if (got < 0) {
       snprintf(o->err, sizeof o->err, "%s: line longer than %zu characters", where, sizeof line - 2);
       rc = EXIT_INPUT;
       break;
@@ -243,7 +356,7 @@ int cli_read_scene_stream(cli_options *o, FILE *f, const char *path)
       break;
     if (nseen < 32 && strlen(key) < 32)
       strcpy(seen[nseen++], key);
-    if ((rc = cli_apply(o, key, *val ? val : NULL, where)))
+    if ((rc = cli_apply(o, key, val, where)))
       break;
   }
   return rc;

@@ -33,9 +33,15 @@ int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_
   }
   char line[4096];
   int lineno = 0, ncols = -1;
-  while (fgets(line, sizeof line, f)) {
+  int got;
+  while ((got = cli_read_line(f, line, sizeof line)) != 0) {
     lineno++;
-    if (!strchr(line, '\n') && !feof(f)) {
+    if (got == -2) {
+      snprintf(err, len, "--against %s:%d: NUL byte in the line (a profile file is text: columns x h [h'])", name, lineno);
+      cli_profile_free(p);
+      return EXIT_INPUT;
+    }
+    if (got < 0) {
       snprintf(err, len, "--against %s:%d: line longer than %zu characters", name, lineno, sizeof line - 2);
       cli_profile_free(p);
       return EXIT_INPUT;
@@ -57,7 +63,7 @@ int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_
           e4 = q + 1;
         } else {
           double v4 = strtod(q, &e4);
-          if (e4 == q || !isfinite(v4)) {
+          if (e4 == q || e4 != q + cli_decimal_len(q) || !isfinite(v4)) {
             snprintf(err, len, "--against %s:%d: expected a number or '-' in column 4, got '%.40s'", name, lineno, q);
             cli_profile_free(p);
             return EXIT_INPUT;
@@ -69,7 +75,10 @@ int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_
       }
       errno = 0;
       v[nv] = strtod(q, &end);
-      if (end == q || !isfinite(v[nv]) || (errno == ERANGE && fabs(v[nv]) > 1.0)) {
+      /* plain decimal only (no hexadecimal), ended by a separator */
+      if (end == q || end != q + cli_decimal_len(q) || !isfinite(v[nv]) ||
+          (errno == ERANGE && fabs(v[nv]) > 1.0) ||
+          (*end && *end != ' ' && *end != '\t' && *end != ',')) {
         snprintf(err, len, "--against %s:%d: expected numbers 'x h [h']', got '%.40s'", name, lineno, q);
         cli_profile_free(p);
         return EXIT_INPUT;

@@ -53,17 +53,25 @@ static long count_lines(const char *path, int *partial)
   return n;
 }
 
+/* digits only (no sign, no spaces, no hexadecimal), at most 18 of them */
 static int whole_number(const char *s, long *v)
 {
-  char *end;
-  if (!s || !*s)
+  if (!s || !*s || strspn(s, "0123456789") != strlen(s) || strlen(s) > 18)
     return -1;
-  errno = 0;
-  long x = strtol(s, &end, 10);
-  if (end == s || *end || errno)
-    return -1;
-  *v = x;
+  *v = strtol(s, NULL, 10);
   return 0;
+}
+
+/* --shard K/N, both whole numbers */
+static int parse_shard(const char *s, long *k, long *n)
+{
+  const char *slash = strchr(s, '/');
+  char a[32];
+  if (!slash || (size_t)(slash - s) >= sizeof a)
+    return -1;
+  memcpy(a, s, slash - s);
+  a[slash - s] = '\0';
+  return whole_number(a, k) || whole_number(slash + 1, n) ? -1 : 0;
 }
 
 int cli_sweep(int argc, char **argv, int first)
@@ -152,8 +160,7 @@ int cli_sweep(int argc, char **argv, int first)
   }
   long sk = 1, sn = 1;
   if (shard) {
-    int used = 0;
-    if (sscanf(shard, "%ld/%ld%n", &sk, &sn, &used) != 2 || shard[used] || sn < 1 || sk < 1 || sk > sn) {
+    if (parse_shard(shard, &sk, &sn) || sn < 1 || sk < 1 || sk > sn) {
       fprintf(stderr, "softdrop: --shard must be K/N with 1 <= K <= N, got '%s'\n", shard);
       goto out;
     }

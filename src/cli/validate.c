@@ -60,19 +60,13 @@ static double rel(double a, double b)
 
 static int against_file(const cli_options *o, const char *path)
 {
-  FILE *f = fopen(path, "r");
+  char err[1024];
+  FILE *f = cli_open_input("--against", path, "profile file", err, sizeof err);
   if (!f) {
-    fprintf(stderr, "softdrop: --against: cannot open '%s': %s\n", path, strerror(errno));
-    return EXIT_INPUT;
-  }
-  struct stat stb;
-  if (fstat(fileno(f), &stb) == 0 && S_ISDIR(stb.st_mode)) {
-    fclose(f);
-    fprintf(stderr, "softdrop: --against '%s' is a directory, not a profile file\n", path);
+    fprintf(stderr, "softdrop: %s\n", err);
     return EXIT_INPUT;
   }
   cli_profile prof;
-  char err[1024];
   int rc = cli_read_profile(f, path, &prof, err, sizeof err);
   fclose(f);
   if (rc) {
