@@ -6,9 +6,10 @@
  * json: one JSON object (and a newline); jsonl: one object a line; tsv,
  * csv: a header of keys, then rows of the same column count; profile: '#'
  * lines, then rows "x h h' H" with H a number or '-'.  Keys must be keys
- * of softdrop solve (no duplicates); geometry, method, assembly and status
- * hold strings from their sets, every other key a finite number in JSON's
- * grammar (not quoted).  A table cell may be empty only in a failed row,
+ * of softdrop solve (no duplicates); geometry (2d, axi), method (bie,
+ * fft), assembly (dense, sparse, auto: INTERFACE.md's set) and status (ok,
+ * tol, failed) hold strings from their sets, every other key a finite
+ * number in JSON's grammar (not quoted), nonlinear 0 or 1.  A table cell may be empty only in a failed row,
  * and only outside the scene inputs.  Each KEY given must be present.
  * Prints one line, "ok: ..." or what is wrong and where; exit 0 or 1. */
 #include <ctype.h>
@@ -29,7 +30,10 @@ static const char *const input_keys[] = {
   "nonlinear", NULL};
 static const char *const geometry_set[] = {"2d", "axi", NULL};
 static const char *const method_set[] = {"bie", "fft", NULL};
-static const char *const assembly_set[] = {"dense", "sparse", "none", NULL};
+/* INTERFACE.md: --assembly dense|sparse|auto, and the echo is one of them */
+static const char *const assembly_set[] = {"dense", "sparse", "auto", NULL};
+/* numbers from a set: the echo of a flag */
+static const char *const flag_set[] = {"0", "1", NULL};
 static const char *const status_set[] = {"ok", "tol", "failed", NULL};
 
 static int in(const char *const *set, const char *s)
@@ -111,6 +115,8 @@ static int check_value(const char *k, const char *v, int text, int failed_row)
     return fail("'%s' is a number but written as the string \"%s\"", k, v);
   if (!json_number(v, strlen(v)))
     return fail("'%s' holds '%s', not a finite number", k, v);
+  if (!strcmp(k, "nonlinear") && !in(flag_set, v))
+    return fail("'%s' holds '%s', not 0 or 1", k, v);
   return 0;
 }
 

@@ -15,6 +15,7 @@ bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
 skipped() { skip=$((skip + 1)); echo "skip: $1"; }
 
 base="--softness 0.1 --width 1e-3 --tol 1e-4"
+sbase="--width 1e-3 --tol 1e-4" # a sweep varies the softness: not given too
 common="geometry softness gamma_ratio width tol method assembly young nonlinear theta theta_sl theta_sv theta_s epsilon h0 h1 F_el F_S F_gamma unknowns seconds error_estimate rcond ferr nonzeros nodes"
 for g in 2d axi; do
  for y in 90 60; do
@@ -46,9 +47,10 @@ for g in 2d axi; do
        [ -n "$nl" ] && want="$want newton_iterations newton_total"
        [ -n "$fv" ] && want="$want R_over_R0 dF_el dF_S dF_gamma dF_total"
        if { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" json "$tmp/j" $want); then
-         # the echo names what was used
+         # the echo names what was used; the Fourier method assembles
+         # none and echoes --assembly as given (INTERFACE.md's set)
          used=dense
-         if [ $m = fft ]; then used=none
+         if [ $m = fft ]; then used=$a
          elif [ $a = sparse ] && [ -z "$nl" ]; then used=sparse; fi
          if grep -q "\"assembly\": \"$used\"" "$tmp/j"; then ok "$args: $r"
          else bad "$args: assembly echo $(grep -o '"assembly": "[a-z]*"' "$tmp/j"), used $used"; fi
@@ -68,9 +70,21 @@ for g in 2d axi; do
   for fv in "" --fixed-volume; do
     "$SOFTDROP" solve --softness 0 --young 60 --geometry $g $fv --format json >"$tmp/j" 2>"$tmp/e"
     rc=$?
-    [ $rc -eq 0 ] && r=$("$READ" json "$tmp/j") && grep -q '"assembly": "none"' "$tmp/j" &&
+    [ $rc -eq 0 ] && r=$("$READ" json "$tmp/j") && grep -q '"assembly": "auto"' "$tmp/j" &&
       ok "rigid $g $fv: $r" || bad "rigid $g $fv: rc=$rc $r"
   done
+done
+# the rigid solid assembles nothing and echoes --assembly as given, in
+# every table a sweep writes (S = 0 is the first row)
+for a in dense sparse auto; do
+  "$SOFTDROP" solve --softness 0 --assembly $a --format json >"$tmp/j" 2>/dev/null
+  grep -q "\"assembly\": \"$a\"" "$tmp/j" && r=$("$READ" json "$tmp/j") && ok "rigid --assembly $a: echoed ($r)" ||
+    bad "rigid --assembly $a: $(grep -o '"assembly": "[a-z]*"' "$tmp/j")"
+done
+for t in tsv csv jsonl; do
+  "$SOFTDROP" sweep $sbase --linear --from 0 --to 1e-2 --points 2 --table $t >"$tmp/s" 2>"$tmp/e"; rc=$?
+  [ $rc -le 1 ] && r=$("$READ" $t "$tmp/s" assembly) && ok "sweep from S = 0 --table $t: $r" ||
+    bad "sweep from S = 0 --table $t: rc=$rc $r $(head -c 200 "$tmp/e")"
 done
 
 # sweep tables: every format, the longest rows (--fixed-volume --nonlinear)
@@ -78,7 +92,7 @@ done
 # R0/2: softness 0 to a value is fine; here the Brent bracket fails)
 for t in tsv csv jsonl; do
   for extra in "" "--fixed-volume --nonlinear" "--geometry axi --young 60" "--method fft"; do
-    "$SOFTDROP" sweep $base $extra --from 1e-2 --to 1 --points 2 --table $t >"$tmp/s" 2>"$tmp/e"
+    "$SOFTDROP" sweep $sbase $extra --from 1e-2 --to 1 --points 2 --table $t >"$tmp/s" 2>"$tmp/e"
     rc=$?
     if { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" $t "$tmp/s" geometry status); then
       n=$(grep -c . "$tmp/s")

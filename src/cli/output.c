@@ -43,14 +43,16 @@ static void add(struct fields *f, const char *k, int text, const char *fmt, doub
 static void add_text(struct fields *f, const char *k, const char *v) { add(f, k, 1, NULL, 0.0, v); }
 static void add_num(struct fields *f, const char *k, const char *fmt, double v) { add(f, k, 0, fmt, v, NULL); }
 
-/* the assembly that was used: the Fourier method and the rigid solid
- * assemble none; the Newton Jacobian (--nonlinear) and the bordered A = 0
+/* the assembly echoed, one of INTERFACE.md's dense, sparse, auto: the one
+ * that was used (the Newton Jacobian (--nonlinear) and the bordered A = 0
  * system between unequal tensions are dense whatever --assembly says;
- * auto resolves to dense (sd_assembly_choice) */
+ * auto resolves to dense, sd_assembly_choice); the Fourier method and the
+ * rigid solid assemble no system, and echo --assembly as given */
+static int assembles(const sd_scene *s) { return s->method != SD_METHOD_FFT && s->softness != 0.0; }
 const char *cli_assembly_used(const sd_scene *s)
 {
-  if (s->method == SD_METHOD_FFT || s->softness == 0.0)
-    return "none";
+  if (!assembles(s))
+    return s->assembly == SD_ASSEMBLY_DENSE ? "dense" : s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "auto";
   if (s->assembly != SD_ASSEMBLY_SPARSE || s->nonlinear ||
       (s->width == 0.0 && s->young_deg != 90.0))
     return "dense";
@@ -158,9 +160,9 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
     cli_print_row(out, o, r, TABLE_JSONL, NULL);
     return;
   }
-  fprintf(out, "# softdrop solve: geometry %s, S = %g, c = %g, A = %g, tol = %g, method %s, assembly %s\n",
+  fprintf(out, "# softdrop solve: geometry %s, S = %g, c = %g, A = %g, tol = %g, method %s, assembly %s%s\n",
           geometry_name(s->geometry), s->softness, s->gamma_ratio, s->width, s->tol,
-          method_name(s->method), asm_used);
+          method_name(s->method), asm_used, assembles(s) ? "" : " (no system assembled)");
   fprintf(out, "theta           %.12f deg   macroscopic (apparent) contact angle\n", r->theta * DEG);
   fprintf(out, "theta_sl        %.12f deg   wet solid angle from the horizontal\n", r->theta_sl * DEG);
   fprintf(out, "theta_sv        %.12f deg   dry solid angle from the horizontal\n", r->theta_sv * DEG);
