@@ -439,5 +439,17 @@ expect_bad "hex.prof:1: expected numbers" validate --against "$tmp/hex.prof"
 "$SOFTDROP" solve --softness 1e-3 --gamma-ratio 0.5 --young 120 --width 1e-5 --tol 1e-4 --format json >"$tmp/j" 2>"$tmp/err"; rc=$?
 [ $rc -le 1 ] && "$STRICT_READ" json "$tmp/j" >/dev/null && ok "1e-3, 0.5, 120 still read (exit $rc)" || bad "plain numbers: rc=$rc $(cat "$tmp/err")"
 
+# 7. softdrop --help COMMAND is the command's own help
+for c in solve sweep validate bench; do
+  "$SOFTDROP" --help $c >"$tmp/h1" 2>"$tmp/err"; rc=$?
+  "$SOFTDROP" $c --help >"$tmp/h2" 2>/dev/null
+  [ $rc -eq 0 ] && [ -s "$tmp/h1" ] && cmp -s "$tmp/h1" "$tmp/h2" && head -n 1 "$tmp/h1" | grep -q "^usage: softdrop $c " &&
+    ok "softdrop --help $c = softdrop $c --help" || bad "softdrop --help $c: rc=$rc, $(head -n 1 "$tmp/h1")"
+done
+"$SOFTDROP" help sweep | cmp -s - "$tmp/h2" 2>/dev/null; "$SOFTDROP" help sweep >"$tmp/h1"; "$SOFTDROP" sweep --help >"$tmp/h2"
+cmp -s "$tmp/h1" "$tmp/h2" && ok "softdrop help sweep = softdrop sweep --help" || bad "softdrop help sweep"
+expect_bad "unknown command 'frobnicate'" --help frobnicate
+expect_bad "at most one command" --help solve sweep
+
 echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]

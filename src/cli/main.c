@@ -162,8 +162,23 @@ static int dispatch(int argc, char **argv)
     return cmd_solve(argc, argv, 1);
   const char *c = argv[1];
   if (!strcmp(c, "--help") || !strcmp(c, "-h") || !strcmp(c, "help")) {
-    cli_usage(stdout, NULL);
-    return EXIT_OK;
+    /* softdrop --help COMMAND: the help of that command, as softdrop
+     * COMMAND --help prints it */
+    static const char *const commands[] = {"solve", "sweep", "validate", "bench"};
+    if (argc == 2) {
+      cli_usage(stdout, NULL);
+      return EXIT_OK;
+    }
+    for (size_t i = 0; argc == 3 && i < sizeof commands / sizeof commands[0]; i++)
+      if (!strcmp(argv[2], commands[i])) {
+        cli_usage(stdout, commands[i]);
+        return EXIT_OK;
+      }
+    if (argc == 3)
+      fprintf(stderr, "softdrop: %s: unknown command '%s' (commands: solve, sweep, validate, bench)\n", c, argv[2]);
+    else
+      fprintf(stderr, "softdrop: %s takes at most one command (solve, sweep, validate or bench), got %d arguments\n", c, argc - 2);
+    return EXIT_INPUT;
   }
   if (!strcmp(c, "solve"))
     return cmd_solve(argc, argv, 2);

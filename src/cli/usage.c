@@ -55,7 +55,8 @@ void cli_usage(FILE *out, const char *command)
       "  validate   real-space against Fourier and quadrature, or --against FILE\n"
       "  bench      speed against error for one scene (the full study: make bench)\n"
       "\n"
-      "softdrop COMMAND --help describes the options of a command.\n");
+      "softdrop COMMAND --help, or softdrop --help COMMAND, describes the options\n"
+      "of a command.\n");
     return;
   }
   fprintf(out,
