@@ -451,5 +451,22 @@ cmp -s "$tmp/h1" "$tmp/h2" && ok "softdrop help sweep = softdrop sweep --help" |
 expect_bad "unknown command 'frobnicate'" --help frobnicate
 expect_bad "at most one command" --help solve sweep
 
+# 8. a sweep refuses what it would ignore: the varied option given too, and
+#    --to other than --from with --points 1 (then --to may be left out)
+for k in softness gamma-ratio width tol young; do
+  expect_bad "--$k conflicts with --vary $k" sweep --vary $k --$k 1e-3 --from 1e-3 --to 1e-2 --points 2
+  expect_bad "--$k conflicts with --vary $k" sweep --vary $k --$k=1e-3 --from 1e-3 --to 1e-2 --points 2
+done
+expect_bad "--to 2 conflicts with --points 1" sweep --from 1e-3 --to 2 --points 1
+"$SOFTDROP" sweep --tol 1e-4 --width 0 --from 1e-3 --points 1 >"$tmp/s1" 2>"$tmp/err"; rc=$?
+"$SOFTDROP" sweep --tol 1e-4 --width 0 --from 1e-3 --to 1e-3 --points 1 >"$tmp/s2" 2>/dev/null; rc2=$?
+[ $rc -eq 0 ] && [ $rc2 -eq 0 ] && [ "$(wc -l <"$tmp/s1")" -eq 2 ] && [ "$(cut -f2 "$tmp/s1" | tail -n 1)" = 0.001 ] &&
+  [ "$(cut -f1-21 "$tmp/s1")" = "$(cut -f1-21 "$tmp/s2")" ] &&
+  ok "sweep --points 1: --to left out, or equal to --from, one row at --from" || bad "sweep --points 1: rc=$rc/$rc2 $(cat "$tmp/err")"
+# a scene file's value is a default the sweep overrides, as the command line does
+printf 'softness = 5\n' >"$tmp/sv.scene"
+"$SOFTDROP" sweep --scene "$tmp/sv.scene" --tol 1e-4 --width 0 --from 1e-3 --points 1 >"$tmp/s1" 2>/dev/null; rc=$?
+[ $rc -eq 0 ] && [ "$(cut -f2 "$tmp/s1" | tail -n 1)" = 0.001 ] && ok "sweep --vary softness over a scene file's softness" ||
+  bad "sweep over a scene file's softness: rc=$rc"
 echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]

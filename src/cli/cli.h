@@ -25,8 +25,11 @@ typedef struct {
    * error names the line */
   struct { char key[24]; char where[232]; } from_file[24];
   int nfile;
+  unsigned given; /* the options given on the command line (cli_given) */
   char err[1024]; /* one-line message for exit 2 */
 } cli_options;
+/* whether option key (without dashes) was given on the command line */
+int cli_given(const cli_options *opts, const char *key);
 
 /* parse argv[first..argc) for the solve options; returns 0, or EXIT_INPUT
  * with opts->err set; *help set when --help was given */

@@ -121,12 +121,19 @@ static const char *const known_keys[] = {
   "softness", "gamma-ratio", "width", "tol", "young", "period", "grid", "geometry",
   "method", "assembly", "compression", "fft-far-field", "format", "profile",
   "nonlinear", "fixed-volume", "scene", NULL};
+/* its index in known_keys + 1, or 0 */
 static int known_key(const char *k)
 {
   for (int i = 0; known_keys[i]; i++)
     if (!strcmp(k, known_keys[i]))
-      return 1;
+      return i + 1;
   return 0;
+}
+
+int cli_given(const cli_options *o, const char *key)
+{
+  int k = known_key(key);
+  return k && (o->given >> (k - 1) & 1u);
 }
 
 /* remember where a key was last set (NULL: the command line) */
@@ -392,8 +399,10 @@ int cli_parse_solve(int argc, char **argv, int first, cli_options *o, int *help)
       BAD("unknown option '%.40s...'", a);
     memcpy(key, a + 2, len);
     key[len] = '\0';
-    if (!known_key(key))
+    int kk = known_key(key);
+    if (!kk)
       BAD("unknown option --%s (see softdrop --help)", key);
+    o->given |= 1u << (kk - 1);
     int flag = !strcmp(key, "nonlinear") || !strcmp(key, "fixed-volume");
     if (eq)
       val = eq + 1;

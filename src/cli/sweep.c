@@ -134,18 +134,29 @@ int cli_sweep(int argc, char **argv, int first)
     fprintf(stderr, "softdrop: --vary must be one of softness, gamma-ratio, width, tol, young; got '%s'\n", vary);
     goto out;
   }
+  /* the sweep sets the varied option: given as well, it would be ignored */
+  if (cli_given(o, vary)) {
+    fprintf(stderr, "softdrop: --%s conflicts with --vary %s (the sweep sets it from --from to --to)\n", vary, vary);
+    goto out;
+  }
   double from, to;
   if (cli_parse_number(from_s, &from)) {
     fprintf(stderr, "softdrop: --from needs a finite number (the first value of --%s), got '%s'\n", vary, from_s ? from_s : "");
     goto out;
   }
-  if (cli_parse_number(to_s, &to)) {
-    fprintf(stderr, "softdrop: --to needs a finite number (the last value of --%s), got '%s'\n", vary, to_s ? to_s : "");
-    goto out;
-  }
   long points = 0;
   if (whole_number(points_s, &points) || points < 1 || points > 1000000) {
-    fprintf(stderr, "softdrop: --points must be a whole number in [1, 1000000]\n");
+    fprintf(stderr, "softdrop: --points must be a whole number in [1, 1000000], got '%s'\n", points_s ? points_s : "");
+    goto out;
+  }
+  /* one point is --from: --to may be left out, or equal it */
+  if (points == 1 && !to_s) {
+    to = from;
+  } else if (cli_parse_number(to_s, &to)) {
+    fprintf(stderr, "softdrop: --to needs a finite number (the last value of --%s), got '%s'\n", vary, to_s ? to_s : "");
+    goto out;
+  } else if (points == 1 && to != from) {
+    fprintf(stderr, "softdrop: --to %s conflicts with --points 1 (the one point is --from %s: leave --to out, or equal to --from)\n", to_s, from_s);
     goto out;
   }
   if (!linear && (from <= 0.0 || to <= 0.0)) {

@@ -16,6 +16,9 @@ void cli_usage(FILE *out, const char *command)
             "they go to FILE.partial, renamed to FILE at the end.  --shard K/N keeps the\n"
             "scenes i with i mod N = K-1: the shards concatenated and sorted by the varied\n"
             "column give the one-run table.  Real-space scenes run in parallel (OpenMP).\n"
+            "The varied option itself is not given as well (--softness with --vary\n"
+            "softness is refused); --points 1 is the scene at --from (--to left out, or\n"
+            "equal to it).\n"
             "Exit 1 when any scene did not reach --tol or failed.\n");
     return;
   }
