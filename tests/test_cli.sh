@@ -393,6 +393,45 @@ printf '0 1e-310 0\n0.5 0 0\n2 0 0\n' >"$tmp/sub.prof"
 [ $rc -ne 2 ] && ok "validate --against reads subnormal numbers (exit $rc)" || bad "validate --against subnormal: exit 2"
 
 # ---- red-team findings (each check failed on the binary before its fix)
+# 1. a file-size limit (ulimit -f) is a write error: SIGXFSZ no longer kills
+#    softdrop with its temporary file left behind; one line, no file
+xd="$scratch/xfsz"; mkdir -p "$xd"
+( ulimit -f 4 2>/dev/null && "$SOFTDROP" solve --tol 1e-4 --profile "$xd/p.txt" >"$tmp/out" 2>"$tmp/err" ); rc=$?
+if ( ulimit -f 4 ) 2>/dev/null; then
+  [ $rc -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- "--profile: cannot write" "$tmp/err" &&
+    [ ! -e "$xd/p.txt" ] && [ -z "$(ls -A "$xd")" ] && [ ! -s "$tmp/out" ] &&
+    ok "--profile under ulimit -f 4: exit 2, one line, no file and no temporary ($(cat "$tmp/err"))" ||
+    bad "--profile under ulimit -f 4: rc=$rc, left '$(ls -A "$xd")', $(cat "$tmp/err")"
+else skipped "--profile under ulimit -f (ulimit -f not usable here)"; fi
+#    the signals that end a solve remove its temporary profile first
+#    (SIGHUP too, not only SIGINT and SIGTERM); the slow scene takes ~30 s
+for sig in HUP TERM; do
+  sd="$scratch/sig$sig"; mkdir -p "$sd"
+  "$SOFTDROP" solve --geometry axi --young 60 --fixed-volume --nonlinear --profile "$sd/p.txt" >/dev/null 2>&1 &
+  pid=$!
+  for i in $(seq 1 50); do [ -n "$(ls -A "$sd")" ] && break; sleep 0.1; done
+  made=$(ls -A "$sd")
+  kill -$sig $pid; wait $pid; rc=$?
+  if [ $rc -eq 0 ]; then skipped "solve SIG$sig (the solve finished first)"
+  elif [ -n "$made" ] && [ $rc -gt 128 ] && [ -z "$(ls -A "$sd")" ]; then
+    ok "solve killed by SIG$sig (exit $rc): its temporary $made removed, no profile"
+  else bad "solve SIG$sig: rc=$rc, made '$made', left '$(ls -A "$sd")'"; fi
+done
+#    a sweep whose --output is too long for FILE.partial writes to a
+#    temporary file: SIGINT removes it (and says so)
+sd="$scratch/sigsweep"; mkdir -p "$sd"; long=$(printf '%0250d' 0)
+"$SOFTDROP" sweep --width 1e-9 --tol 1e-10 --from 1e-3 --to 1e3 --points 400 --output "$sd/$long" 2>"$tmp/ie" &
+pid=$!
+for i in $(seq 1 300); do
+  t=$(ls -A "$sd" | grep softdrop- | head -n 1)
+  [ -n "$t" ] && [ "$(wc -l <"$sd/$t" 2>/dev/null || echo 0)" -ge 2 ] && break
+  sleep 0.1
+done
+kill -INT $pid; wait $pid; rc=$?
+[ $rc -eq 130 ] && [ -z "$(ls -A "$sd")" ] && [ "$(wc -l <"$tmp/ie")" -eq 1 ] && grep -q "removed" "$tmp/ie" &&
+  ok "sweep SIGINT with a temporary for FILE.partial: exit 130, nothing left ($(cat "$tmp/ie"))" ||
+  bad "sweep SIGINT with a long --output: rc=$rc, left '$(ls -A "$sd" | cut -c1-40)', $(cat "$tmp/ie")"
+
 # 2. a FIFO (or any file but a regular one) as an input is refused at once,
 #    never waited on (the old binary blocked for ever: timeout 20)
 if mkfifo "$scratch/in.fifo" 2>/dev/null && command -v timeout >/dev/null; then
@@ -418,6 +457,8 @@ printf 'tol = 1e-4\nsoftness = 1\000\n' >"$tmp/nul.scene"
 expect_bad "nul.scene:2: NUL byte" --scene "$tmp/nul.scene" $P
 printf '0 1e-3\n1 1\000e-3\n' >"$tmp/nul.prof"
 expect_bad "nul.prof:2: NUL byte" validate --against "$tmp/nul.prof"
+
+# 5. (the assembly echo: test_output.sh, every value from INTERFACE.md's set)
 
 # 6. numbers are plain decimal: no hexadecimal, no padding
 for v in 0x1p-3 0x10 " 1" "1 " "	1" "+ 1" 1e 0x "1,5"; do

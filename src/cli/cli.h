@@ -2,6 +2,7 @@
  * output formats.  No numerics here; everything physical is in libsoftdrop. */
 #ifndef SD_CLI_H
 #define SD_CLI_H
+#include <signal.h>
 #include <stdio.h>
 #include "softdrop.h"
 
@@ -52,6 +53,15 @@ typedef struct { const char *opt, *path; char *tmp; int fd; } cli_outfile;
 int cli_check_target(const char *opt, const char *path, char *err, size_t len);
 int cli_outfile_open(cli_outfile *of, const char *opt, const char *path, char *err, size_t len);
 void cli_outfile_discard(cli_outfile *of);
+/* signals (output.c): SIGXFSZ ignored, and the signals that end the process
+ * remove the temporary files first; block/restore them around a step */
+void cli_signals_init(void);
+void cli_signals_block(sigset_t *old);
+void cli_signals_restore(const sigset_t *old);
+/* a temporary file (from cli_outfile_open or cli_partial_open's fallback)
+ * renamed to path, or removed; *tmp is freed and set to NULL on success */
+int cli_temp_rename(char **tmp, const char *path);
+void cli_temp_remove(char **tmp);
 /* FILE.partial of a sweep, created exclusively: its descriptor, or -1 */
 int cli_partial_open(const char *output, char **part, char *err, size_t len);
 /* write the profile table into of (opened before the solve), then rename

@@ -11,17 +11,6 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
-/* the temporary profile file while the solve runs: removed on SIGINT or
- * SIGTERM, before the signal takes its default course */
-static const char *volatile pending_tmp = NULL;
-static void drop_pending(int sig)
-{
-  if (pending_tmp)
-    unlink(pending_tmp);
-  signal(sig, SIG_DFL);
-  raise(sig);
-}
-
 static int cmd_solve(int argc, char **argv, int first)
 {
   cli_options o;
@@ -43,11 +32,6 @@ static int cmd_solve(int argc, char **argv, int first)
       cli_outfile_open(&of, "--profile", o.profile, msg, sizeof msg)) {
     fprintf(stderr, "softdrop: %s\n", msg);
     return EXIT_INPUT;
-  }
-  if (of.tmp) {
-    pending_tmp = of.tmp;
-    signal(SIGINT, drop_pending);
-    signal(SIGTERM, drop_pending);
   }
   if (o.scene.method == SD_METHOD_FFT) {
     size_t n;
@@ -72,6 +56,7 @@ static int cmd_solve(int argc, char **argv, int first)
     /* input the library refused before solving (e.g. a --grid the Fourier
      * method cannot use); a failure inside a solve names its stage */
     fprintf(stderr, "softdrop: %s\n", r.message);
+    cli_outfile_discard(&of);
     sd_solution_free(sol);
     sd_mesh_free(mesh);
     return EXIT_INPUT;
@@ -101,7 +86,6 @@ static int cmd_solve(int argc, char **argv, int first)
       sd_profile_free(p);
     }
   }
-  pending_tmp = NULL;
   cli_print_result(stdout, &o, &r);
   if (status == SD_ETOL) {
     if (r.ferr > o.scene.tol)
@@ -144,6 +128,9 @@ static void one_blas_thread_under_limit(char **argv)
 int main(int argc, char **argv)
 {
   one_blas_thread_under_limit(argv);
+  /* a file-size limit is a write error, and a signal removes the
+   * temporary files before it ends the process (output.c) */
+  cli_signals_init();
   /* GSL's failures come back as status codes; the handler is one for the
    * process, so it is switched off once here, before a sweep's threads
    * (each library call saves and restores it) */

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include "cli.h"
@@ -239,6 +240,109 @@ int cli_check_target(const char *opt, const char *path, char *err, size_t len)
   return 0;
 }
 
+/* ---- signals.  A temporary file is registered here from its creation to
+ * its rename or removal, with the signals below blocked around each step,
+ * so that a signal that ends the process removes it first (SIGINT and
+ * SIGTERM too, unless a sweep has taken them for its orderly stop).
+ * SIGXFSZ (a file-size limit, ulimit -f) is ignored: write() then fails
+ * with EFBIG and the ordinary error path reports it and cleans up.  A
+ * signal other than SIGINT and SIGTERM that was ignored when softdrop
+ * started (nohup) stays ignored; SIGINT and SIGTERM are caught always, as
+ * before (a shell starts a background job with SIGINT ignored). */
+static const int fatal_signals[] = {SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGALRM, SIGUSR1, SIGUSR2};
+#define NFATAL (sizeof fatal_signals / sizeof fatal_signals[0])
+/* the registered names, copied (a handler in another thread never reads
+ * memory that was freed) */
+#define NPENDING 4
+static char pending[NPENDING][4096];
+static volatile sig_atomic_t pending_used[NPENDING];
+
+static void on_fatal_signal(int sig)
+{
+  for (size_t i = 0; i < NPENDING; i++)
+    if (pending_used[i])
+      unlink(pending[i]);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+void cli_signals_init(void)
+{
+  signal(SIGXFSZ, SIG_IGN);
+  for (size_t i = 0; i < NFATAL; i++) {
+    struct sigaction old, sa;
+    int sig = fatal_signals[i];
+    if (sig != SIGINT && sig != SIGTERM && sigaction(sig, NULL, &old) == 0 &&
+        old.sa_handler == SIG_IGN)
+      continue;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_fatal_signal;
+    sigemptyset(&sa.sa_mask);
+    for (size_t j = 0; j < NFATAL; j++)
+      sigaddset(&sa.sa_mask, fatal_signals[j]);
+    sigaction(fatal_signals[i], &sa, NULL);
+  }
+}
+
+void cli_signals_block(sigset_t *old)
+{
+  sigset_t set;
+  sigemptyset(&set);
+  for (size_t i = 0; i < NFATAL; i++)
+    sigaddset(&set, fatal_signals[i]);
+  sigprocmask(SIG_BLOCK, &set, old);
+}
+
+void cli_signals_restore(const sigset_t *old) { sigprocmask(SIG_SETMASK, old, NULL); }
+
+/* with the signals blocked: path removed on a fatal signal, or no longer */
+static void pending_add(const char *path)
+{
+  if (strlen(path) >= sizeof pending[0])
+    return; /* longer than any name open() takes */
+  for (size_t i = 0; i < NPENDING; i++)
+    if (!pending_used[i]) {
+      strcpy(pending[i], path);
+      pending_used[i] = 1;
+      return;
+    }
+}
+static void pending_drop(const char *path)
+{
+  for (size_t i = 0; i < NPENDING; i++)
+    if (pending_used[i] && !strcmp(pending[i], path))
+      pending_used[i] = 0;
+}
+
+int cli_temp_rename(char **tmp, const char *path)
+{
+  sigset_t old;
+  cli_signals_block(&old);
+  int rc = rename(*tmp, path);
+  int e = errno;
+  if (rc == 0) {
+    pending_drop(*tmp);
+    free(*tmp);
+    *tmp = NULL;
+  }
+  cli_signals_restore(&old);
+  errno = e;
+  return rc;
+}
+
+void cli_temp_remove(char **tmp)
+{
+  if (!*tmp)
+    return;
+  sigset_t old;
+  cli_signals_block(&old);
+  unlink(*tmp);
+  pending_drop(*tmp);
+  cli_signals_restore(&old);
+  free(*tmp);
+  *tmp = NULL;
+}
+
 /* the permissions of a new file under the current umask */
 static mode_t new_file_mode(void)
 {
@@ -259,7 +363,12 @@ static int temp_next_to(const char *path, char **tmp_out)
   }
   memcpy(tmp, path, dl);
   strcpy(tmp + dl, ".softdrop-XXXXXX");
+  sigset_t old;
+  cli_signals_block(&old);
   int fd = mkstemp(tmp);
+  if (fd >= 0)
+    pending_add(tmp);
+  cli_signals_restore(&old);
   if (fd < 0) {
     int e = errno;
     free(tmp);
@@ -269,8 +378,7 @@ static int temp_next_to(const char *path, char **tmp_out)
   if (fchmod(fd, new_file_mode()) != 0) {
     int e = errno;
     close(fd);
-    unlink(tmp);
-    free(tmp);
+    cli_temp_remove(&tmp);
     errno = e;
     return -1;
   }
@@ -299,12 +407,8 @@ void cli_outfile_discard(cli_outfile *of)
 {
   if (of->fd >= 0)
     close(of->fd);
-  if (of->tmp) {
-    unlink(of->tmp);
-    free(of->tmp);
-  }
+  cli_temp_remove(&of->tmp);
   of->fd = -1;
-  of->tmp = NULL;
 }
 
 /* FILE.partial for the rows of a sweep, created exclusively: whatever is
@@ -399,13 +503,11 @@ int cli_write_profile(cli_outfile *of, const cli_options *o, const sd_result *r,
   bad |= fsync(fileno(f)) != 0;
   bad |= fclose(f) != 0;
   /* the target is checked again: it may have changed during the solve */
-  if (bad || cli_check_target("--profile", path, err, errlen) || rename(of->tmp, path) != 0) {
+  if (bad || cli_check_target("--profile", path, err, errlen) || cli_temp_rename(&of->tmp, path) != 0) {
     if (bad || errno)
       snprintf(err, errlen, "--profile: cannot write '%s': %s", path, strerror(errno ? errno : EIO));
     cli_outfile_discard(of);
     return -1;
   }
-  free(of->tmp);
-  of->tmp = NULL;
   return 0;
 }

@@ -74,6 +74,22 @@ static int parse_shard(const char *s, long *k, long *n)
   return whole_number(a, k) || whole_number(slash + 1, n) ? -1 : 0;
 }
 
+/* SIGINT, SIGTERM and SIGHUP stop the sweep in order (SIGHUP unless it
+ * was ignored when softdrop started: nohup) */
+static void catch_stop_signals(void)
+{
+  static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+  for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+    struct sigaction old, sa;
+    if (sigs[i] == SIGHUP && sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+      continue;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(sigs[i], &sa, NULL);
+  }
+}
+
 int cli_sweep(int argc, char **argv, int first)
 {
   const char *vary = "softness", *table_s = "tsv", *output = NULL, *shard = NULL;
@@ -124,6 +140,7 @@ int cli_sweep(int argc, char **argv, int first)
   rc = EXIT_INPUT;
   double *vals = NULL;
   char *part = NULL;
+  int anon = 0;
   FILE *out = stdout;
   char msg[1024], val[64];
   if (o->profile) {
@@ -214,19 +231,24 @@ int cli_sweep(int argc, char **argv, int first)
     }
     vals[ns++] = v;
   }
+  /* from here a stop signal ends the sweep in order, with the rows kept */
+  catch_stop_signals();
   if (output) {
     int fd = cli_partial_open(output, &part, msg, sizeof msg);
     if (fd < 0 || !(out = fdopen(fd, "w"))) {
       if (fd >= 0) {
         fprintf(stderr, "softdrop: --output: cannot write '%s': %s\n", part, strerror(errno));
         close(fd);
-        unlink(part);
+        cli_temp_remove(&part); /* unlinked, and no longer pending */
       } else {
         fprintf(stderr, "softdrop: %s\n", msg);
       }
       out = stdout;
       goto out;
     }
+    /* FILE.partial, or a temporary name when FILE is too long for it */
+    size_t lo = strlen(output);
+    anon = strncmp(part, output, lo) || strcmp(part + lo, ".partial");
   }
   int progress = isatty(2), ntol = 0, nfail = 0;
   volatile int werr = 0;
@@ -234,11 +256,6 @@ int cli_sweep(int argc, char **argv, int first)
   cli_print_header(out, o, table);
   if (fflush(out) != 0)
     werr = errno ? errno : EIO;
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
   /* the FFT planner is not thread-safe; under a tight address-space limit
    * a thread (stack, malloc arena, OpenBLAS buffer) may not fit, and
    * libgomp exits when it cannot create one */
@@ -287,7 +304,14 @@ int cli_sweep(int argc, char **argv, int first)
   if (werr) {
     /* say what the file really holds, in whole rows; a partial last line
      * is cut off */
-    if (output) {
+    if (output && anon) {
+      /* a temporary file stands for FILE.partial: removed, not left */
+      fclose(out);
+      out = stdout;
+      cli_temp_remove(&part);
+      fprintf(stderr, "softdrop: sweep: cannot write the table of --output '%s': %s (its rows were in a temporary file, the name being too long for FILE.partial: removed)\n",
+              output, strerror(werr));
+    } else if (output) {
       fclose(out);
       out = stdout;
       int partial;
@@ -326,8 +350,14 @@ int cli_sweep(int argc, char **argv, int first)
       fclose(out);
       out = stdout;
     }
-    fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written%s%s\n",
-            (int)interrupted, nrows, ns, output ? " to " : "", output ? part : "");
+    if (output && anon) {
+      /* a temporary file stands for FILE.partial: removed, not left */
+      cli_temp_remove(&part);
+      fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written to a temporary file (the name of --output is too long for FILE.partial), removed\n",
+              (int)interrupted, nrows, ns);
+    } else
+      fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written%s%s\n",
+              (int)interrupted, nrows, ns, output ? " to " : "", output ? part : "");
     rc = 128 + (int)interrupted;
     goto out;
   }
@@ -336,7 +366,7 @@ int cli_sweep(int argc, char **argv, int first)
     int bad = ferror(out) | (fflush(out) != 0) | (fsync(fileno(out)) != 0);
     bad |= fclose(out) != 0;
     out = stdout;
-    if (bad || cli_check_target("--output", output, msg, sizeof msg) || rename(part, output) != 0) {
+    if (bad || cli_check_target("--output", output, msg, sizeof msg) || cli_temp_rename(&part, output) != 0) {
       if (bad || errno)
         snprintf(msg, sizeof msg, "--output: cannot write '%s': %s", output, strerror(errno ? errno : EIO));
       fprintf(stderr, "softdrop: %s (the finished rows are in %s)\n", msg, part);
