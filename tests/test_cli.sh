@@ -403,5 +403,123 @@ expect_bad "is a directory" validate --against "$scratch/dir"
 printf '0 1e-310 0\n0.5 0 0\n2 0 0\n' >"$tmp/sub.prof"
 "$SOFTDROP" validate --tol 1e-4 --against "$tmp/sub.prof" >/dev/null 2>&1; rc=$?
 [ $rc -ne 2 ] && ok "validate --against reads subnormal numbers (exit $rc)" || bad "validate --against subnormal: exit 2"
+
+# ---- red-team findings (each check failed on the binary before its fix)
+# 1. a file-size limit (ulimit -f) is a write error: SIGXFSZ no longer kills
+#    softdrop with its temporary file left behind; one line, no file
+xd="$scratch/xfsz"; mkdir -p "$xd"
+( ulimit -f 4 2>/dev/null && "$SOFTDROP" solve --tol 1e-4 --profile "$xd/p.txt" >"$tmp/out" 2>"$tmp/err" ); rc=$?
+if ( ulimit -f 4 ) 2>/dev/null; then
+  [ $rc -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- "--profile: cannot write" "$tmp/err" &&
+    [ ! -e "$xd/p.txt" ] && [ -z "$(ls -A "$xd")" ] && [ ! -s "$tmp/out" ] &&
+    ok "--profile under ulimit -f 4: exit 2, one line, no file and no temporary ($(cat "$tmp/err"))" ||
+    bad "--profile under ulimit -f 4: rc=$rc, left '$(ls -A "$xd")', $(cat "$tmp/err")"
+else skipped "--profile under ulimit -f (ulimit -f not usable here)"; fi
+#    the signals that end a solve remove its temporary profile first
+#    (SIGHUP too, not only SIGINT and SIGTERM); the slow scene takes ~30 s
+for sig in HUP TERM; do
+  sd="$scratch/sig$sig"; mkdir -p "$sd"
+  "$SOFTDROP" solve --geometry axi --young 60 --fixed-volume --nonlinear --profile "$sd/p.txt" >/dev/null 2>&1 &
+  pid=$!
+  for i in $(seq 1 50); do [ -n "$(ls -A "$sd")" ] && break; sleep 0.1; done
+  made=$(ls -A "$sd")
+  kill -$sig $pid; wait $pid; rc=$?
+  if [ $rc -eq 0 ]; then skipped "solve SIG$sig (the solve finished first)"
+  elif [ -n "$made" ] && [ $rc -gt 128 ] && [ -z "$(ls -A "$sd")" ]; then
+    ok "solve killed by SIG$sig (exit $rc): its temporary $made removed, no profile"
+  else bad "solve SIG$sig: rc=$rc, made '$made', left '$(ls -A "$sd")'"; fi
+done
+#    a sweep whose --output is too long for FILE.partial writes to a
+#    temporary file: SIGINT removes it (and says so)
+sd="$scratch/sigsweep"; mkdir -p "$sd"; long=$(printf '%0250d' 0)
+"$SOFTDROP" sweep --width 1e-9 --tol 1e-10 --from 1e-3 --to 1e3 --points 400 --output "$sd/$long" 2>"$tmp/ie" &
+pid=$!
+for i in $(seq 1 300); do
+  t=$(ls -A "$sd" | grep softdrop- | head -n 1)
+  [ -n "$t" ] && [ "$(wc -l <"$sd/$t" 2>/dev/null || echo 0)" -ge 2 ] && break
+  sleep 0.1
+done
+kill -INT $pid; wait $pid; rc=$?
+[ $rc -eq 130 ] && [ -z "$(ls -A "$sd")" ] && [ "$(wc -l <"$tmp/ie")" -eq 1 ] && grep -q "removed" "$tmp/ie" &&
+  ok "sweep SIGINT with a temporary for FILE.partial: exit 130, nothing left ($(cat "$tmp/ie"))" ||
+  bad "sweep SIGINT with a long --output: rc=$rc, left '$(ls -A "$sd" | cut -c1-40)', $(cat "$tmp/ie")"
+
+# 2. a FIFO (or any file but a regular one) as an input is refused at once,
+#    never waited on (the old binary blocked for ever: timeout 20)
+if mkfifo "$scratch/in.fifo" 2>/dev/null && command -v timeout >/dev/null; then
+  for c in "--scene $scratch/in.fifo" "validate --against $scratch/in.fifo" "sweep --scene $scratch/in.fifo --from 1 --to 2 --points 2"; do
+    set -- $c
+    opt=--scene; [ "$1" = validate ] && opt=--against
+    timeout 20 "$SOFTDROP" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
+    [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- "$opt .*must be a regular file" "$tmp/err" &&
+      ok "$c: refused at once ($(cat "$tmp/err"))" || bad "$c: rc=$rc $(cat "$tmp/err")"
+  done
+else for k in 1 2 3; do skipped "FIFO inputs (mkfifo or timeout not usable here)"; done; fi
+
+# 3. an empty value in a scene file is an error for every key (nonlinear =
+#    once turned the option on)
+for k in nonlinear fixed-volume softness gamma-ratio width tol young period grid geometry method assembly compression fft-far-field format; do
+  printf '# an empty value\n%s =   # nothing\n' "$k" >"$tmp/empty.scene"
+  expect_bad "empty.scene:2: key $k has an empty value (it takes " --scene "$tmp/empty.scene" $P
+done
+expect_bad "--softness has an empty value" --softness= $P
+
+# 4. a NUL byte is reported as such, with its line
+printf 'tol = 1e-4\nsoftness = 1\000\n' >"$tmp/nul.scene"
+expect_bad "nul.scene:2: NUL byte" --scene "$tmp/nul.scene" $P
+printf '0 1e-3\n1 1\000e-3\n' >"$tmp/nul.prof"
+expect_bad "nul.prof:2: NUL byte" validate --against "$tmp/nul.prof"
+
+# 5. (the assembly echo: test_output.sh, every value from INTERFACE.md's set)
+
+# 6. numbers are plain decimal: no hexadecimal, no padding
+for v in 0x1p-3 0x10 " 1" "1 " "	1" "+ 1" 1e 0x "1,5"; do
+  expect_bad "--softness must be a finite number" --softness "$v" $P
+done
+printf 'softness = 0x1p-3\n' >"$tmp/hex.scene"
+expect_bad "hex.scene:1: --softness must be a finite number" --scene "$tmp/hex.scene" $P
+printf 'softness = \0141\n' | tr '\141' '\f' >"$tmp/ff.scene"
+expect_bad "ff.scene:1: --softness must be a finite number" --scene "$tmp/ff.scene" $P
+expect_bad "--grid must be a whole number" --method fft --grid 0x100
+expect_bad "--from needs a finite number" sweep --from 0x1p-3 --to 1 --points 2
+expect_bad "--to needs a finite number" sweep --from 1e-3 --to " 1" --points 2
+expect_bad "--points must be a whole number" sweep --from 1e-3 --to 1 --points " 2"
+expect_bad "--points must be a whole number" sweep --from 1e-3 --to 1 --points 0x2
+expect_bad "--shard must be K/N" sweep --from 1e-3 --to 1 --points 2 --shard " 1/2"
+printf '0 0x1p-3\n1 0\n' >"$tmp/hex.prof"
+expect_bad "hex.prof:1: expected numbers" validate --against "$tmp/hex.prof"
+# INTERFACE.md's own forms still read
+"$SOFTDROP" solve --softness 1e-3 --gamma-ratio 0.5 --young 120 --width 1e-5 --tol 1e-4 --format json >"$tmp/j" 2>"$tmp/err"; rc=$?
+[ $rc -le 1 ] && "$STRICT_READ" json "$tmp/j" >/dev/null && ok "1e-3, 0.5, 120 still read (exit $rc)" || bad "plain numbers: rc=$rc $(cat "$tmp/err")"
+
+# 7. softdrop --help COMMAND is the command's own help
+for c in solve sweep validate bench; do
+  "$SOFTDROP" --help $c >"$tmp/h1" 2>"$tmp/err"; rc=$?
+  "$SOFTDROP" $c --help >"$tmp/h2" 2>/dev/null
+  [ $rc -eq 0 ] && [ -s "$tmp/h1" ] && cmp -s "$tmp/h1" "$tmp/h2" && head -n 1 "$tmp/h1" | grep -q "^usage: softdrop $c " &&
+    ok "softdrop --help $c = softdrop $c --help" || bad "softdrop --help $c: rc=$rc, $(head -n 1 "$tmp/h1")"
+done
+"$SOFTDROP" help sweep | cmp -s - "$tmp/h2" 2>/dev/null; "$SOFTDROP" help sweep >"$tmp/h1"; "$SOFTDROP" sweep --help >"$tmp/h2"
+cmp -s "$tmp/h1" "$tmp/h2" && ok "softdrop help sweep = softdrop sweep --help" || bad "softdrop help sweep"
+expect_bad "unknown command 'frobnicate'" --help frobnicate
+expect_bad "at most one command" --help solve sweep
+
+# 8. a sweep refuses what it would ignore: the varied option given too, and
+#    --to other than --from with --points 1 (then --to may be left out)
+for k in softness gamma-ratio width tol young; do
+  expect_bad "--$k conflicts with --vary $k" sweep --vary $k --$k 1e-3 --from 1e-3 --to 1e-2 --points 2
+  expect_bad "--$k conflicts with --vary $k" sweep --vary $k --$k=1e-3 --from 1e-3 --to 1e-2 --points 2
+done
+expect_bad "--to 2 conflicts with --points 1" sweep --from 1e-3 --to 2 --points 1
+"$SOFTDROP" sweep --tol 1e-4 --width 0 --from 1e-3 --points 1 >"$tmp/s1" 2>"$tmp/err"; rc=$?
+"$SOFTDROP" sweep --tol 1e-4 --width 0 --from 1e-3 --to 1e-3 --points 1 >"$tmp/s2" 2>/dev/null; rc2=$?
+[ $rc -eq 0 ] && [ $rc2 -eq 0 ] && [ "$(wc -l <"$tmp/s1")" -eq 2 ] && [ "$(cut -f2 "$tmp/s1" | tail -n 1)" = 0.001 ] &&
+  [ "$(cut -f1-21 "$tmp/s1")" = "$(cut -f1-21 "$tmp/s2")" ] &&
+  ok "sweep --points 1: --to left out, or equal to --from, one row at --from" || bad "sweep --points 1: rc=$rc/$rc2 $(cat "$tmp/err")"
+# a scene file's value is a default the sweep overrides, as the command line does
+printf 'softness = 5\n' >"$tmp/sv.scene"
+"$SOFTDROP" sweep --scene "$tmp/sv.scene" --tol 1e-4 --width 0 --from 1e-3 --points 1 >"$tmp/s1" 2>/dev/null; rc=$?
+[ $rc -eq 0 ] && [ "$(cut -f2 "$tmp/s1" | tail -n 1)" = 0.001 ] && ok "sweep --vary softness over a scene file's softness" ||
+  bad "sweep over a scene file's softness: rc=$rc"
 echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]

@@ -2,6 +2,7 @@
  * output formats.  No numerics here; everything physical is in libsoftdrop. */
 #ifndef SD_CLI_H
 #define SD_CLI_H
+#include <signal.h>
 #include <stdio.h>
 #include "softdrop.h"
 
@@ -25,8 +26,11 @@ typedef struct {
    * error names the line */
   struct { char key[24]; char where[232]; } from_file[24];
   int nfile;
+  unsigned given; /* the options given on the command line (cli_given) */
   char err[1024]; /* one-line message for exit 2 */
 } cli_options;
+/* whether option key (without dashes) was given on the command line */
+int cli_given(const cli_options *opts, const char *key);
 
 /* parse argv[first..argc) for the solve options; returns 0, or EXIT_INPUT
  * with opts->err set; *help set when --help was given */
@@ -49,6 +53,15 @@ typedef struct { const char *opt, *path; char *tmp; int fd; } cli_outfile;
 int cli_check_target(const char *opt, const char *path, char *err, size_t len);
 int cli_outfile_open(cli_outfile *of, const char *opt, const char *path, char *err, size_t len);
 void cli_outfile_discard(cli_outfile *of);
+/* signals (output.c): SIGXFSZ ignored, and the signals that end the process
+ * remove the temporary files first; block/restore them around a step */
+void cli_signals_init(void);
+void cli_signals_block(sigset_t *old);
+void cli_signals_restore(const sigset_t *old);
+/* a temporary file (from cli_outfile_open or cli_partial_open's fallback)
+ * renamed to path, or removed; *tmp is freed and set to NULL on success */
+int cli_temp_rename(char **tmp, const char *path);
+void cli_temp_remove(char **tmp);
 /* FILE.partial of a sweep, created exclusively: its descriptor, or -1 */
 int cli_partial_open(const char *output, char **part, char *err, size_t len);
 /* write the profile table into of (opened before the solve), then rename
@@ -67,8 +80,16 @@ int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t l
  * method): 0, or EXIT_INPUT with the message; command "validate" and
  * "bench" run both methods and take the FFT options with either */
 int cli_check_scene(const cli_options *o, const char *command, char *err, size_t len);
-/* a number written whole: finite, nothing after it (subnormals accepted) */
+/* a number written whole in plain decimal (no hexadecimal, no spaces):
+ * finite, nothing after it (subnormals accepted) */
 int cli_parse_number(const char *s, double *v);
+/* the length of the plain decimal number at the start of s (0: none) */
+size_t cli_decimal_len(const char *s);
+/* an input file (--scene, --against) opened for reading: NULL with the
+ * message in err unless it is a regular file (never blocks on a FIFO) */
+FILE *cli_open_input(const char *opt, const char *path, const char *what, char *err, size_t len);
+/* one line into buf: 1, 0 at the end, -1 too long for cap, -2 a NUL byte */
+int cli_read_line(FILE *f, char *buf, size_t cap);
 /* a user's profile (validate --against) */
 typedef struct { size_t n; int has_slope; double *x, *h, *dh; } cli_profile;
 int cli_read_profile(FILE *f, const char *name, cli_profile *p, char *err, size_t len);

@@ -53,17 +53,41 @@ static long count_lines(const char *path, int *partial)
   return n;
 }
 
+/* digits only (no sign, no spaces, no hexadecimal), at most 18 of them */
 static int whole_number(const char *s, long *v)
 {
-  char *end;
-  if (!s || !*s)
+  if (!s || !*s || strspn(s, "0123456789") != strlen(s) || strlen(s) > 18)
     return -1;
-  errno = 0;
-  long x = strtol(s, &end, 10);
-  if (end == s || *end || errno)
-    return -1;
-  *v = x;
+  *v = strtol(s, NULL, 10);
   return 0;
+}
+
+/* --shard K/N, both whole numbers */
+static int parse_shard(const char *s, long *k, long *n)
+{
+  const char *slash = strchr(s, '/');
+  char a[32];
+  if (!slash || (size_t)(slash - s) >= sizeof a)
+    return -1;
+  memcpy(a, s, slash - s);
+  a[slash - s] = '\0';
+  return whole_number(a, k) || whole_number(slash + 1, n) ? -1 : 0;
+}
+
+/* SIGINT, SIGTERM and SIGHUP stop the sweep in order (SIGHUP unless it
+ * was ignored when softdrop started: nohup) */
+static void catch_stop_signals(void)
+{
+  static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+  for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+    struct sigaction old, sa;
+    if (sigs[i] == SIGHUP && sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+      continue;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(sigs[i], &sa, NULL);
+  }
 }
 
 int cli_sweep(int argc, char **argv, int first)
@@ -116,6 +140,7 @@ int cli_sweep(int argc, char **argv, int first)
   rc = EXIT_INPUT;
   double *vals = NULL;
   char *part = NULL;
+  int anon = 0;
   FILE *out = stdout;
   char msg[1024], val[64];
   if (o->profile) {
@@ -126,18 +151,29 @@ int cli_sweep(int argc, char **argv, int first)
     fprintf(stderr, "softdrop: --vary must be one of softness, gamma-ratio, width, tol, young; got '%s'\n", vary);
     goto out;
   }
+  /* the sweep sets the varied option: given as well, it would be ignored */
+  if (cli_given(o, vary)) {
+    fprintf(stderr, "softdrop: --%s conflicts with --vary %s (the sweep sets it from --from to --to)\n", vary, vary);
+    goto out;
+  }
   double from, to;
   if (cli_parse_number(from_s, &from)) {
     fprintf(stderr, "softdrop: --from needs a finite number (the first value of --%s), got '%s'\n", vary, from_s ? from_s : "");
     goto out;
   }
-  if (cli_parse_number(to_s, &to)) {
-    fprintf(stderr, "softdrop: --to needs a finite number (the last value of --%s), got '%s'\n", vary, to_s ? to_s : "");
-    goto out;
-  }
   long points = 0;
   if (whole_number(points_s, &points) || points < 1 || points > 1000000) {
-    fprintf(stderr, "softdrop: --points must be a whole number in [1, 1000000]\n");
+    fprintf(stderr, "softdrop: --points must be a whole number in [1, 1000000], got '%s'\n", points_s ? points_s : "");
+    goto out;
+  }
+  /* one point is --from: --to may be left out, or equal it */
+  if (points == 1 && !to_s) {
+    to = from;
+  } else if (cli_parse_number(to_s, &to)) {
+    fprintf(stderr, "softdrop: --to needs a finite number (the last value of --%s), got '%s'\n", vary, to_s ? to_s : "");
+    goto out;
+  } else if (points == 1 && to != from) {
+    fprintf(stderr, "softdrop: --to %s conflicts with --points 1 (the one point is --from %s: leave --to out, or equal to --from)\n", to_s, from_s);
     goto out;
   }
   if (!linear && (from <= 0.0 || to <= 0.0)) {
@@ -152,8 +188,7 @@ int cli_sweep(int argc, char **argv, int first)
   }
   long sk = 1, sn = 1;
   if (shard) {
-    int used = 0;
-    if (sscanf(shard, "%ld/%ld%n", &sk, &sn, &used) != 2 || shard[used] || sn < 1 || sk < 1 || sk > sn) {
+    if (parse_shard(shard, &sk, &sn) || sn < 1 || sk < 1 || sk > sn) {
       fprintf(stderr, "softdrop: --shard must be K/N with 1 <= K <= N, got '%s'\n", shard);
       goto out;
     }
@@ -196,19 +231,24 @@ int cli_sweep(int argc, char **argv, int first)
     }
     vals[ns++] = v;
   }
+  /* from here a stop signal ends the sweep in order, with the rows kept */
+  catch_stop_signals();
   if (output) {
     int fd = cli_partial_open(output, &part, msg, sizeof msg);
     if (fd < 0 || !(out = fdopen(fd, "w"))) {
       if (fd >= 0) {
         fprintf(stderr, "softdrop: --output: cannot write '%s': %s\n", part, strerror(errno));
         close(fd);
-        unlink(part);
+        cli_temp_remove(&part); /* unlinked, and no longer pending */
       } else {
         fprintf(stderr, "softdrop: %s\n", msg);
       }
       out = stdout;
       goto out;
     }
+    /* FILE.partial, or a temporary name when FILE is too long for it */
+    size_t lo = strlen(output);
+    anon = strncmp(part, output, lo) || strcmp(part + lo, ".partial");
   }
   int progress = isatty(2), ntol = 0, nfail = 0;
   volatile int werr = 0;
@@ -216,11 +256,6 @@ int cli_sweep(int argc, char **argv, int first)
   cli_print_header(out, o, table);
   if (fflush(out) != 0)
     werr = errno ? errno : EIO;
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
   /* the FFT planner is not thread-safe; under a tight address-space limit
    * a thread (stack, malloc arena, OpenBLAS buffer) may not fit, and
    * libgomp exits when it cannot create one */
@@ -269,7 +304,14 @@ int cli_sweep(int argc, char **argv, int first)
   if (werr) {
     /* say what the file really holds, in whole rows; a partial last line
      * is cut off */
-    if (output) {
+    if (output && anon) {
+      /* a temporary file stands for FILE.partial: removed, not left */
+      fclose(out);
+      out = stdout;
+      cli_temp_remove(&part);
+      fprintf(stderr, "softdrop: sweep: cannot write the table of --output '%s': %s (its rows were in a temporary file, the name being too long for FILE.partial: removed)\n",
+              output, strerror(werr));
+    } else if (output) {
       fclose(out);
       out = stdout;
       int partial;
@@ -308,8 +350,14 @@ int cli_sweep(int argc, char **argv, int first)
       fclose(out);
       out = stdout;
     }
-    fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written%s%s\n",
-            (int)interrupted, nrows, ns, output ? " to " : "", output ? part : "");
+    if (output && anon) {
+      /* a temporary file stands for FILE.partial: removed, not left */
+      cli_temp_remove(&part);
+      fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written to a temporary file (the name of --output is too long for FILE.partial), removed\n",
+              (int)interrupted, nrows, ns);
+    } else
+      fprintf(stderr, "softdrop: sweep interrupted by signal %d: %ld of %ld rows written%s%s\n",
+              (int)interrupted, nrows, ns, output ? " to " : "", output ? part : "");
     rc = 128 + (int)interrupted;
     goto out;
   }
@@ -318,7 +366,7 @@ int cli_sweep(int argc, char **argv, int first)
     int bad = ferror(out) | (fflush(out) != 0) | (fsync(fileno(out)) != 0);
     bad |= fclose(out) != 0;
     out = stdout;
-    if (bad || cli_check_target("--output", output, msg, sizeof msg) || rename(part, output) != 0) {
+    if (bad || cli_check_target("--output", output, msg, sizeof msg) || cli_temp_rename(&part, output) != 0) {
       if (bad || errno)
         snprintf(msg, sizeof msg, "--output: cannot write '%s': %s", output, strerror(errno ? errno : EIO));
       fprintf(stderr, "softdrop: %s (the finished rows are in %s)\n", msg, part);

@@ -16,6 +16,9 @@ void cli_usage(FILE *out, const char *command)
             "they go to FILE.partial, renamed to FILE at the end.  --shard K/N keeps the\n"
             "scenes i with i mod N = K-1: the shards concatenated and sorted by the varied\n"
             "column give the one-run table.  Real-space scenes run in parallel (OpenMP).\n"
+            "The varied option itself is not given as well (--softness with --vary\n"
+            "softness is refused); --points 1 is the scene at --from (--to left out, or\n"
+            "equal to it).\n"
             "Exit 1 when any scene did not reach --tol or failed.\n");
     return;
   }
@@ -55,7 +58,8 @@ void cli_usage(FILE *out, const char *command)
       "  validate   real-space against Fourier and quadrature, or --against FILE\n"
       "  bench      speed against error for one scene (the full study: make bench)\n"
       "\n"
-      "softdrop COMMAND --help describes the options of a command.\n");
+      "softdrop COMMAND --help, or softdrop --help COMMAND, describes the options\n"
+      "of a command.\n");
     return;
   }
   fprintf(out,
@@ -106,7 +110,8 @@ void cli_usage(FILE *out, const char *command)
     "  --fixed-volume        hold the drop's area (2D) or volume (axi) fixed:\n"
     "                        --softness and --width are then relative to R0\n"
     "  --scene FILE          key = value lines (keys as the long options,\n"
-    "                        # comments); the command line wins\n"
+    "                        # comments; a regular file, every value given:\n"
+    "                        nonlinear = true); the command line wins\n"
     "\n"
     "output options:\n"
     "  --format text|json    human-readable lines or one JSON object      [text]\n"
@@ -119,6 +124,7 @@ void cli_usage(FILE *out, const char *command)
     "or is ferr (what the rounding of the linear solve costs) if larger;\n"
     "when it exceeds --tol the numbers are printed, a warning goes to stderr\n"
     "and the exit status is 1.  Bad input: exit 2, nothing on stdout.\n"
+    "Numbers are plain decimal (1e-3, 0.5, 120: no hexadecimal, no spaces).\n"
     "\n"
     "Very soft solids (k = 3 S / (2 C) >= 1): the floating lens is split off\n"
     "in closed form, so the tiny h(1) keeps its digits; what is left is a free\n"
