@@ -37,8 +37,20 @@ set output dir."/fig4a.png"
 set logscale xy; set format y "1e%T"
 set ylabel "h(1) / R"
 set title "Fig. 4a: contact-line elevation, c = 0.1, A = 0"
+# the soft branch (the lens's leading elastic correction, doc/model.md):
+# 2D  S h(1) -> sin(theta) ((4c^2/(9pi)) (ln S + ln(3/(2c))) - (2c^2/(3pi)) C),
+#     C = Int_0^inf (phi(q) cos q - phi(0) 1{q<1})/q dq = 0.2913530081, phi = fh/q^2;
+# axi S h(1) -> sin(theta) (-(2c^2/3)) Int (J0 - 2 J1/q) J0/q^2 dq = sin(theta) 9.4314040e-4;
+# sin(theta) of the floating lens at c = 0.1: 0.9987737587
+cc = 0.1; st = 0.9987737587
+soft2d(x) = st*((4*cc**2/(9*pi))*(log(x) + log(3/(2*cc))) - (2*cc**2/(3*pi))*0.2913530081)/x
+softaxi(x) = st*9.4314040e-4/x
+set xrange [1e-8:1e8]
 plot dir."/fig4a.tsv" using 2:16 skip 1 with linespoints pt 7 ps 0.6 title "h(1), 2D", \
-     dir."/fig4a_axi.tsv" using 2:16 skip 1 with linespoints pt 5 ps 0.6 title "h(1), axisymmetric"
+     dir."/fig4a_axi.tsv" using 2:16 skip 1 with linespoints pt 5 ps 0.6 title "h(1), axisymmetric", \
+     (x > 10 ? soft2d(x) : 1/0) with lines dt 2 lw 2 lc 1 title "2D soft branch (4c^2 sin/(9 pi)) (ln S + ...)/S", \
+     (x > 10 ? softaxi(x) : 1/0) with lines dt 2 lw 2 lc 2 title "axisymmetric soft branch 9.43e-4 sin/S"
+set xrange [*:*]
 
 set output dir."/fig4b.png"
 unset logscale y; set format y "%g"

@@ -24,8 +24,8 @@ for S in 0.01 0.1 1 10; do
 done
 sweep --scene "$src/fig3.scene" --from 1e-8 --to 1e4 --points 49 --output "$out/fig3.tsv"
 sweep --scene "$src/fig3.scene" --geometry axi --from 1e-8 --to 1e4 --points 49 --output "$out/fig3_axi.tsv"
-sweep --scene "$src/fig4a.scene" --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a.tsv"
-sweep --scene "$src/fig4a.scene" --geometry axi --from 1e-4 --to 1e4 --points 33 --output "$out/fig4a_axi.tsv"
+sweep --scene "$src/fig4a.scene" --from 1e-8 --to 1e8 --points 33 --output "$out/fig4a.tsv"
+sweep --scene "$src/fig4a.scene" --geometry axi --from 1e-8 --to 1e8 --points 33 --output "$out/fig4a_axi.tsv"
 sweep --scene "$src/fig4b.scene" --from 1e-3 --to 1e2 --points 21 --output "$out/fig4b.tsv"
 for Y in 60 90 120; do
   sweep --scene "$src/young.scene" --young $Y --from 1e-6 --to 1e4 --points 21 --output "$out/young$Y.tsv"

@@ -19,6 +19,7 @@
  * top of the range of A. */
 #include <math.h>
 #include <stdlib.h>
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_bessel.h>
 #include "softdrop.h"
@@ -70,6 +71,48 @@ static double axi_soft_limit(double c)
   gsl_integration_workspace_free(w);
   sum += 1.0 / (2.0 * M_PI * Q * Q);
   return -2.0 * c * c / 3.0 * sum;
+}
+
+/* the 2D constant: S h1(1) -> (4c^2/(9 pi)) (ln S + ln(3/(2c))) -
+ * (2c^2/(3 pi)) C, C = Int_0^inf (phi(q) cos q - phi(0) 1{q < 1}) / q dq,
+ * phi = fh/q^2 = 2 (cos q - sin(q)/q)/q^2 (the correction's integral
+ * -(c eps/pi) Int phi cos q/(q + eps) as eps -> 0); beyond q = 1
+ * phi cos q = (1 + cos 2q - sin(2q)/q)/q^2: 1/2 and two QAWF terms */
+static double phi2d(double q)
+{
+  if (q < 1e-2) {
+    double q2 = q * q;
+    return 2.0 * (-1.0 / 3.0 + q2 / 30.0 - q2 * q2 / 840.0 + q2 * q2 * q2 / 45360.0);
+  }
+  return 2.0 * (cos(q) - sin(q) / q) / (q * q);
+}
+static double c_head(double q, void *p)
+{
+  (void)p;
+  return q == 0.0 ? 0.0 : (phi2d(q) * cos(q) - phi2d(0.0)) / q;
+}
+static double c_q3(double q, void *p) { (void)p; return 1.0 / (q * q * q); }
+static double c_q4(double q, void *p) { (void)p; return 1.0 / (q * q * q * q); }
+static double plane_soft_constant(double c)
+{
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(10000);
+  gsl_integration_workspace *cw = gsl_integration_workspace_alloc(10000);
+  gsl_integration_qawo_table *tc = gsl_integration_qawo_table_alloc(2.0, 1.0, GSL_INTEG_COSINE, 50);
+  gsl_integration_qawo_table *ts = gsl_integration_qawo_table_alloc(2.0, 1.0, GSL_INTEG_SINE, 50);
+  gsl_function H = {c_head, NULL}, Q3 = {c_q3, NULL}, Q4 = {c_q4, NULL};
+  double r1, rc, rs, e;
+  /* QAWF reports the limit of its table (GSL_ETABLE) here */
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_integration_qag(&H, 0.0, 1.0, 0.0, 1e-13, 10000, GSL_INTEG_GAUSS61, w, &r1, &e);
+  gsl_integration_qawf(&Q3, 1.0, 1e-16, 10000, w, cw, tc, &rc, &e);
+  gsl_integration_qawf(&Q4, 1.0, 1e-16, 10000, w, cw, ts, &rs, &e);
+  gsl_set_error_handler(old);
+  gsl_integration_qawo_table_free(tc);
+  gsl_integration_qawo_table_free(ts);
+  gsl_integration_workspace_free(w);
+  gsl_integration_workspace_free(cw);
+  double C = r1 + 0.5 + rc - rs;
+  return 4.0 * c * c / (9.0 * M_PI) * log(3.0 / (2.0 * c)) - 2.0 * c * c / (3.0 * M_PI) * C;
 }
 
 static void soft_values(double S, double c, double A, struct ref_values *v)
@@ -162,6 +205,13 @@ int main(void)
       Sh[i] = Ss[i] * r.h1;
       th[i] = r.theta;
     }
+    /* and the constant: S h1(1) against its asymptote (measured 4.6/S
+     * relative at S = 1e6 .. 1e8) */
+    double K = plane_soft_constant(c), law1 = 4.0 * c * c / (9.0 * M_PI);
+    for (int i = 1; i < 3; i++)
+      check_close(Sh[i] / sin(th[i]), law1 * log(Ss[i]) + K, 10.0 / Ss[i], 0,
+                  "soft branch c=%g, S=%g: S h1(1) against (4c^2/(9pi)) (ln S + ln(3/(2c))) - (2c^2/(3pi)) C",
+                  c, Ss[i]);
     for (int i = 0; i < 2; i++) {
       double slope = (Sh[i + 1] - Sh[i]) / log(Ss[i + 1] / Ss[i]);
       double law = 4.0 * c * c * sin(0.5 * (th[i] + th[i + 1])) / (9.0 * M_PI);
