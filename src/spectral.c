@@ -517,7 +517,7 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
                         gsl_integration_qawo_table **tab, int *status)
 {
   gsl_function F = {amp_f, a};
-  double r = 0.0, e = INFINITY; /* a call that fails before it estimates leaves e alone */
+  double r = 0.0, e = INFINITY; /* a call that stops before it estimates leaves e alone */
   if (omega == 0.0) {
     if (sine)
       return 0.0;
@@ -551,6 +551,17 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
   }
   /* the scale of the integrand: S, or c eps = 3S/(2k^2) for the correction */
   double scale = a->soft ? 1.5 * a->S / (a->k * a->k) : 1.0;
+  if (a->A >= 1e-4 && a->which == 0) {
+    /* the Gaussian leaves nothing beyond q = 40/A: QAWF's later cycles
+     * were exactly zero there, which broke its extrapolation (GSL_EROUND
+     * with an infinite error, at A = 1e-3); QAWO on the finite range
+     * instead, while that range is short (for A = 1e-9 QAWO lost digits
+     * over its 4e10 and QAWF converges long before the cut) */
+    gsl_integration_qawo_table_set_length(*tab, 40.0 / a->A);
+    quad_status(gsl_integration_qawo(&F, q0, 1e-15 * scale, 1e-13, 2000, w, *tab, &r, &e), e,
+                a->soft ? scale : a->S, status);
+    return r;
+  }
   quad_status(gsl_integration_qawf(&F, q0, 1e-15 * scale, 2000, w, cw, *tab, &r, &e), e,
               a->soft ? scale : a->S, status);
   return r;
@@ -590,7 +601,11 @@ static double point_value(double S, double k, double A, double x, int slope,
                 scale, status);
     total = r + M_PI * pv_lens(1.5 * S / k, A, x, slope);
   } else {
-    quad_status(gsl_integration_qag(&Ff, 0.0, q0, 1e-16, 1e-14, 2000, GSL_INTEG_GAUSS61, w, &r, &e),
+    /* tolerances it can reach: asked 1e-16 absolute and 1e-14 relative it
+     * returned GSL_EROUND without an error estimate, and the status then
+     * hung on whatever the estimate's variable held */
+    e = INFINITY;
+    quad_status(gsl_integration_qag(&Ff, 0.0, q0, 1e-15 * S, 1e-13, 2000, GSL_INTEG_GAUSS61, w, &r, &e),
                 e, S, status);
     total = r;
   }
