@@ -10,8 +10,8 @@ if ! command -v gnuplot >/dev/null 2>&1; then
 fi
 # a sweep exits 1 when a scene missed --tol (its row says so, status tol);
 # anything else (bad input, a crash) stops the figures.  The known misses
-# are the heights of very soft solids (S >~ 3 with --young, S >~ 50
-# axisymmetric), whose error estimate h(1) drives while the angles drawn
+# are the heights of soft solids with --young (S >~ 3) and a few
+# axisymmetric ones, whose error estimate h(1) drives while the angles drawn
 # keep their digits: their warnings go to sweeps.log, counted in one line
 : >"$out/sweeps.log"
 sweep() {

@@ -37,7 +37,7 @@ bad input: one line on stderr naming the option and its allowed range,
 nothing on stdout, no file written.
 .TP
 .B 128+N
-sweep stopped by signal N (SIGINT, SIGTERM) after finishing the scenes
+sweep stopped by signal N (SIGINT, SIGTERM, SIGHUP) after finishing the scenes
 already running; their rows are in the table.
 .SH UNITS
 Lengths in units of R (the drop half-width, or its contact radius for

@@ -127,12 +127,12 @@ void cli_usage(FILE *out, const char *command)
     "Numbers are plain decimal (1e-3, 0.5, 120: no hexadecimal, no spaces).\n"
     "\n"
     "Very soft solids (k = 3 S / (2 C) >= 1): the floating lens is split off\n"
-    "in closed form, so the tiny h(1) keeps its digits; what is left is a free\n"
-    "constant of the heights, read off the far field, that limits h(1) to about\n"
-    "1e-22 k^2 relative for A = 0 and small A (2D: tol 1e-8 out of reach from\n"
-    "S ~ 1e6 at C = 0.1, S ~ 1e4 at C = 1e-3), and axisymmetric scenes with\n"
-    "A > 0 beyond k ~ 1e4 are not split: such scenes exit 1 and the\n"
-    "estimate says how far off they are.\n");
+    "in closed form (axisymmetric with A > 0: from k = 300), and the heights'\n"
+    "constant is fixed from the slopes and the drop's far field, so the tiny\n"
+    "h(1) keeps its digits (about 1e-12 relative up to S = 1e8).  Less\n"
+    "accurate there: --young with A > 0 from k ~ 10, and --nonlinear, which\n"
+    "does not split the lens off; such scenes exit 1 and the estimate says\n"
+    "how far off they are.\n");
 }
 
 int cli_not_yet(const cli_options *o, char *err, size_t len)
