@@ -1,11 +1,20 @@
 # Makefile.am: softdrop library, command-line program, tests and benchmarks
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -Wall -Wextra $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS) $(OPENMP_CFLAGS)
-SD_LIBS = src/libsoftdrop.a $(GSL_LIBS) $(FFTW_LIBS) $(SUITESPARSE_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
+DEP_LIBS = $(GSL_LIBS) $(FFTW_LIBS) $(SUITESPARSE_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
+# the program and the tests link the library's objects themselves (the
+# convenience library libsdcore: every internal name, no run-time search)
+SD_LIBS = src/libsdcore.la $(DEP_LIBS)
 
-lib_LIBRARIES = src/libsoftdrop.a
+# libsoftdrop: shared (versioned, SD_LT_VERSION in configure.ac) and
+# static, made of libsdcore; softdrop.h is its public interface
+lib_LTLIBRARIES = src/libsoftdrop.la
 include_HEADERS = src/softdrop.h
-src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
+src_libsoftdrop_la_SOURCES =
+src_libsoftdrop_la_LDFLAGS = -version-info $(SD_LT_VERSION) $(OPENMP_CFLAGS)
+src_libsoftdrop_la_LIBADD = src/libsdcore.la $(DEP_LIBS)
+noinst_LTLIBRARIES = src/libsdcore.la
+src_libsdcore_la_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
 	src/profile.c src/solve.c src/singular.c src/spectral.c src/volume.c src/ring.c src/hankel.c src/nonlinear.c src/sparse.c src/compress.c src/lens.c src/memory.c \
 	src/internal.h src/lapack.h
@@ -72,9 +81,9 @@ tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usag
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/example tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh
-TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/speed.gp
+TESTS = tests/example tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh
+TESTS_ENVIRONMENT = top_builddir=$(top_builddir); top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
+EXTRA_DIST = bootstrap README.md doc/design.md tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/speed.gp
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = softdrop.pc

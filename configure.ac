@@ -8,7 +8,11 @@ AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-test
 AM_SILENT_RULES([yes])
 AC_PROG_CC
 AM_PROG_AR
-AC_PROG_RANLIB
+LT_PREREQ([2.4])
+LT_INIT
+dnl the shared library's interface version (libtool's current:revision:age;
+dnl change it by libtool's rules on every release that changes the API)
+AC_SUBST([SD_LT_VERSION], [0:0:0])
 PKG_PROG_PKG_CONFIG
 
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
@@ -39,5 +43,5 @@ AC_OPENMP
 AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 
-AC_CONFIG_FILES([Makefile softdrop.pc])
+AC_CONFIG_FILES([Makefile softdrop.pc softdrop-uninstalled.pc])
 AC_OUTPUT
