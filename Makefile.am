@@ -11,7 +11,9 @@ SD_LIBS = src/libsdcore.la $(DEP_LIBS)
 lib_LTLIBRARIES = src/libsoftdrop.la
 include_HEADERS = src/softdrop.h
 src_libsoftdrop_la_SOURCES =
-src_libsoftdrop_la_LDFLAGS = -version-info $(SD_LT_VERSION) $(OPENMP_CFLAGS)
+# only the names of softdrop.h are exported by the shared library
+src_libsoftdrop_la_LDFLAGS = -version-info $(SD_LT_VERSION) $(OPENMP_CFLAGS) \
+	-export-symbols-regex '^sd_(strerror|scene_set_default|scene_check|solve_scene|solve_profile|free|sweep|version)$$'
 src_libsoftdrop_la_LIBADD = src/libsdcore.la $(DEP_LIBS)
 noinst_LTLIBRARIES = src/libsdcore.la
 src_libsdcore_la_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
@@ -26,7 +28,7 @@ src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
-check_PROGRAMS = tests/example tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress tests/strict_read
+check_PROGRAMS = tests/example tests/test_public tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress tests/strict_read
 tests_test_soft_SOURCES = tests/test_soft.c tests/reference.c tests/soft_reference.c tests/quad_reference.c tests/reference.h tests/check.h
 tests_test_soft_CPPFLAGS = -I$(srcdir)/src
 tests_test_soft_LDADD = $(SD_LIBS) -lquadmath
@@ -72,6 +74,10 @@ tests_test_estimate_LDADD = $(SD_LIBS)
 tests_test_library_SOURCES = tests/test_library.c tests/check.h
 tests_test_library_CPPFLAGS = -I$(srcdir)/src
 tests_test_library_LDADD = $(SD_LIBS)
+# the public interface alone, through the shared library
+tests_test_public_SOURCES = tests/test_public.c tests/check.h
+tests_test_public_CPPFLAGS = -I$(srcdir)/src
+tests_test_public_LDADD = src/libsoftdrop.la -lm
 tests_example_SOURCES = tests/example.c
 tests_example_CPPFLAGS = -I$(srcdir)/src
 tests_example_LDADD = $(SD_LIBS)
@@ -81,7 +87,7 @@ tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usag
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/example tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh
+TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh
 TESTS_ENVIRONMENT = top_builddir=$(top_builddir); top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
 EXTRA_DIST = bootstrap README.md doc/design.md tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/speed.gp
 

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "reference.h"
 
 static int cmp(const void *a, const void *b)

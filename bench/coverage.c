@@ -22,6 +22,7 @@
 #include <string.h>
 #include <time.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "reference.h"
 
 #define NS 21

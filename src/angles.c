@@ -14,6 +14,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include "softdrop.h"
+#include "internal.h"
 
 struct neumann { double Gw, Gd, mw, md; };
 

@@ -21,6 +21,7 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_bessel.h>
 #include "softdrop.h"
+#include "internal.h"
 
 #define K0 (200.0 * M_PI)
 

@@ -1,8 +1,271 @@
-/* internal.h: helpers shared between library modules, not installed. */
+/* internal.h: the library's internals, shared between its modules and
+ * used by the command line (src/cli/), the tests and the benchmarks; not
+ * installed (the public interface is softdrop.h). */
 #ifndef SD_INTERNAL_H
 #define SD_INTERNAL_H
 #include <stddef.h>
 #include "softdrop.h"
+
+/* ---- moved from softdrop.h: the solver's internals (not installed) */
+
+/* Solid tensions over gamma on the wet and dry sides: gamma_s/gamma = 1/c
+ * on average, gamma_SV - gamma_SL = gamma cos(young) (MODEL.md, Beyond). */
+void sd_scene_tensions(const sd_scene *scene, double *G_wet, double *G_dry);
+/* Checks that the combination of options is implemented (--method fft is
+ * 2D, equal solid tensions, linear and at fixed R); on failure writes a
+ * one-line message into msg and returns SD_ENOTIMPL. */
+int sd_scene_supported(const sd_scene *scene, char *msg, size_t msglen);
+
+/* ---- panel rule: Gauss-Legendre nodes of one order with the Legendre
+ * projection that turns node values into coefficients. */
+#define SD_NEAR_LEVELS 56
+
+typedef struct {
+  size_t order;
+  double *t, *w; /* nodes and weights on [-1, 1] */
+  double *proj;  /* proj[k*order + m]: coefficient k from node value m */
+  double *bary;  /* barycentric weights of the nodes (Lagrange basis) */
+  /* near-field tables for a target beyond t = 1: the dyadic intervals
+   * B_l = [1 - 2^(1-l), 1 - 2^-l] and T_l = [1 - 2^-l, 1], l < SD_NEAR_LEVELS;
+   * for interval I and its Gauss node q: node[I][q] and
+   * lag[(I*order + q)*order + m] = (Gauss weight) L_m(node), L_m the
+   * Lagrange basis of the panel nodes (I = l for B_l, SD_NEAR_LEVELS + l for T_l) */
+  double *near_node, *near_lag;
+} sd_rule;
+
+sd_rule *sd_rule_alloc(size_t order);
+void sd_rule_free(sd_rule *rule);
+
+/* ---- mesh: panels on x >= 0 (2D symmetry), node positions stored as
+ * offsets u = x - 1 from the contact line. */
+typedef struct {
+  int order;        /* Gauss-Legendre points on a panel that matters fully */
+  int min_order;    /* fewest points on a panel of small weight */
+  double ratio;     /* geometric grading ratio near the contact line */
+  double far_ratio; /* grading ratio far from the drop */
+  double inner;     /* smallest panel (A = 0), in units of the inner scale */
+  double extent;    /* truncation, in units of max(1, 3 S G / 2) */
+  double step_panel; /* smallest core panel at the pressure step (A > 0) */
+  double young_inner; /* grading depth at the contact line, unequal tensions */
+} sd_mesh_params;
+
+#define SD_MAX_ORDER 40
+
+typedef struct {
+  size_t npanels, order, n; /* order: the largest panel order; n unknowns */
+  double *ua, *ub;          /* panel ends, offsets from the contact line */
+  double *u, *w;            /* nodes (offsets) and quadrature weights */
+  size_t *start;            /* panel j holds nodes start[j] .. start[j+1]-1 */
+  const sd_rule **prule;    /* the rule of each panel */
+  sd_rule *rules[SD_MAX_ORDER + 1]; /* by order; owned unless borrowed */
+  unsigned long long borrowed; /* bit o: rules[o] belongs to a donor mesh */
+} sd_mesh;
+
+/* Mesh parameters that aim at relative accuracy tol. */
+void sd_mesh_params_for_tol(double tol, sd_mesh_params *params);
+sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *params);
+/* a mesh from given panels and orders (panels in increasing u) */
+sd_mesh *sd_mesh_alloc_panels(size_t npanels, const double *ua,
+                              const double *ub, const int *order);
+void sd_mesh_free(sd_mesh *mesh);
+/* the same, with the rules of donor (which must outlive the mesh) */
+sd_mesh *sd_mesh_alloc_like(const sd_mesh *donor, size_t npanels,
+                            const double *ua, const double *ub, const int *order);
+/* the same panels and orders with new ends (increasing u) */
+int sd_mesh_set_panels(sd_mesh *mesh, const double *ua, const double *ub);
+
+/* ---- kernel: product-integration weights of one panel for one target X
+ * (an offset from the contact line, anywhere on the line). */
+typedef struct sd_kernel_workspace sd_kernel_workspace;
+sd_kernel_workspace *sd_kernel_workspace_alloc(size_t order);
+void sd_kernel_workspace_free(sd_kernel_workspace *ws);
+/* weights c[m], l[m] with  Integral_panel p(y)/(X-y) dy = sum c[m] p[m]  and
+ * Integral_panel p(y) ln|X-y| dy = sum l[m] p[m]; either may be NULL. */
+void sd_kernel_panel_weights(const sd_mesh *mesh, size_t panel, double X,
+                             double *c, double *l, sd_kernel_workspace *ws);
+
+/* ---- ring: the axisymmetric ring-load kernel (ring.c).  G(r, s) and
+ * dG/dr per unit S, with d = r - s given (from offsets) to keep its digits */
+void sd_ring_kernel(double r, double s, double d, double *G, double *dG);
+/* weights with Integral_panel dG/dr(r, y) p(y) dy = sum dg[m] p[m] and
+ * Integral_panel G(r, y) p(y) dy = sum g[m] p[m] at r = 1 + X; either may be NULL */
+void sd_ring_panel_weights(const sd_mesh *mesh, size_t panel, double X,
+                           double *dg, double *g, sd_kernel_workspace *ws);
+/* the ring kernel less the 2D line kernel: G + (3/2pi) ln|d| and
+ * dG/dr + (3/2pi)/d, log singular at most */
+void sd_ring_less_line(double r, double s, double d, double *Gd, double *Dd);
+
+/* split-off log singularity of a Dirac contact line (singular.c) */
+typedef struct { double alpha, b; } sd_singular;
+
+/* the floating lens of the Dirac line forces, split off the traction of a
+ * soft solid (lens.c): on when k = 3 S G_wet / 2 >= SD_LENS_MIN_K */
+#define SD_LENS_MIN_K 1.0
+#define SD_LENS_OFFSET_K 300.0 /* k from which the far field fixes the heights' constant */
+typedef struct {
+  int on, axi;
+  double c_wet, c_dry; /* 1/G on the wet and the dry side */
+  double width;
+  double coef;  /* 2 c_wet / (3 pi S) = 1/(pi k_wet) */
+  double S;
+  double x_trunc; /* where the mesh ends: the traction is cut there */
+  double tail;    /* 1 + 3 A^2 / 2: the far traction's factor */
+  double pole_1;  /* A > 0: a constant of the Gaussian's part */
+  void *gl;       /* A > 0: the Gauss-Legendre table (sd_lens_free) */
+  int failed;     /* allocation failed */
+} sd_lens;
+
+/* ---- solution: the traction per unit sin(theta), p1 = p / sin(theta),
+ * and what is read from it. */
+typedef struct {
+  const sd_mesh *mesh; /* not owned */
+  sd_geometry geometry; /* axisymmetric: P holds Q = Int_0^r p s ds */
+  double softness, gamma_ratio, width;
+  double G_wet, G_dry;  /* solid tensions over gamma under the drop and outside */
+  sd_singular sing;    /* p1 = sing.alpha sigma + (smooth part at the nodes) */
+  sd_lens lens;        /* when on, p1 = p0 (the lens) + sing.alpha sigma + smooth part */
+  double height_offset; /* lens on: the free constant of the heights, fixed by the far field */
+  double *p;           /* smooth part of p1 at the nodes */
+  double *P;           /* running integral of the smooth part at panel starts */
+  double rcond;        /* reciprocal condition estimate after equilibration */
+  double *dp;          /* the last refinement correction of p and alpha
+                          (N + 1): what the rounding of the solve cost */
+  double seconds_assembly, seconds_factor; /* where the time went */
+  size_t nonzeros;     /* entries kept in the factored matrix (dense: N^2) */
+  int refinements;     /* sparse path: refinement steps against the full matrix */
+  size_t unknowns;     /* of the solved system (compressed: fewer than the nodes) */
+  int nonlinear;       /* --nonlinear: p depends on theta; p1 = p / sin_theta */
+  double sin_theta;    /* the sin(theta) of that solve */
+} sd_solution;
+
+sd_solution *sd_solution_alloc(const sd_mesh *mesh);
+void sd_solution_free(sd_solution *sol);
+
+/* Dense system storage for up to nmax unknowns, reused by the solves of a
+ * scene (its pages are touched once, at allocation). */
+typedef struct sd_system_workspace sd_system_workspace;
+sd_system_workspace *sd_system_workspace_alloc(size_t nmax);
+void sd_system_workspace_free(sd_system_workspace *ws);
+
+/* Assemble P + (3 S G / 2) Hilb[p] = F, factor (LAPACK LU with
+ * equilibration) and solve, in ws (NULL: a temporary one). */
+int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
+                    sd_system_workspace *ws);
+
+double sd_line_force_cumulative(double u, double width); /* F(x), x = 1 + u */
+double sd_line_force(double u, double width);            /* f(x) */
+/* axisymmetric: f(r) = g(r-1) - 2 1{r<1} and Int_0^r f s ds at r = 1 + u */
+double sd_line_force_axi(double u, double width);
+double sd_line_force_cumulative_axi(double u, double width);
+/* h1'(x) and h1(x) = h(x)/sin(theta) at x = 1 + u */
+double sd_solution_slope(const sd_solution *sol, double u);
+double sd_solution_height(const sd_solution *sol, double u,
+                          sd_kernel_workspace *ws);
+/* Extreme slopes per unit sin(theta): m_wet = max h1' on [0,1],
+ * m_dry = min h1' on [1, inf), and where they sit (offsets). */
+int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
+                      double *m_dry, double *u_dry);
+
+/* ---- nonlinear: the exact solid-tension term (nonlinear.c).  Newton's
+ * method on the traction inside a secant iteration on theta; A > 0. */
+#define SD_NEWTON_HISTORY 40
+typedef struct {
+  int iterations;  /* Newton steps of the first solve (from the linear one) */
+  int total;       /* Newton steps over the whole theta iteration */
+  double history[SD_NEWTON_HISTORY]; /* residual norms of the first solve */
+} sd_newton_report;
+int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
+                       sd_system_workspace *ws, double *theta,
+                       sd_newton_report *report);
+
+/* ---- angles: the horizontal Neumann condition for theta */
+int sd_theta_solve(double gamma_ratio, double m_wet, double m_dry,
+                   double *theta);
+/* the same with unequal tensions: cos theta = G_dry cos theta_SV - G_wet cos theta_SL */
+int sd_theta_solve_tensions(double G_wet, double G_dry, double m_wet,
+                            double m_dry, double *theta);
+
+/* The drop of fixed volume: softness and width of the scene are S0 =
+ * gamma/(E R0) and a/R0; the result is the scene at the R found (the
+ * scene's fixed_volume flag is implied). */
+/* the address space left under an address-space limit (ulimit -v), in
+ * bytes; 1e300 without one (memory.c) */
+double sd_address_headroom(void);
+int sd_solve_fixed_volume(const sd_scene *scene, sd_result *result);
+/* the same, keeping the solution of the drop found (lengths in units of R;
+ * the caller frees both) */
+int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *result,
+                               sd_solution **sol, sd_mesh **mesh);
+
+/* largest difference between two results among h0, h1 (relative) and the
+ * angles theta, theta_SL, theta_SV, epsilon (absolute, radians): the measure
+ * of error_estimate (INTERFACE.md) */
+double sd_result_distance(const sd_result *a, const sd_result *b);
+
+/* The same, keeping the reported solution, its mesh and rule for profiles
+ * (the caller frees both; NULL for a rigid solid); SD_ENOTIMPL for
+ * --method fft, whose solution is a grid. */
+int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
+                        sd_solution **sol, sd_mesh **mesh);
+
+/* Solve on one given mesh (no error estimate); also returns the solution
+ * when sol_out is not NULL (caller frees it and the mesh stays alive). */
+/* What the rounding of the linear solve costs the numbers of res, read
+ * from sol (the result's ferr; sd_solve_on_mesh leaves it 0) */
+double sd_rounding_error(const sd_scene *scene, sd_solution *sol,
+                         const sd_result *res);
+int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
+                     sd_result *result, sd_solution **sol_out,
+                     sd_system_workspace *ws);
+
+/* Profile: nx points x >= 0 chosen to show the ridge (log-spaced in |x-1|);
+ * writes x, h, h', H (NaN-free: H is 0 outside |x| <= 1 and flagged). */
+typedef struct {
+  size_t n;
+  double *x, *h, *dh, *H;
+  int *wet; /* 1 where |x| <= 1 */
+} sd_profile;
+
+sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
+                             double h1_value);
+void sd_profile_free(sd_profile *prof);
+
+/* ---- spectral: the Fourier reference (spectral.c) */
+/* bytes the FFT of n points needs */
+double sd_fft_memory(size_t n);
+/* automatic grid for tol: n points, half-period L */
+void sd_fft_grid_for_tol(const sd_scene *scene, int far_field, size_t *n,
+                         double *L);
+/* one grid, no error estimate (benchmarks) */
+int sd_fft_solve_grid(const sd_scene *scene, size_t n, double L,
+                      int far_field, sd_result *result);
+/* the same, with A = 0 read the paper's way (grid extrema of h', which
+ * converge to the Gibbs overshoot) when grid_extrema is 1 */
+int sd_fft_solve_grid_slopes(const sd_scene *scene, size_t n, double L,
+                             int far_field, int grid_extrema,
+                             sd_result *result);
+/* solve on the grid (n, L), with the error estimate from (n/2, L) and
+ * (n/2, L/2); SD_ETOL when it exceeds tol.  Validates the scene like
+ * sd_solve_scene (its method field is implied); SD_EINVAL for an odd n or
+ * n < 32 */
+int sd_fft_solve_scene(const sd_scene *scene, int far_field, size_t n,
+                       double L, sd_result *result);
+/* bytes this machine can give (70% of the free physical memory) */
+double sd_memory_available(void);
+/* h1(0), h1(1) and, for A = 0, the one-sided slopes at x = 1 (per unit
+ * sin theta) by oscillatory quadrature of the inverse transform */
+int sd_fourier_point_values(const sd_scene *scene, double *h0, double *h1,
+                            double *m_wet, double *m_dry);
+
+/* ---- hankel: the axisymmetric reference (hankel.c).  h1(0), h1(1) and,
+ * for A = 0, the one-sided slopes at r = 1 (per unit sin theta; for A > 0
+ * both are h1'(1)), by oscillatory quadrature of the Hankel transform;
+ * equal solid tensions only (SD_EINVAL otherwise) */
+int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
+                           double *m_wet, double *m_dry);
+/* F_el and the quadratic (small-slope) F_S of the axisymmetric drop per unit
+ * sin^2(theta), by Parseval's relation of the Hankel transform */
+int sd_hankel_energies(const sd_scene *scene, double *F_el1, double *F_S1);
 
 /* rule.c: P_0(t) .. P_nmax(t) by the three-term recurrence */
 void sd_legendre_values(size_t nmax, double t, double *P);

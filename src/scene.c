@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include "softdrop.h"
+#include "internal.h"
 
 const char *sd_strerror(int status)
 {

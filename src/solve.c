@@ -5,6 +5,7 @@
  * handler off, restoring the caller's on return. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "softdrop.h"
@@ -108,4 +109,93 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
   *sol = NULL;
   *mesh = NULL;
   return solve_any(scene, result, sol, mesh);
+}
+
+void sd_free(void *p)
+{
+  free(p);
+}
+
+const char *sd_version(void)
+{
+  return PACKAGE_VERSION;
+}
+
+int sd_solve_profile(const sd_scene *scene, sd_result *result, size_t *n,
+                     double **x, double **h, double **hp, double **H)
+{
+  *n = 0;
+  *x = *h = *hp = *H = NULL;
+  sd_solution *sol;
+  sd_mesh *mesh;
+  int st = sd_solve_scene_keep(scene, result, &sol, &mesh);
+  if (st != SD_SUCCESS && st != SD_ETOL) {
+    sd_solution_free(sol);
+    sd_mesh_free(mesh);
+    return st;
+  }
+  /* sol is NULL for the rigid solid: a flat profile (as the command line's) */
+  sd_profile *p = sd_profile_alloc(sol, result->theta, result->h1);
+  sd_solution_free(sol);
+  sd_mesh_free(mesh);
+  double *a[4] = { NULL, NULL, NULL, NULL };
+  for (int k = 0; p && k < 4; k++)
+    a[k] = malloc(p->n * sizeof(double));
+  if (!p || !a[0] || !a[1] || !a[2] || !a[3]) {
+    for (int k = 0; k < 4; k++)
+      free(a[k]);
+    sd_profile_free(p);
+    snprintf(result->message, sizeof result->message, "profile: out of memory");
+    return SD_ENOMEM;
+  }
+  for (size_t i = 0; i < p->n; i++) {
+    a[0][i] = p->x[i];
+    a[1][i] = p->h[i];
+    a[2][i] = p->dh[i];
+    a[3][i] = p->wet[i] ? p->H[i] : NAN;
+  }
+  *n = p->n;
+  *x = a[0];
+  *h = a[1];
+  *hp = a[2];
+  *H = a[3];
+  sd_profile_free(p);
+  return st;
+}
+
+/* the scene field a sweep varies, by the command line's option name */
+static double *sweep_field(sd_scene *s, const char *name)
+{
+  if (!strcmp(name, "softness")) return &s->softness;
+  if (!strcmp(name, "gamma-ratio") || !strcmp(name, "gamma_ratio")) return &s->gamma_ratio;
+  if (!strcmp(name, "width")) return &s->width;
+  if (!strcmp(name, "tol")) return &s->tol;
+  if (!strcmp(name, "young")) return &s->young_deg;
+  return NULL;
+}
+
+int sd_sweep(const sd_scene *base, const char *name, size_t n,
+             const double *values, sd_result *results, int *status)
+{
+  sd_scene s = *base;
+  double *field = name ? sweep_field(&s, name) : NULL;
+  int first = SD_SUCCESS;
+  for (size_t i = 0; i < n; i++) {
+    int st;
+    if (!field) {
+      sd_result_reset(&results[i]);
+      snprintf(results[i].message, sizeof results[i].message,
+               "--vary must be one of softness, gamma-ratio, width, tol, young; got '%s'",
+               name ? name : "(null)");
+      st = SD_EINVAL;
+    } else {
+      *field = values[i];
+      st = sd_solve_scene(&s, &results[i]);
+    }
+    if (status)
+      status[i] = st;
+    if (st != SD_SUCCESS && first == SD_SUCCESS)
+      first = st;
+  }
+  return n == 0 && !field ? SD_EINVAL : first;
 }

@@ -18,6 +18,7 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_ellint.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "check.h"
 
 #define DEG (180.0 / M_PI)

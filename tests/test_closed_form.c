@@ -7,6 +7,7 @@
  * (theta = 90) and the Neumann slope jump -c sin(theta). */
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "reference.h"
 #include "check.h"
 

@@ -18,6 +18,7 @@
  *    the method, the one route inside their range). */
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "reference.h"
 #include "check.h"
 

@@ -7,6 +7,7 @@
  * cusp (theta_SL = theta_SV). */
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "reference.h"
 #include "check.h"
 

@@ -6,6 +6,7 @@
  * without a reference is counted as skipped. */
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "reference.h"
 #include "check.h"
 

@@ -20,6 +20,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_log.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "check.h"
 
 static int handler_calls;

@@ -13,6 +13,7 @@
  *    triangle of three equal tensions at the point contact line. */
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "check.h"
 
 #define DEG (180.0 / M_PI)

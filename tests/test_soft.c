@@ -20,6 +20,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "reference.h"
 #include "check.h"
 

@@ -9,6 +9,7 @@
  *    far-field-corrected one much faster (measured order >= 4). */
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "reference.h"
 #include "check.h"
 

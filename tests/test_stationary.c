@@ -64,6 +64,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "check.h"
 
 #define DEG (180.0 / M_PI)

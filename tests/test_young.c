@@ -15,6 +15,7 @@
  * the notes of issue 7), so that is not asserted here. */
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "check.h"
 
 #define DEG (180.0 / M_PI)

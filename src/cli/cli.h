@@ -4,6 +4,7 @@
 #define SD_CLI_H
 #include <stdio.h>
 #include "softdrop.h"
+#include "internal.h"
 
 enum { EXIT_OK = 0, EXIT_TOL = 1, EXIT_INPUT = 2 };
 /* set when a command has already said that the standard output failed:

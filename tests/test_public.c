@@ -1,0 +1,114 @@
+/* test_public.c: the public interface (softdrop.h alone, nothing of the
+ * internals) through the shared library: profile arrays that the caller
+ * frees, a sweep equal to its scenes solved one by one, the messages of
+ * bad input, the version. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <softdrop.h>
+#include "check.h"
+
+int main(void)
+{
+  sd_scene s;
+  sd_result r, r1;
+  sd_scene_set_default(&s);
+  s.softness = 1e-2;
+
+  const char *v = sd_version();
+  int dots = 0, digits = 1;
+  for (const char *c = v; *c; c++)
+    if (*c == '.') dots++; else if (*c < '0' || *c > '9') digits = 0;
+  check_true(dots == 2 && digits, "sd_version is MAJOR.MINOR.PATCH: '%s'", v);
+
+  /* the profile: the scene's numbers, and arrays that belong to the caller */
+  size_t n;
+  double *x, *h, *hp, *H;
+  int st = sd_solve_profile(&s, &r, &n, &x, &h, &hp, &H);
+  int st1 = sd_solve_scene(&s, &r1);
+  check_true(st == SD_SUCCESS && st1 == SD_SUCCESS && n > 100,
+             "sd_solve_profile succeeds with %zu points (%s)", n, r.message);
+  check_true(r.theta == r1.theta && r.h0 == r1.h0 && r.h1 == r1.h1,
+             "its result is sd_solve_scene's, to the bit (theta %.17g)", r.theta);
+  if (st == SD_SUCCESS && n > 2) {
+    size_t i1 = n, bad_order = 0, bad_H = 0;
+    for (size_t i = 0; i < n; i++) {
+      if (i > 0 && !(x[i] > x[i - 1])) bad_order++;
+      if (x[i] == 1.0) i1 = i;
+      if ((x[i] <= 1.0) != isfinite(H[i])) bad_H++;
+    }
+    check_true(bad_order == 0 && x[0] == 0.0, "x increases from 0 to %g", x[n - 1]);
+    check_true(bad_H == 0, "H is finite on the wet side x <= 1 and NaN beyond");
+    check_true(i1 < n, "the contact line x = 1 is a point");
+    if (i1 < n) {
+      check_close(h[i1], r.h1, 1e-9, 1e-15, "h(1) of the profile against the result's h1");
+      check_close(H[i1], r.h1, 1e-9, 1e-15, "the liquid meets the solid at x = 1: H(1) = h1");
+    }
+    check_close(h[0], r.h0, 1e-9, 1e-15, "h(0) of the profile against the result's h0");
+    /* h' against the second-order differences of h (uneven spacing) where
+     * the profile is smooth (x < 0.9) */
+    double worst = 0.0, scale = 0.0;
+    for (size_t i = 1; i + 1 < n && x[i + 1] < 0.9; i++) {
+      double dl = x[i] - x[i - 1], dr = x[i + 1] - x[i];
+      double d = (dl * dl * (h[i + 1] - h[i]) + dr * dr * (h[i] - h[i - 1])) /
+                 (dl * dr * (dl + dr));
+      worst = fmax(worst, fabs(d - hp[i]));
+      scale = fmax(scale, fabs(hp[i]));
+    }
+    check_true(scale > 0.0 && worst < 3e-3 * scale,
+               "h' agrees with the differences of h on x < 0.9 (%.2e of %.2e)", worst, scale);
+  }
+  sd_free(x);
+  free(h);
+  free(hp);
+  free(H);
+
+  sd_scene f = s;
+  f.method = SD_METHOD_FFT;
+  f.tol = 1e-4;
+  st = sd_solve_profile(&f, &r, &n, &x, &h, &hp, &H);
+  check_true(st == SD_ENOTIMPL && n == 0 && !x && !h && !hp && !H && r.message[0],
+             "no profile from the Fourier method: %s (%s)", sd_strerror(st), r.message);
+
+  /* a sweep: each result is that scene's, in order */
+  double vals[3] = { 1e-3, 1e-1, 10.0 };
+  sd_result rs[3];
+  int sts[3];
+  st = sd_sweep(&s, "softness", 3, vals, rs, sts);
+  check_true(st == SD_SUCCESS, "sd_sweep over softness succeeds (%s)", sd_strerror(st));
+  for (int i = 0; i < 3; i++) {
+    sd_scene p = s;
+    p.softness = vals[i];
+    int sp = sd_solve_scene(&p, &r);
+    check_true(sp == sts[i] && r.theta == rs[i].theta && r.h1 == rs[i].h1 && r.F_el == rs[i].F_el,
+               "sweep point %d (softness %g) equals its scene solved alone: theta %.17g", i, vals[i],
+               rs[i].theta);
+  }
+  check_true(rs[0].theta > rs[1].theta && rs[1].theta > rs[2].theta,
+             "the angle falls as the solid softens (%.6f > %.6f > %.6f rad)", rs[0].theta,
+             rs[1].theta, rs[2].theta);
+  double yv[2] = { 60.0, 200.0 };
+  st = sd_sweep(&s, "young", 2, yv, rs, sts);
+  check_true(st == SD_EINVAL && sts[0] == SD_SUCCESS && sts[1] == SD_EINVAL,
+             "a sweep with a bad point reports it and solves the rest (%d, %d)", sts[0], sts[1]);
+  check_true(!strcmp(rs[1].message, "--young must be in (0, 180) degrees, got 200"),
+             "its message is the command line's: '%s'", rs[1].message);
+  st = sd_sweep(&s, "colour", 1, yv, rs, NULL);
+  check_true(st == SD_EINVAL && strstr(rs[0].message, "--vary must be one of") && isnan(rs[0].theta),
+             "an unknown sweep name: %s", rs[0].message);
+
+  /* bad input: SD_EINVAL and sd_scene_check's message */
+  sd_scene b = s;
+  b.softness = -1;
+  char msg[SD_MESSAGE_MAX];
+  int sc = sd_scene_check(&b, msg, sizeof msg);
+  st = sd_solve_scene(&b, &r);
+  check_true(sc == SD_EINVAL && st == SD_EINVAL && !strcmp(msg, r.message) &&
+             !strcmp(msg, "--softness must be 0 or in [1e-12, 1e8], got -1"),
+             "bad softness: '%s'", r.message);
+  check_true(isnan(r.theta) && isnan(r.h1), "a refused scene reports no numbers");
+  check_true(!strcmp(sd_strerror(SD_ETOL), "tolerance not reached"), "sd_strerror(SD_ETOL)");
+
+  return check_summary();
+}
