@@ -87,9 +87,20 @@ tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usag
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh
-TESTS_ENVIRONMENT = top_builddir=$(top_builddir); top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
-EXTRA_DIST = bootstrap README.md doc/design.md tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/speed.gp
+TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh
+TESTS_ENVIRONMENT = top_builddir=$(top_builddir); PYTHON='$(PYTHON)'; PACKAGE_VERSION='$(PACKAGE_VERSION)'; export PYTHON PACKAGE_VERSION; top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
+EXTRA_DIST = bootstrap README.md doc/design.md python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/speed.gp
+
+# the Python module softdrop (ctypes over libsoftdrop.so): the installed
+# libdir written into it, so that it finds the library it came with
+python/softdrop/__init__.py: $(srcdir)/python/softdrop/__init__.py.in Makefile
+	@$(MKDIR_P) python/softdrop
+	$(AM_V_GEN)sed -e 's|@libdir[@]|$(libdir)|g' $(srcdir)/python/softdrop/__init__.py.in > $@
+if HAVE_PYTHON
+nodist_pkgpython_PYTHON = python/softdrop/__init__.py
+endif
+noinst_DATA = python/softdrop/__init__.py
+CLEANFILES_PY = python/softdrop/__init__.py
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = softdrop.pc
@@ -113,7 +124,7 @@ bench_sparsity_LDADD = $(SD_LIBS)
 bench_accuracy_SOURCES = bench/accuracy.c tests/reference.c tests/reference.h
 bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_accuracy_LDADD = $(SD_LIBS)
-CLEANFILES = $(EXTRA_PROGRAMS) softdrop.1
+CLEANFILES = $(EXTRA_PROGRAMS) softdrop.1 $(CLEANFILES_PY)
 
 bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/sparsity$(EXEEXT) bench/coverage$(EXEEXT)
 	@mkdir -p bench

@@ -43,5 +43,11 @@ AC_OPENMP
 AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 
+dnl the Python module (optional): Debian's python3 first, where numpy is
+dnl the python3-numpy package; PYTHON=... chooses another
+AS_IF([test -z "$PYTHON" && test -x /usr/bin/python3], [PYTHON=/usr/bin/python3])
+AM_PATH_PYTHON([3.5], [], [:])
+AM_CONDITIONAL([HAVE_PYTHON], [test "$PYTHON" != :])
+
 AC_CONFIG_FILES([Makefile softdrop.pc softdrop-uninstalled.pc])
 AC_OUTPUT
