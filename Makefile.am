@@ -77,7 +77,7 @@ tests_test_library_LDADD = $(SD_LIBS)
 # the public interface alone, through the shared library
 tests_test_public_SOURCES = tests/test_public.c tests/check.h
 tests_test_public_CPPFLAGS = -I$(srcdir)/src
-tests_test_public_LDADD = src/libsoftdrop.la -lm
+tests_test_public_LDADD = src/libsoftdrop.la $(GSL_LIBS) -lpthread -lm
 tests_example_SOURCES = tests/example.c
 tests_example_CPPFLAGS = -I$(srcdir)/src
 tests_example_LDADD = $(SD_LIBS)
@@ -101,6 +101,23 @@ nodist_pkgpython_PYTHON = python/softdrop/__init__.py
 endif
 noinst_DATA = python/softdrop/__init__.py
 CLEANFILES_PY = python/softdrop/__init__.py
+
+# make installcheck (and distcheck): the installed softdrop.pc links the
+# example against the installed library, and the installed Python module
+# finds that library by itself
+installcheck-local:
+	PKG_CONFIG_PATH=$(DESTDIR)$(pkgconfigdir) $(CC) $(CFLAGS) \
+	  `PKG_CONFIG_PATH=$(DESTDIR)$(pkgconfigdir) $(PKG_CONFIG) --cflags softdrop` \
+	  $(srcdir)/tests/example.c $(LDFLAGS) \
+	  `PKG_CONFIG_PATH=$(DESTDIR)$(pkgconfigdir) $(PKG_CONFIG) --libs softdrop` -o installcheck-example$(EXEEXT)
+	LD_LIBRARY_PATH=$(DESTDIR)$(libdir) ./installcheck-example$(EXEEXT)
+	rm -f installcheck-example$(EXEEXT)
+if HAVE_PYTHON
+	if test -z "$(DESTDIR)" && $(PYTHON) -c 'import numpy' 2>/dev/null; then \
+	  cd / && env -u SOFTDROP_LIBRARY PYTHONPATH=$(DESTDIR)$(pythondir) $(PYTHON) -B -c \
+	    "import softdrop, sys; r = softdrop.solve(softness=1e-3); print('installed module:', softdrop.__file__, softdrop.version(), r['theta']); sys.exit(not 89.5 < r['theta'] < 90)"; \
+	else echo "installcheck: no numpy (or DESTDIR set): the Python module not tried"; fi
+endif
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = softdrop.pc

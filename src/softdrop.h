@@ -15,16 +15,19 @@
  * ever grow at their end (set a scene with sd_scene_set_default before
  * setting its fields, so that new fields get their defaults).
  *
- * Threads: the library keeps no state of its own between calls, so
+ * Threads: the library keeps no global state between calls (only a note
+ * per thread that OpenBLAS has its buffer for it), so
  * sd_solve_scene, sd_solve_profile and sd_sweep may run in several threads
  * at once on different scenes and results, with two limits that come from
  * the libraries underneath: GSL has one error handler for the whole
  * process, which every call switches off and restores on return, so a
  * program calling from several threads switches it off itself first
- * (gsl_set_error_handler_off()) and restores it after; and scenes with
- * method SD_METHOD_FFT (FFTW plans) are solved one at a time.  The
- * real-space solve runs its assembly with OpenMP threads: the caller sets
- * their number with OMP_NUM_THREADS or omp_set_num_threads().
+ * (gsl_set_error_handler_off()) and restores it after; and FFTW's
+ * planner, which is not thread-safe, is entered by one thread at a time
+ * (an OpenMP critical section named sd_fftw_planner), so a program that
+ * makes FFTW plans of its own in other threads meanwhile wraps them in the
+ * same.  The real-space solve runs its assembly with OpenMP threads: the
+ * caller sets their number with OMP_NUM_THREADS or omp_set_num_threads().
  */
 #ifndef SOFTDROP_H
 #define SOFTDROP_H

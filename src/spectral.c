@@ -129,8 +129,13 @@ static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
   }
   /* the 64-bit interface: n may exceed INT_MAX */
   fftw_iodim64 dim = {(ptrdiff_t)n, 1, 1};
-  fftw_plan plan = n > (size_t)PTRDIFF_MAX ? NULL
-                 : fftw_plan_guru64_dft_c2r(1, &dim, 0, NULL, in, out, FFTW_ESTIMATE);
+  fftw_plan plan = NULL;
+  /* FFTW's planner is not thread-safe: plans are made and destroyed one at
+   * a time, whoever the threads (the execution itself is safe) */
+  if (n <= (size_t)PTRDIFF_MAX) {
+#pragma omp critical (sd_fftw_planner)
+    plan = fftw_plan_guru64_dft_c2r(1, &dim, 0, NULL, in, out, FFTW_ESTIMATE);
+  }
   if (!plan) {
     fftw_free(in);
     fftw_free(out);
@@ -171,6 +176,7 @@ static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
       }
     }
   }
+#pragma omp critical (sd_fftw_planner)
   fftw_destroy_plan(plan);
   fftw_free(in);
   fftw_free(out);

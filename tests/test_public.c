@@ -1,13 +1,66 @@
 /* test_public.c: the public interface (softdrop.h alone, nothing of the
  * internals) through the shared library: profile arrays that the caller
  * frees, a sweep equal to its scenes solved one by one, the messages of
- * bad input, the version. */
+ * bad input, the version; scenes solved in several threads at once, as
+ * the header allows, give the numbers they give alone. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <pthread.h>
+#include <gsl/gsl_errno.h>
 #include <softdrop.h>
 #include "check.h"
+
+struct job { sd_scene scene; sd_result result; int status; };
+
+static void *solve_job(void *arg)
+{
+  struct job *j = arg;
+  j->status = sd_solve_scene(&j->scene, &j->result);
+  return NULL;
+}
+
+/* four scenes (two real-space, two Fourier: FFTW's planner) at once */
+static void concurrent_solves(void)
+{
+  enum { NJ = 4 };
+  struct job jobs[NJ], alone[NJ];
+  for (int i = 0; i < NJ; i++) {
+    sd_scene_set_default(&jobs[i].scene);
+    if (i < 2) {
+      jobs[i].scene.softness = i ? 0.5 : 1e-2;
+      jobs[i].scene.geometry = i ? SD_GEOMETRY_AXI : SD_GEOMETRY_2D;
+    } else {
+      jobs[i].scene.method = SD_METHOD_FFT;
+      jobs[i].scene.width = 0.05;
+      jobs[i].scene.tol = 1e-3;
+      jobs[i].scene.softness = i == 2 ? 1.0 : 0.1;
+    }
+    alone[i] = jobs[i];
+    solve_job(&alone[i]);
+  }
+  /* the header: a program calling from several threads switches GSL's
+   * handler off itself */
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  pthread_t t[NJ];
+  int started = 0;
+  for (int i = 0; i < NJ; i++)
+    started += pthread_create(&t[i], NULL, solve_job, &jobs[i]) == 0;
+  for (int i = 0; i < NJ; i++)
+    pthread_join(t[i], NULL);
+  gsl_set_error_handler(old);
+  check_true(started == NJ, "%d threads started", started);
+  for (int i = 0; i < NJ; i++) {
+    const sd_result *a = &jobs[i].result, *b = &alone[i].result;
+    check_true(jobs[i].status == alone[i].status &&
+               (jobs[i].status == SD_SUCCESS || jobs[i].status == SD_ETOL),
+               "scene %d in a thread: status %d as alone", i, jobs[i].status);
+    check_close(a->theta, b->theta, 1e-12, 0.0, "scene %d in a thread: theta as alone", i);
+    check_close(a->h1, b->h1, 1e-10, 1e-18, "scene %d in a thread: h1 as alone", i);
+    check_close(a->F_el, b->F_el, 1e-10, 1e-18, "scene %d in a thread: F_el as alone", i);
+  }
+}
 
 int main(void)
 {
@@ -110,5 +163,6 @@ int main(void)
   check_true(isnan(r.theta) && isnan(r.h1), "a refused scene reports no numbers");
   check_true(!strcmp(sd_strerror(SD_ETOL), "tolerance not reached"), "sd_strerror(SD_ETOL)");
 
+  concurrent_solves();
   return check_summary();
 }
