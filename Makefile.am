@@ -19,7 +19,8 @@ noinst_LTLIBRARIES = src/libsdcore.la
 src_libsdcore_la_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
 	src/profile.c src/solve.c src/singular.c src/spectral.c src/volume.c src/ring.c src/hankel.c src/nonlinear.c src/sparse.c src/compress.c src/lens.c src/memory.c \
-	src/internal.h src/lapack.h
+	src/util.c src/dense.c src/assemble.c src/solution_alloc.c \
+	src/internal.h src/lapack.h src/util.h src/dense.h src/assemble.h src/compress.h
 
 bin_PROGRAMS = src/softdrop
 src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c src/cli/sweep.c src/cli/usage.c src/cli/profile_file.c \

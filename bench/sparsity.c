@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include "softdrop.h"
 #include "internal.h"
+#include "assemble.h"
 #include "lapack.h"
 
 static double kept(double *A, int M, double delta)

@@ -36,6 +36,7 @@
 #include <string.h>
 #include "softdrop.h"
 #include "internal.h"
+#include "compress.h"
 #include "lapack.h"
 
 /* row-major C (m x n) = A (m x k) B (k x n) + beta C, with row strides */

@@ -13,13 +13,6 @@
 #include "softdrop.h"
 #include "internal.h"
 
-double sd_clock(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 /* S = 0: the flat solid, the drop at Young's angle (the limit S/A -> 0
  * of the soft solid; with A = 0 that limit keeps a Neumann cusp of
  * O(c^2), MODEL.md) */

@@ -1,10 +1,14 @@
 /* internal.h: the library's internals, shared between its modules and
  * used by the command line (src/cli/), the tests and the benchmarks; not
- * installed (the public interface is softdrop.h). */
+ * installed (the public interface is softdrop.h).  The layers below and
+ * above have their own headers: util.h and dense.h (included here), and
+ * assemble.h and compress.h, which include this one. */
 #ifndef SD_INTERNAL_H
 #define SD_INTERNAL_H
 #include <stddef.h>
 #include "softdrop.h"
+#include "util.h"
+#include "dense.h"
 
 /* ---- moved from softdrop.h: the solver's internals (not installed) */
 
@@ -141,11 +145,6 @@ typedef struct {
 sd_solution *sd_solution_alloc(const sd_mesh *mesh);
 void sd_solution_free(sd_solution *sol);
 
-/* Dense system storage for up to nmax unknowns, reused by the solves of a
- * scene (its pages are touched once, at allocation). */
-typedef struct sd_system_workspace sd_system_workspace;
-sd_system_workspace *sd_system_workspace_alloc(size_t nmax);
-void sd_system_workspace_free(sd_system_workspace *ws);
 
 /* Assemble P + (3 S G / 2) Hilb[p] = F, factor (LAPACK LU with
  * equilibration) and solve, in ws (NULL: a temporary one). */
@@ -299,23 +298,7 @@ double sd_solution_singular_running(const sd_solution *sol, double u);
 /* h'/sin(theta) from (P - F)/G per unit sin(theta) (nonlinear: exact) */
 double sd_solution_slope_map(const sd_solution *sol, double v);
 
-/* system.c: the dense system storage, shared with nonlinear.c */
-struct sd_system_workspace {
-  size_t nmax;
-  double *Amat, *b, *rs, *cs, *work;
-  double *Acopy, *bcopy; /* the equilibrated system and its residual */
-  int *ipiv, *iwork;
-};
-
-/* system.c: dense equilibrated LU solve of a row-stored matrix (in place),
- * running integrals at the panel ends, the rows in two parts */
-int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
-                   double *rcond, double *corr);
-/* another right-hand side for the factors sd_dense_solve left (refined) */
-int sd_dense_resolve(const double *Amat, double *b, int M,
-                     sd_system_workspace *sws, double *corr);
-/* system.c: equilibration in place (A~_ij = cs_i a_ij rs_j), for both paths */
-int sd_equilibrate(double *Amat, int M, double *rs, double *cs);
+/* solution_alloc.c: the running integrals at the panel ends (after a solve) */
 void sd_solution_running_ends(sd_solution *sol);
 /* system.c: dense or sparse for this scene (--assembly auto: cost model) */
 int sd_assembly_choice(const sd_scene *scene, size_t N);
@@ -326,36 +309,6 @@ size_t sd_system_size(const sd_scene *scene, const sd_mesh *mesh);
 int sd_sparse_solve(double *Amat, double *b, int M, double tol,
                     sd_system_workspace *sws, double *rcond, double *corr,
                     size_t *nonzeros, int *refinements);
-int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
-                      double *K, double *F, double *scol);
-/* the row p_r(0-) - p_r(0+) = 0 of a bordered system (N entries) */
-int sd_continuity_row(const sd_mesh *mesh, double *row);
-
-/* system.c: the rows of one (small) mesh, for the compression: the scene's
- * part of an assembly */
-typedef struct {
-  int axi;
-  double k_wet, k_dry, width;
-  const sd_singular *sg;
-  const sd_lens *lens;
-} sd_assembly_ctx;
-int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
-                     double *Amat, double *b);
-int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
-                    double *scol);
-
-/* compress.c: the graded levels round the contact line compressed (RCIP);
- * alloc gives NULL when the mesh has no chain of levels worth it */
-typedef struct sd_compress sd_compress;
-sd_compress *sd_compress_alloc(const sd_mesh *mesh, int bordered);
-void sd_compress_free(sd_compress *c);
-size_t sd_compress_unknowns(const sd_compress *c);
-/* solve; p and dp (the last refinement correction, N + 1 with alpha's)
- * on the fine nodes; bordered: alpha, the log coefficient */
-int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
-                      sd_system_workspace *sws, double *p, double *dp,
-                      double *alpha, double *rcond, double *seconds_assembly,
-                      double *seconds_factor);
 
 /* lens.c: the floating lens (Dirac line forces) split off the traction of
  * a soft solid: the running integral P0 of its traction, its height (with
@@ -376,7 +329,6 @@ double sd_lens_far_height(const sd_lens *lens, double u);
 void sd_solution_far_offset(sd_solution *sol);
 
 /* driver.c */
-double sd_clock(void); /* monotonic seconds */
 /* the real-space solve at fixed R of a checked scene (sd_solve_scene_keep
  * without the checks and the dispatch) */
 int sd_solve_bie_keep(const sd_scene *scene, sd_result *result,

@@ -32,6 +32,7 @@
 #include <gsl/gsl_roots.h>
 #include "softdrop.h"
 #include "internal.h"
+#include "assemble.h"
 
 typedef struct {
   const sd_scene *scene;

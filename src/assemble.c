@@ -1,0 +1,288 @@
+/* assemble.c: the rows of the integrated traction equation (system.c's
+ * head comment, NUMERICS.md "Unknown p"), collocated at the nodes of a
+ * mesh: P + k Hilb[p] = F (2D) or Q - G r S D[p] = F (axisymmetric), the
+ * split-off singular column, the continuity row of a bordered system, and
+ * the scene's part of a solution (tensions, singular part, lens).  In
+ * parallel over rows (OpenMP).  Below the linear and the nonlinear solves
+ * and the compression, which call it; calls only the kernels and the
+ * solution's evaluations.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "softdrop.h"
+#include "internal.h"
+#include "assemble.h"
+#include "lapack.h"
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+
+/* with Kmat, the kernel part of the row goes there and Amat keeps the
+ * running integral alone (the nonlinear model needs the two apart) */
+static void split_kernel_part(double *Kmat, size_t at, double *a, size_t n)
+{
+  if (!Kmat)
+    return;
+  for (size_t m = 0; m < n; m++) {
+    Kmat[at + m] = a[m];
+    a[m] = 0.0;
+  }
+}
+
+/* the running integral P(X) = Int_0^X p (or Q = Int_0^r p s ds, axi) on
+ * panel j of a row whose node X lies in panel pi: whole panels before it,
+ * part of its own, nothing after */
+static void add_running(const sd_mesh *mesh, size_t j, size_t pi, double X,
+                        int axi, double *a, double *r, sd_kernel_workspace *ws)
+{
+  size_t n = mesh->prule[j]->order, o = mesh->start[j];
+  const double *u = mesh->u + o, *w = mesh->w + o;
+  if (j < pi) {
+    for (size_t m = 0; m < n; m++)
+      a[m] += w[m] * (axi ? 1.0 + u[m] : 1.0);
+  } else if (j == pi) {
+    sd_kernel_running_weights(mesh, j, X, r, ws);
+    for (size_t m = 0; m < n; m++)
+      a[m] += r[m] * (axi ? 1.0 + u[m] : 1.0);
+  }
+}
+
+/* the panel that holds node i */
+static size_t node_panel(const sd_mesh *mesh, size_t i)
+{
+  size_t pi = 0;
+  while (i >= mesh->start[pi + 1])
+    pi++;
+  return pi;
+}
+
+/* Row i of the collocation matrix is stored contiguously: Amat[i*M + col],
+ * i.e. the transpose in LAPACK's column-major order (solved with trans T).
+ * The rows are independent: with OpenMP they are shared among threads,
+ * each with its own kernel workspace (a sweep's threads run this serially). */
+typedef struct {
+  const sd_mesh *mesh;
+  int axi;
+  double k_wet, k_dry, width;
+  const sd_singular *sg;
+  const sd_lens *lens;
+  double *Amat, *Kmat, *b, *scol;
+  int M;
+} rows_job;
+
+/* row i's entry of the split-off singular column (assemble: scol), if
+ * asked for: its running-integral and kernel parts apart with Kmat, else
+ * their sum */
+static void singular_column(const rows_job *jb, size_t i, double run, double ker)
+{
+  if (!jb->scol)
+    return;
+  if (jb->Kmat) {
+    jb->scol[i] = run;
+    jb->scol[jb->mesh->n + i] = ker;
+  } else {
+    jb->scol[i] = run + ker;
+  }
+}
+
+/* Axisymmetric row i: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
+ * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
+static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *qw)
+{
+  const sd_mesh *mesh = jb->mesh;
+  const sd_singular *sg = jb->sg;
+  size_t np = mesh->npanels, pi = node_panel(mesh, i);
+  int M = jb->M, status = SD_SUCCESS;
+  double dg[SD_MAX_ORDER], r[SD_MAX_ORDER];
+  double X = mesh->u[i], x = 1.0 + X;
+  double gs = (X < 0.0 ? jb->k_wet : jb->k_dry) / 1.5;
+  double *row = jb->Amat ? jb->Amat + (size_t)M * i : NULL;
+  for (size_t j = 0; jb->Amat && j < np; j++) {
+    size_t n = mesh->prule[j]->order, o = mesh->start[j];
+    double *a = row + o;
+    sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
+    for (size_t m = 0; m < n; m++)
+      a[m] = -gs * x * dg[m];
+    split_kernel_part(jb->Kmat, (size_t)M * i + o, a, n);
+    add_running(mesh, j, pi, X, 1, a, r, ws);
+  }
+  if (!jb->b)
+    return status;
+  jb->b[i] = sd_line_force_cumulative_axi(X, jb->width);
+  if (sg->alpha != 0.0 || jb->scol) {
+    /* the split-off singular traction alpha s(r - 1) moves to the right;
+     * a quadrature that misses its tolerance fails the solve: the
+     * right-hand side would be wrong, not just less accurate */
+    double D = 0.0;
+    if (sd_singular_transforms_axi(sg, X, NULL, &D, qw))
+      status = SD_EMAXITER;
+    double run = sd_singular_running_axi(sg, X), ker = -gs * x * D;
+    jb->b[i] -= sg->alpha * (run + ker);
+    singular_column(jb, i, run, ker);
+  }
+  if (jb->lens && jb->lens->on)
+    jb->b[i] -= sd_lens_forcing(jb->lens, X, 1.5 * gs);
+  return status;
+}
+
+/* 2D row i: P(x) + k Hilb[p](x) = F(x), with the even image; panel pairs
+ * far from both the target and its image take a fused loop */
+static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
+{
+  const sd_mesh *mesh = jb->mesh;
+  const sd_singular *sg = jb->sg;
+  size_t np = mesh->npanels, pi = node_panel(mesh, i);
+  int M = jb->M;
+  double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
+  double X = mesh->u[i], Ximg = -2.0 - X;
+  /* the solid tension, and so k = 3 S G / 2, of the side the node is on */
+  double k = X < 0.0 ? jb->k_wet : jb->k_dry, kp = k / M_PI;
+  double *row = jb->Amat ? jb->Amat + (size_t)M * i : NULL;
+  for (size_t j = 0; jb->Amat && j < np; j++) {
+    size_t n = mesh->prule[j]->order, o = mesh->start[j];
+    double *a = row + o;
+    const double *u = mesh->u + o, *w = mesh->w + o;
+    double len = mesh->ub[j] - mesh->ua[j];
+    double dx = X > mesh->ub[j] ? X - mesh->ub[j] : mesh->ua[j] - X;
+    double di = mesh->ua[j] - Ximg; /* the image lies at x <= 0 */
+    if (dx >= len && di >= len) {
+      /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
+      for (size_t m = 0; m < n; m++)
+        a[m] = kp * w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m]));
+    } else {
+      sd_kernel_panel_weights(mesh, j, X, c, NULL, ws);
+      for (size_t m = 0; m < n; m++)
+        a[m] = kp * c[m];
+      sd_kernel_panel_weights(mesh, j, Ximg, c, NULL, ws);
+      for (size_t m = 0; m < n; m++)
+        a[m] -= kp * c[m];
+    }
+    split_kernel_part(jb->Kmat, (size_t)M * i + o, a, n);
+    add_running(mesh, j, pi, X, 0, a, r, ws);
+  }
+  if (!jb->b)
+    return SD_SUCCESS;
+  int sing = sg->alpha != 0.0 || jb->scol;
+  double run = sing ? sd_singular_running(sg, X) : 0.0;
+  double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
+  jb->b[i] = sd_line_force_cumulative(X, jb->width) - sg->alpha * (run + ker);
+  if (jb->lens && jb->lens->on) /* the lens traction, cut at the mesh's end */
+    jb->b[i] -= sd_lens_forcing(jb->lens, X, k) - k * sd_lens_tail_hilbert(jb->lens, X);
+  singular_column(jb, i, run, ker);
+  return SD_SUCCESS;
+}
+
+/* scol (may be NULL): the row's part of the split-off singular traction per
+ * unit alpha, for a system that has alpha as an unknown (bordered); with
+ * Kmat its running-integral part in scol[0..N-1], its kernel part in
+ * scol[N..2N-1] */
+int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
+                     const sd_singular *sg, const sd_lens *lens, double *Amat,
+                     double *Kmat, double *b, double *scol, int M)
+{
+  rows_job jb = {mesh, axi, k_wet, k_dry, width, sg, lens, Amat, Kmat, b, scol, M};
+  long N = (long)mesh->n;
+  int status = SD_SUCCESS;
+  int need_q = axi && b && (sg->alpha != 0.0 || scol);
+  /* once, before the threads: failures come back as codes; the caller's
+   * handler is back when the rows are done */
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+#pragma omp parallel if (N > 400 && sd_threads_fit(2))
+  {
+    sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+    gsl_integration_workspace *qw = need_q ? gsl_integration_workspace_alloc(1000) : NULL;
+    int mine = !ws || (need_q && !qw) ? SD_ENOMEM : SD_SUCCESS;
+#pragma omp for schedule(dynamic, 16)
+    for (long i = 0; i < N; i++) {
+      if (mine)
+        continue;
+      int st = axi ? axi_row(&jb, (size_t)i, ws, qw) : plane_row(&jb, (size_t)i, ws);
+      if (st)
+        mine = st;
+    }
+    if (mine) {
+#pragma omp critical
+      status = mine;
+    }
+    if (qw)
+      gsl_integration_workspace_free(qw);
+    sd_kernel_workspace_free(ws);
+  }
+  gsl_set_error_handler(old);
+  return status;
+}
+
+
+/* Amat or b may be NULL: the rows without the right-hand side (whose
+ * axisymmetric singular part costs a quadrature per row), or the
+ * right-hand side alone */
+int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
+                     double *Amat, double *b)
+{
+  return sd_assemble_rows(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
+                  ctx->lens, Amat, NULL, b, NULL, (int)mesh->n);
+}
+
+/* the right-hand side alone, and with scol (may be NULL) the split-off
+ * singular column per unit alpha of a bordered system */
+int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
+                    double *scol)
+{
+  return sd_assemble_rows(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
+                  ctx->lens, NULL, NULL, b, scol, (int)mesh->n);
+}
+
+void sd_solution_set_scene(const sd_scene *scene, sd_solution *sol)
+{
+  sd_scene_tensions(scene, &sol->G_wet, &sol->G_dry);
+  sol->softness = scene->softness;
+  sol->geometry = scene->geometry;
+  sol->gamma_ratio = scene->gamma_ratio;
+  sol->width = scene->width;
+  sd_singular_set(&sol->sing, scene->softness, scene->gamma_ratio, scene->width);
+  sd_lens_free(&sol->lens);
+  sd_lens_set(&sol->lens, scene, 1.0 + sol->mesh->ub[sol->mesh->npanels - 1]);
+  if (sol->lens.on)
+    sol->sing.alpha = 0.0; /* the lens carries the contact line's log */
+}
+
+/* The two parts of the rows apart (R: running integral, K: kernel) and the
+ * forcing F, so that the linear system is (R + K) p1 = F; with A = 0 also
+ * the two parts of the split-off singular column in scol (2N, may be NULL:
+ * then A > 0 is assumed) */
+int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
+                      double *K, double *F, double *scol)
+{
+  const sd_mesh *mesh = sol->mesh;
+  sd_solution_set_scene(scene, sol);
+  if (sol->lens.failed)
+    return SD_ENOMEM;
+  double S = scene->softness;
+  if (scol)
+    sol->sing.alpha = 0.0; /* F without the singular part; alpha is solved */
+  return sd_assemble_rows(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
+                  1.5 * S * sol->G_dry, scene->width, &sol->sing, &sol->lens, R, K, F,
+                  scol, (int)mesh->n);
+}
+
+/* The continuity row of the bordered system: p_r(0-) = p_r(0+), the
+ * interpolants of the two panels that meet at the contact line, so that
+ * the smooth part carries no log singularity and alpha takes all of it */
+int sd_continuity_row(const sd_mesh *mesh, double *row)
+{
+  double L[SD_MAX_ORDER];
+  int found = 0;
+  for (size_t j = 0; j < mesh->npanels; j++) {
+    double sign = mesh->ub[j] == 0.0 ? -1.0 : (mesh->ua[j] == 0.0 ? 1.0 : 0.0);
+    if (sign == 0.0)
+      continue;
+    found++;
+    /* u = 0 is the panel's end t = -sign */
+    size_t n = mesh->prule[j]->order, o = mesh->start[j];
+    sd_rule_lagrange(mesh->prule[j], -sign, L);
+    for (size_t q = 0; q < n; q++)
+      row[o + q] = sign * L[q];
+  }
+  return found == 2 ? SD_SUCCESS : SD_EINVAL;
+}
+

@@ -1,0 +1,33 @@
+/* assemble.h: the rows of the traction equation (assemble.c), called by
+ * the compression and the linear and nonlinear solves.  Not installed. */
+#ifndef SD_ASSEMBLE_H
+#define SD_ASSEMBLE_H
+#include "internal.h"
+
+/* the scene's part of a solution: tensions, the split-off singular part,
+ * the lens */
+void sd_solution_set_scene(const sd_scene *scene, sd_solution *sol);
+/* the collocation rows of mesh into Amat (M columns; with Kmat the kernel
+ * part apart), the right-hand side b and the singular column scol (each
+ * may be NULL) */
+int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
+                     const sd_singular *sg, const sd_lens *lens, double *Amat, double *Kmat,
+                     double *b, double *scol, int M);
+int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
+                      double *K, double *F, double *scol);
+/* the row p_r(0-) - p_r(0+) = 0 of a bordered system (N entries) */
+int sd_continuity_row(const sd_mesh *mesh, double *row);
+
+/* the rows of one (small) mesh, for the compression: the scene's part of
+ * an assembly */
+typedef struct {
+  int axi;
+  double k_wet, k_dry, width;
+  const sd_singular *sg;
+  const sd_lens *lens;
+} sd_assembly_ctx;
+int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
+                     double *Amat, double *b);
+int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
+                    double *scol);
+#endif

@@ -1,0 +1,158 @@
+/* dense.c: the dense direct solve shared by the linear and nonlinear
+ * solves, the compression and the sparse path: the system workspace,
+ * row and column equilibration, LAPACK LU with a reciprocal condition
+ * estimate, and iterative refinement with residuals in long double.  Calls
+ * nothing of softdrop's but this header.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "softdrop.h" /* the status codes */
+#include "dense.h"
+#include "lapack.h"
+
+sd_system_workspace *sd_system_workspace_alloc(size_t nmax)
+{
+  sd_system_workspace *w = calloc(1, sizeof *w);
+  if (!w)
+    return NULL;
+  w->nmax = nmax;
+  w->Amat = malloc(nmax * nmax * sizeof(double));
+  w->b = malloc(nmax * sizeof(double));
+  w->rs = malloc(nmax * sizeof(double));
+  w->cs = malloc(nmax * sizeof(double));
+  w->work = malloc(4 * nmax * sizeof(double));
+  w->ipiv = malloc(nmax * sizeof(int));
+  w->iwork = malloc(nmax * sizeof(int));
+  w->Acopy = malloc(nmax * nmax * sizeof(double));
+  w->bcopy = malloc(nmax * sizeof(double));
+  if (!w->Amat || !w->b || !w->rs || !w->cs || !w->work || !w->ipiv || !w->iwork ||
+      !w->Acopy || !w->bcopy) {
+    sd_system_workspace_free(w);
+    return NULL;
+  }
+  memset(w->Amat, 0, nmax * nmax * sizeof(double)); /* fault the pages in now */
+  return w;
+}
+
+void sd_system_workspace_free(sd_system_workspace *w)
+{
+  if (!w)
+    return;
+  free(w->Amat); free(w->b); free(w->rs); free(w->cs); free(w->work);
+  free(w->ipiv); free(w->iwork); free(w->Acopy); free(w->bcopy);
+  free(w);
+}
+
+/* Row and column equilibration of the row-stored M x M matrix in place
+ * (LAPACK dgeequ on B = A^T): rs scales the rows of B (columns of A), cs
+ * its columns (rows of A), A~_ij = cs_i a_ij rs_j; A x = b becomes
+ * A~ y = cs b, x = rs y.  Shared by the dense and the sparse path. */
+int sd_equilibrate(double *Amat, int M, double *rs, double *cs)
+{
+  int info = 0;
+  double rowcnd, colcnd, amax;
+  dgeequ_(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
+  if (info != 0)
+    return SD_ESING;
+  for (int i = 0; i < M; i++)
+    for (int j = 0; j < M; j++)
+      Amat[(size_t)M * i + j] *= rs[j] * cs[i];
+  return SD_SUCCESS;
+}
+
+/* r = b - A x for the row-stored N x N matrix A, accumulated in long double
+ * (the dense refinement; four chains hide the x87 latency) */
+static void residual_extended(const double *A, size_t N, const double *b,
+                              const double *x, double *r)
+{
+  for (size_t i = 0; i < N; i++) {
+    const double *row = A + N * i;
+    long double a0 = b[i], a1 = 0.0L, a2 = 0.0L, a3 = 0.0L;
+    size_t j = 0;
+    for (; j + 3 < N; j += 4) {
+      a0 -= (long double)row[j] * x[j];
+      a1 -= (long double)row[j + 1] * x[j + 1];
+      a2 -= (long double)row[j + 2] * x[j + 2];
+      a3 -= (long double)row[j + 3] * x[j + 3];
+    }
+    for (; j < N; j++)
+      a0 -= (long double)row[j] * x[j];
+    r[i] = (double)((a0 + a1) + (a2 + a3));
+  }
+}
+
+/* b := A^-1 b with the factors sd_dense_solve left in Amat and sws (the
+ * equilibration, the pivots and the equilibrated copy of A): refine with
+ * the residual of the equilibrated system in long double, y += B~^-T r,
+ * until a correction no longer changes y or the corrections stop halving;
+ * the last correction goes to corr (may be NULL) */
+int sd_dense_resolve(const double *Amat, double *b, int M,
+                     sd_system_workspace *sws, double *corr)
+{
+  int info = 0, one = 1;
+  double *rs = sws->rs, *cs = sws->cs, *d = sws->work, *bc = sws->bcopy;
+  double last = INFINITY;
+  for (int i = 0; i < M; i++)
+    b[i] *= cs[i];
+  memcpy(bc, b, (size_t)M * sizeof(double));
+  dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, b, &M, &info, 1);
+  if (info != 0)
+    return SD_ESING; /* LAPACK refused the factors: the solve failed */
+  for (int it = 0; it < 10; it++) {
+    residual_extended(sws->Acopy, (size_t)M, bc, b, d);
+    dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, d, &M, &info, 1);
+    if (info != 0)
+      return SD_ESING;
+    double yn = 0.0, dn = 0.0;
+    for (int j = 0; j < M; j++) {
+      b[j] += d[j];
+      yn = fmax(yn, fabs(b[j]));
+      dn = fmax(dn, fabs(d[j]));
+    }
+    if (!(dn > 1e-16 * yn) || !(dn < 0.5 * last))
+      break;
+    last = dn;
+  }
+  for (int j = 0; j < M; j++) {
+    b[j] *= rs[j];
+    if (corr)
+      corr[j] = rs[j] * d[j];
+  }
+  return SD_SUCCESS;
+}
+
+/* Solve A x = b in place (x in b), A stored by rows (so B = A^T in
+ * LAPACK's order, solved with trans T): row and column equilibration
+ * (dgeequ), LU (dgetrf), reciprocal condition estimate of the equilibrated
+ * matrix (dgecon), then iterative refinement with the residual of the
+ * equilibrated system accumulated in long double: each correction d solves
+ * B~ d = r with the same factors.  The iteration converges (while eps
+ * times the condition number is below 1) to the solution of the
+ * equilibrated system within about cond * 2^-64 (the long double
+ * residual's rounding) instead of the cond * 2^-53 of one LU: one LU with
+ * partial pivoting alone was measured 1e-9 relative off in h(1) at
+ * S = 100, c = 0.01, where the refined answer agrees with the sparse path's
+ * to 3e-14.  When corr is not NULL it receives the last correction in the
+ * unknowns of A (N entries): the caller reads from it what the rounding
+ * costs its reported numbers (LAPACK's dgerfs bound, eps n / rcond in
+ * effect, was 1e-5 for scenes accurate to 1e-12, so a bound cannot serve).
+ * A is overwritten; sws gives the scratch. */
+int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
+                   double *rcond, double *corr)
+{
+  int info = 0;
+  double *work = sws->work;
+  if (sd_equilibrate(Amat, M, sws->rs, sws->cs))
+    return SD_ESING;
+  double anorm = dlange_("1", &M, &M, Amat, &M, work, 1);
+  memcpy(sws->Acopy, Amat, (size_t)M * M * sizeof(double));
+  dgetrf_(&M, &M, Amat, &M, sws->ipiv, &info);
+  if (info != 0)
+    return SD_ESING;
+  dgecon_("1", &M, Amat, &M, &anorm, rcond, work, sws->iwork, &info, 1);
+  if (info != 0 || !(*rcond > 0.0))
+    return SD_ESING; /* refused, or exactly singular in the estimate */
+  return sd_dense_resolve(Amat, b, M, sws, corr); /* dgecon is done with work */
+}
+
