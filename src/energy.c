@@ -12,6 +12,8 @@
  *   F_S  = 2 pi Int_0^inf G(r) (sqrt(1 + h'^2) - 1) r dr,
  *   volume = pi (1 - cos)^2 (2 + cos) / (3 sin^3) + pi Int_0^1 r^2 h' dr,
  *   F_gamma = 2 pi (1 - cos theta) / sin^2(theta).
+ * Also the drop on the rigid solid at Young's angle (sd_rigid_drop): the
+ * S = 0 result and the reference of --fixed-volume.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -61,4 +63,23 @@ int sd_energies(const sd_solution *sol, double theta, sd_result *res)
     res->volume = NAN;
   }
   return isfinite(el) && isfinite(fs) && isfinite(ar) ? SD_SUCCESS : SD_ENAN;
+}
+
+/* the drop on the rigid solid at Young's angle: its angle, liquid energy
+ * and area (2D) or volume (axi), half-width R = 1 */
+void sd_rigid_drop(const sd_scene *scene, double *theta, double *F_gamma,
+                   double *size)
+{
+  double t = scene->young_deg == 90.0 ? 0.5 * M_PI : scene->young_deg * M_PI / 180.0;
+  double s = sin(t), c = cos(t);
+  *theta = t;
+  if (scene->geometry == SD_GEOMETRY_AXI) {
+    /* the spherical cap on the unit disc */
+    *F_gamma = 2.0 * M_PI * (1.0 - c) / (s * s);
+    *size = M_PI * (2.0 - 3.0 * c + c * c * c) / (3.0 * s * s * s);
+  } else {
+    /* the circular arc over [-1, 1] */
+    *F_gamma = 2.0 * t / s;
+    *size = (t - s * c) / (s * s);
+  }
 }

@@ -333,12 +333,12 @@ void sd_solution_far_offset(sd_solution *sol);
  * without the checks and the dispatch) */
 int sd_solve_bie_keep(const sd_scene *scene, sd_result *result,
                       sd_solution **sol, sd_mesh **mesh);
-/* solve.c: every field of result to "not computed" (NaN numbers, zero
+/* result.c: every field of result to "not computed" (NaN numbers, zero
  * counts and times, no stage, an empty message) */
 void sd_result_reset(sd_result *result);
-/* solve.c: sd_scene_check and sd_scene_supported into result->message */
+/* result.c: sd_scene_check and sd_scene_supported into result->message */
 int sd_scene_validate(const sd_scene *scene, sd_result *result);
-/* solve.c: the message of a status other than SD_SUCCESS, unless one is set */
+/* result.c: the message of a status other than SD_SUCCESS, unless one is set */
 void sd_result_describe(const sd_scene *scene, int status, sd_result *result);
 
 /* singular.c: the split-off log singularity of a Dirac contact line */
@@ -354,7 +354,7 @@ double sd_singular_potential(const sd_singular *sg, double u);
 double sd_singular_running_axi(const sd_singular *sg, double u);
 int sd_singular_transforms_axi(const sd_singular *sg, double u, double *G,
                                double *D, void *gsl_workspace);
-/* the drop on the rigid solid at Young's angle (volume.c): theta, its
+/* the drop on the rigid solid at Young's angle (energy.c): theta, its
  * liquid energy and its area (2D) or volume (axi), half-width R = 1 */
 void sd_rigid_drop(const sd_scene *scene, double *theta, double *F_gamma,
                    double *size);

@@ -24,23 +24,6 @@
 
 struct vol { const sd_scene *s0; sd_result r; int status; double target; };
 
-void sd_rigid_drop(const sd_scene *scene, double *theta, double *F_gamma,
-                   double *size)
-{
-  double t = scene->young_deg == 90.0 ? 0.5 * M_PI : scene->young_deg * M_PI / 180.0;
-  double s = sin(t), c = cos(t);
-  *theta = t;
-  if (scene->geometry == SD_GEOMETRY_AXI) {
-    /* the spherical cap on the unit disc */
-    *F_gamma = 2.0 * M_PI * (1.0 - c) / (s * s);
-    *size = M_PI * (2.0 - 3.0 * c + c * c * c) / (3.0 * s * s * s);
-  } else {
-    /* the circular arc over [-1, 1] */
-    *F_gamma = 2.0 * t / s;
-    *size = (t - s * c) / (s * s);
-  }
-}
-
 static sd_scene scaled(const sd_scene *s0, double rho)
 {
   sd_scene s = *s0;
