@@ -1,14 +1,26 @@
 # Makefile.am: softdrop library, command-line program, tests and benchmarks
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -Wall -Wextra $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS) $(OPENMP_CFLAGS)
-SD_LIBS = src/libsoftdrop.a $(GSL_LIBS) $(FFTW_LIBS) $(SUITESPARSE_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
+DEP_LIBS = $(GSL_LIBS) $(FFTW_LIBS) $(SUITESPARSE_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
+# the program and the tests link the library's objects themselves (the
+# convenience library libsdcore: every internal name, no run-time search)
+SD_LIBS = src/libsdcore.la $(DEP_LIBS)
 
-lib_LIBRARIES = src/libsoftdrop.a
+# libsoftdrop: shared (versioned, SD_LT_VERSION in configure.ac) and
+# static, made of libsdcore; softdrop.h is its public interface
+lib_LTLIBRARIES = src/libsoftdrop.la
 include_HEADERS = src/softdrop.h
-src_libsoftdrop_a_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
+src_libsoftdrop_la_SOURCES =
+# only the names of softdrop.h are exported by the shared library
+src_libsoftdrop_la_LDFLAGS = -version-info $(SD_LT_VERSION) $(OPENMP_CFLAGS) \
+	-export-symbols-regex '^sd_(strerror|scene_set_default|scene_check|solve_scene|solve_profile|free|sweep|version)$$'
+src_libsoftdrop_la_LIBADD = src/libsdcore.la $(DEP_LIBS)
+noinst_LTLIBRARIES = src/libsdcore.la
+src_libsdcore_la_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
 	src/profile.c src/solve.c src/singular.c src/spectral.c src/volume.c src/ring.c src/hankel.c src/nonlinear.c src/sparse.c src/compress.c src/lens.c src/memory.c \
-	src/internal.h src/lapack.h
+	src/util.c src/dense.c src/assemble.c src/solution_alloc.c src/result.c \
+	src/internal.h src/lapack.h src/util.h src/dense.h src/assemble.h src/compress.h
 
 bin_PROGRAMS = src/softdrop
 src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c src/cli/sweep.c src/cli/usage.c src/cli/profile_file.c \
@@ -17,7 +29,7 @@ src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
-check_PROGRAMS = tests/example tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress tests/strict_read
+check_PROGRAMS = tests/example tests/test_public tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/fuzz_regress tests/strict_read
 tests_test_soft_SOURCES = tests/test_soft.c tests/reference.c tests/soft_reference.c tests/quad_reference.c tests/reference.h tests/check.h
 tests_test_soft_CPPFLAGS = -I$(srcdir)/src
 tests_test_soft_LDADD = $(SD_LIBS) -lquadmath
@@ -63,6 +75,10 @@ tests_test_estimate_LDADD = $(SD_LIBS)
 tests_test_library_SOURCES = tests/test_library.c tests/check.h
 tests_test_library_CPPFLAGS = -I$(srcdir)/src
 tests_test_library_LDADD = $(SD_LIBS)
+# the public interface alone, through the shared library
+tests_test_public_SOURCES = tests/test_public.c tests/check.h
+tests_test_public_CPPFLAGS = -I$(srcdir)/src
+tests_test_public_LDADD = src/libsoftdrop.la $(GSL_LIBS) -lpthread -lm
 tests_example_SOURCES = tests/example.c
 tests_example_CPPFLAGS = -I$(srcdir)/src
 tests_example_LDADD = $(SD_LIBS)
@@ -72,9 +88,37 @@ tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usag
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/example tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_docs.sh
-TESTS_ENVIRONMENT = SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
-EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_cli.sh tests/test_docs.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/speed.gp
+TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
+TESTS_ENVIRONMENT = top_builddir=$(top_builddir); PYTHON='$(PYTHON)'; PACKAGE_VERSION='$(PACKAGE_VERSION)'; export PYTHON PACKAGE_VERSION; top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
+EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_docs.sh python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/speed.gp
+
+# the Python module softdrop (ctypes over libsoftdrop.so): the installed
+# libdir written into it, so that it finds the library it came with
+python/softdrop/__init__.py: $(srcdir)/python/softdrop/__init__.py.in Makefile
+	@$(MKDIR_P) python/softdrop
+	$(AM_V_GEN)sed -e 's|@libdir[@]|$(libdir)|g' $(srcdir)/python/softdrop/__init__.py.in > $@
+if HAVE_PYTHON
+nodist_pkgpython_PYTHON = python/softdrop/__init__.py
+endif
+noinst_DATA = python/softdrop/__init__.py
+CLEANFILES_PY = python/softdrop/__init__.py
+
+# make installcheck (and distcheck): the installed softdrop.pc links the
+# example against the installed library, and the installed Python module
+# finds that library by itself
+installcheck-local:
+	PKG_CONFIG_PATH=$(DESTDIR)$(pkgconfigdir) $(CC) $(CFLAGS) \
+	  `PKG_CONFIG_PATH=$(DESTDIR)$(pkgconfigdir) $(PKG_CONFIG) --cflags softdrop` \
+	  $(srcdir)/tests/example.c $(LDFLAGS) \
+	  `PKG_CONFIG_PATH=$(DESTDIR)$(pkgconfigdir) $(PKG_CONFIG) --libs softdrop` -o installcheck-example$(EXEEXT)
+	LD_LIBRARY_PATH=$(DESTDIR)$(libdir) ./installcheck-example$(EXEEXT)
+	rm -f installcheck-example$(EXEEXT)
+if HAVE_PYTHON
+	if test -z "$(DESTDIR)" && $(PYTHON) -c 'import numpy' 2>/dev/null; then \
+	  cd / && env -u SOFTDROP_LIBRARY PYTHONPATH=$(DESTDIR)$(pythondir) $(PYTHON) -B -c \
+	    "import softdrop, sys; r = softdrop.solve(softness=1e-3); print('installed module:', softdrop.__file__, softdrop.version(), r['theta']); sys.exit(not 89.5 < r['theta'] < 90)"; \
+	else echo "installcheck: no numpy (or DESTDIR set): the Python module not tried"; fi
+endif
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = softdrop.pc
@@ -98,7 +142,7 @@ bench_sparsity_LDADD = $(SD_LIBS)
 bench_accuracy_SOURCES = bench/accuracy.c tests/reference.c tests/reference.h
 bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_accuracy_LDADD = $(SD_LIBS)
-CLEANFILES = $(EXTRA_PROGRAMS) softdrop.1
+CLEANFILES = $(EXTRA_PROGRAMS) softdrop.1 $(CLEANFILES_PY)
 
 bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/sparsity$(EXEEXT) bench/coverage$(EXEEXT)
 	@mkdir -p bench

@@ -7,7 +7,7 @@
  * csv: a header of keys, then rows of the same column count; profile: '#'
  * lines, then rows "x h h' H" with H a number or '-'.  Keys must be keys
  * of softdrop solve (no duplicates); geometry (2d, axi), method (bie,
- * fft), assembly (dense, sparse, auto: INTERFACE.md's set) and status (ok,
+ * fft), assembly (dense, sparse, auto: doc/interface.md's set) and status (ok,
  * tol, failed) hold strings from their sets, every other key a finite
  * number in JSON's grammar (not quoted), nonlinear 0 or 1.  A table cell may be empty only in a failed row,
  * and only outside the scene inputs.  Each KEY given must be present.
@@ -30,7 +30,7 @@ static const char *const input_keys[] = {
   "nonlinear", NULL};
 static const char *const geometry_set[] = {"2d", "axi", NULL};
 static const char *const method_set[] = {"bie", "fft", NULL};
-/* INTERFACE.md: --assembly dense|sparse|auto, and the echo is one of them */
+/* doc/interface.md: --assembly dense|sparse|auto, and the echo is one of them */
 static const char *const assembly_set[] = {"dense", "sparse", "auto", NULL};
 /* numbers from a set: the echo of a flag */
 static const char *const flag_set[] = {"0", "1", NULL};

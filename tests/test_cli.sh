@@ -470,7 +470,7 @@ expect_bad "nul.scene:2: NUL byte" --scene "$tmp/nul.scene" $P
 printf '0 1e-3\n1 1\000e-3\n' >"$tmp/nul.prof"
 expect_bad "nul.prof:2: NUL byte" validate --against "$tmp/nul.prof"
 
-# 5. (the assembly echo: test_output.sh, every value from INTERFACE.md's set)
+# 5. (the assembly echo: test_output.sh, every value from doc/interface.md's set)
 
 # 6. numbers are plain decimal: no hexadecimal, no padding
 for v in 0x1p-3 0x10 " 1" "1 " "	1" "+ 1" 1e 0x "1,5"; do
@@ -488,7 +488,7 @@ expect_bad "--points must be a whole number" sweep --from 1e-3 --to 1 --points 0
 expect_bad "--shard must be K/N" sweep --from 1e-3 --to 1 --points 2 --shard " 1/2"
 printf '0 0x1p-3\n1 0\n' >"$tmp/hex.prof"
 expect_bad "hex.prof:1: expected numbers" validate --against "$tmp/hex.prof"
-# INTERFACE.md's own forms still read
+# doc/interface.md's own forms still read
 "$SOFTDROP" solve --softness 1e-3 --gamma-ratio 0.5 --young 120 --width 1e-5 --tol 1e-4 --format json >"$tmp/j" 2>"$tmp/err"; rc=$?
 [ $rc -le 1 ] && "$STRICT_READ" json "$tmp/j" >/dev/null && ok "1e-3, 0.5, 120 still read (exit $rc)" || bad "plain numbers: rc=$rc $(cat "$tmp/err")"
 

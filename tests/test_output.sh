@@ -48,7 +48,7 @@ for g in 2d axi; do
        [ -n "$fv" ] && want="$want R_over_R0 dF_el dF_S dF_gamma dF_total"
        if { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" json "$tmp/j" $want); then
          # the echo names what was used; the Fourier method assembles
-         # none and echoes --assembly as given (INTERFACE.md's set)
+         # none and echoes --assembly as given (doc/interface.md's set)
          used=dense
          if [ $m = fft ]; then used=$a
          elif [ $a = sparse ] && [ -z "$nl" ]; then used=sparse; fi

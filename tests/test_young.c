@@ -15,6 +15,7 @@
  * doc/model.md, Unequal solid tensions), so that is not asserted here. */
 #include <stdlib.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "check.h"
 
 #define DEG (180.0 / M_PI)

@@ -44,7 +44,7 @@ static void add(struct fields *f, const char *k, int text, const char *fmt, doub
 static void add_text(struct fields *f, const char *k, const char *v) { add(f, k, 1, NULL, 0.0, v); }
 static void add_num(struct fields *f, const char *k, const char *fmt, double v) { add(f, k, 0, fmt, v, NULL); }
 
-/* the assembly echoed, one of INTERFACE.md's dense, sparse, auto: the one
+/* the assembly echoed, one of doc/interface.md's dense, sparse, auto: the one
  * that was used (the Newton Jacobian (--nonlinear) and the bordered A = 0
  * system between unequal tensions are dense whatever --assembly says;
  * auto resolves to dense, sd_assembly_choice); the Fourier method and the
