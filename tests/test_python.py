@@ -189,7 +189,7 @@ except ValueError as e:
 check(got is not None and "profile" in got, "profile(method='fft') raises ValueError('%s')" % got)
 
 # a missed tolerance: a warning with the CLI's text, and the CLI's numbers
-hard = {"tol": 1e-12, "width": 1e-12, "softness": 1e8, "gamma_ratio": 1e-3}
+hard = {"method": "fft", "tol": 1e-4, "width": 0.05}  # the grid for 1e-4 gives 1.4e-4
 rc, out, err = cli("solve", "--format", "json", *cli_args(hard))
 with warnings.catch_warnings(record=True) as w:
     warnings.simplefilter("always")
