@@ -51,9 +51,22 @@ static void hard_in(sd_geometry g, double S, double c, double A, double tol)
       check_close(r.h1, s * h1, allow, 1e-14, "  axi h(1) against the Hankel transform");
     return;
   }
-  if (1.5 * S / c > 1e3 || S * 1e4 < 1e-12) {
-    check_skip("S=%g c=%g A=%g: no 2D reference (the closed form and the Gaussian convolution lose digits for 3S/2c > 1e3; h below 1e-12 for S < 1e-16)",
-               S, c, A);
+  if (1.5 * S / c > 1e3) {
+    /* soft: the lens and its correction by quadrature (soft_reference.c),
+     * where the closed form and the Gaussian convolution lose digits */
+    double h0r, h1r, s = sin(r.theta);
+    /* (its QAWF tails report GSL's table limit or roundoff, GSL status 21
+     * or 11, with the values converged: test_soft checks them against the
+     * __float128 closed form) */
+    ref_soft_height(S, c, A, 0.0, &h0r);
+    ref_soft_height(S, c, A, 1.0, &h1r);
+    check_true(isfinite(h0r) && isfinite(h1r), "  S=%g c=%g A=%g: the soft reference is finite", S, c, A);
+    check_close(r.h0, s * h0r, allow, 0, "  h(0) against the soft reference");
+    check_close(r.h1, s * h1r, allow, 0, "  h(1) against the soft reference");
+    return;
+  }
+  if (S * 1e4 < 1e-12) {
+    check_skip("S=%g c=%g A=%g: no 2D reference (h below 1e-12 for S < 1e-16)", S, c, A);
     return;
   }
   struct ref_values f;
