@@ -183,14 +183,18 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
   lens->tail = 1.0 + 1.5 * scene->width * scene->width;
   lens->gl = NULL;
   lens->pole_1 = 0.0;
-  if (lens->on && scene->width > 0.0 && !lens->axi) {
-    /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
+  if (lens->on && (lens->axi || scene->width > 0.0)) {
+    /* the 20-point rule of the Gaussian's part (2D) and of the far field's
+     * Struve function (axisymmetric) */
     lens->gl = gsl_integration_glfixed_table_alloc(20);
     if (!lens->gl) {
       lens->on = 0; /* the solve reports SD_ENOMEM */
       lens->failed = 1;
       return;
     }
+  }
+  if (lens->on && scene->width > 0.0 && !lens->axi) {
+    /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
     double pole, mom;
     dawson_tails(LENS_FAR_T, &pole, &mom);
     lens->pole_1 = pieces(dawson_less_pole, 1.0, LENS_FAR_T, lens->gl) + pole;
@@ -411,8 +415,16 @@ static double aux_g(double z)
 /* 1/z - (pi/2)(H0(z) - Y0(z)), z > 0: for z <= 8 the power series of H0
  * and GSL's Y0; beyond, from (pi/2)(H0 - Y0) = Int_0^inf exp(-zt)/sqrt(1+t^2)
  * dt as (1/z) Int exp(-s) (1 - 1/sqrt(1 + w)), w = (s/z)^2, written
- * without cancellation (20-point Gauss-Legendre on octaves up to s = 64) */
-static double struve_far(double z)
+ * without cancellation (20-point Gauss-Legendre, the lens's table, on
+ * octaves up to s = 64) */
+/* exp(-s) (1 - 1/sqrt(1 + w)), w = (s/z)^2, without cancellation */
+static double struve_integrand(double s, void *vp)
+{
+  double z = *(const double *)vp, w = (s / z) * (s / z), r = sqrt(1.0 + w);
+  return exp(-s) * w / (r * (1.0 + r));
+}
+
+static double struve_far(double z, const gsl_integration_glfixed_table *tab)
 {
   if (z <= 8.0) {
     double z2 = z * z, t = z, h0 = 0.0;
@@ -424,25 +436,10 @@ static double struve_far(double z)
     }
     return 1.0 / z - (h0 - 0.5 * M_PI * gsl_sf_bessel_Y0(z));
   }
-  static const double xg[10] = {0.0765265211334973, 0.2277858511416451, 0.3737060887154195,
-                                0.5108670019508271, 0.6360536807265150, 0.7463319064601508,
-                                0.8391169718222188, 0.9122344282513259, 0.9639719272779138,
-                                0.9931285991850949};
-  static const double wg[10] = {0.1527533871307258, 0.1491729864726037, 0.1420961093183820,
-                                0.1316886384491766, 0.1181945319615184, 0.1019301198172404,
-                                0.0832767415767048, 0.0626720483341091, 0.0406014298003869,
-                                0.0176140071391521};
-  double sum = 0.0, a = 0.0, b = 1.0;
-  while (a < 64.0) {
-    double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    for (int i = 0; i < 10; i++)
-      for (int sg = -1; sg <= 1; sg += 2) {
-        double s = mid + sg * half * xg[i], w = (s / z) * (s / z), r = sqrt(1.0 + w);
-        sum += half * wg[i] * exp(-s) * w / (r * (1.0 + r));
-      }
-    a = b;
-    b *= 2.0;
-  }
+  gsl_function F = {struve_integrand, &z};
+  double sum = 0.0;
+  for (double a = 0.0, b = 1.0; a < 64.0; a = b, b *= 2.0)
+    sum += gsl_integration_glfixed(&F, a, b, tab);
   return sum / z;
 }
 
@@ -452,7 +449,7 @@ double sd_lens_far_height(const sd_lens *lens, double u)
     return 0.0;
   if (lens->axi) {
     double r = 1.0 + u, k = 1.5 * lens->S / lens->c_dry, z = r / k;
-    double I = struve_far(z) / (k * k), a = 0.5 * lens->width * lens->width;
+    double I = struve_far(z, lens->gl) / (k * k), a = 0.5 * lens->width * lens->width;
     double phi0 = -(a + 0.125), phi1 = 0.5 * a * a + 0.25 * a + 1.0 / 96.0;
     return lens->c_dry * (-phi0 * I + phi1 * (1.0 / (k * r * r * r) - I / (k * k)));
   }
