@@ -323,10 +323,16 @@ double sd_lens_forcing(const sd_lens *lens, double u, double k);
 /* p0 itself (curvature: the slope extrema for A > 0) */
 double sd_lens_traction(const sd_lens *lens, double u);
 void sd_lens_free(sd_lens *lens);
-/* the far field of the whole solution (x >> k), per unit sin theta */
-double sd_lens_far_height(const sd_lens *lens, double u);
-/* solution.c: fix the heights' free constant from the far field (lens on) */
+/* the far field of the whole solution (x >> 1), per unit sin theta, its two
+ * multipoles shifted by dphi0, dphi1 (solution.c); tab: the 20-point rule
+ * (axisymmetric) */
+double sd_lens_far_height(const sd_lens *lens, double u, double dphi0, double dphi1,
+                          const void *tab);
+/* solution.c: fix the heights' free constant from the far field (lens on,
+ * or --nonlinear, from k = 300) */
 void sd_solution_far_offset(sd_solution *sol);
+/* the same, matched to the far field at x_match instead of 1e4 (tests) */
+void sd_solution_far_offset_at(sd_solution *sol, double x_match);
 
 /* driver.c */
 /* the real-space solve at fixed R of a checked scene (sd_solve_scene_keep

@@ -171,9 +171,12 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
   lens->axi = scene->geometry == SD_GEOMETRY_AXI;
   /* axisymmetric, A > 0: the Dirac lens with its log taken back (system.c),
    * from k = 300 on (below, the traction's rounding costs less than the
-   * split: at k = 1.5, A = 1e-2 it left 2e-9 in h(1) against 1e-12) */
-  lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K && !scene->nonlinear &&
-             (!lens->axi || scene->width == 0.0 || 1.5 * S * Gw >= SD_LENS_OFFSET_K);
+   * split: at k = 1.5, A = 1e-2 it left 2e-9 in h(1) against 1e-12), and
+   * not with --nonlinear (whose Newton rows take the lens apart, nonlinear.c,
+   * but not that fixed log) */
+  lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K &&
+             (!lens->axi || scene->width == 0.0 ||
+              (1.5 * S * Gw >= SD_LENS_OFFSET_K && !scene->nonlinear));
   lens->c_wet = 1.0 / Gw;
   lens->c_dry = 1.0 / Gd;
   lens->width = scene->width;
@@ -443,18 +446,17 @@ static double struve_far(double z, const gsl_integration_glfixed_table *tab)
   return sum / z;
 }
 
-double sd_lens_far_height(const sd_lens *lens, double u)
+double sd_lens_far_height(const sd_lens *lens, double u, double dphi0, double dphi1,
+                          const void *tab)
 {
-  if (!lens->on)
-    return 0.0;
   if (lens->axi) {
     double r = 1.0 + u, k = 1.5 * lens->S / lens->c_dry, z = r / k;
-    double I = struve_far(z, lens->gl) / (k * k), a = 0.5 * lens->width * lens->width;
-    double phi0 = -(a + 0.125), phi1 = 0.5 * a * a + 0.25 * a + 1.0 / 96.0;
+    double I = struve_far(z, tab) / (k * k), a = 0.5 * lens->width * lens->width;
+    double phi0 = -(a + 0.125) + dphi0, phi1 = 0.5 * a * a + 0.25 * a + 1.0 / 96.0 + dphi1;
     return lens->c_dry * (-phi0 * I + phi1 * (1.0 / (k * r * r * r) - I / (k * k)));
   }
   double eps = 2.0 * lens->c_dry / (3.0 * lens->S), x = 1.0 + u, z = eps * x;
   double a = 0.5 * lens->width * lens->width, g = aux_g(z);
-  double phi0 = -(2.0 / 3.0) * (1.0 + 3.0 * a), phi1 = a * a + a + 1.0 / 15.0;
+  double phi0 = -(2.0 / 3.0) * (1.0 + 3.0 * a) + dphi0, phi1 = a * a + a + 1.0 / 15.0 + dphi1;
   return lens->c_dry / M_PI * (phi1 * (eps / (x * x) - eps * eps * eps * g) - phi0 * eps * g);
 }

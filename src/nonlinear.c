@@ -40,6 +40,8 @@ typedef struct {
   sd_system_workspace *sws;
   size_t N, Nb;   /* nodes; unknowns (N + 1 with alpha, A = 0) */
   double *R, *K, *F, *g, *p, *v, *res, *J;
+  double *F0, *K0; /* lens on: F less the lens's running part, and its
+                    * kernel part, per unit sin(theta) (else F and 0) */
   double *scol;   /* A = 0: the singular column, running part then kernel part */
   double *crow;   /* A = 0: the continuity row */
   int iterations;                   /* Newton steps of the first solve */
@@ -64,7 +66,7 @@ static int newton(nl_work *w, double s)
     double norm = 0.0, alpha = bordered ? w->p[N] : 0.0;
     for (size_t i = 0; i < N; i++) {
       const double *Ri = w->R + N * i, *Ki = w->K + N * i;
-      double rp = 0.0, kp = 0.0, size = s * fabs(w->F[i]);
+      double rp = 0.0, kp = 0.0, size = s * (fabs(w->F0[i]) + fabs(w->K0[i]));
       for (size_t j = 0; j < N; j++) {
         rp += Ri[j] * w->p[j];
         kp += Ki[j] * w->p[j];
@@ -75,9 +77,9 @@ static int newton(nl_work *w, double s)
         kp += alpha * w->scol[N + i];
         size += fabs(alpha * w->scol[i]) + fabs(alpha * w->scol[N + i]);
       }
-      double v = -kp / w->g[i];
+      double v = -(kp + s * w->K0[i]) / w->g[i];
       w->v[i] = v;
-      w->res[i] = rp - s * w->F[i] - w->g[i] * v / sqrt(1.0 + v * v);
+      w->res[i] = rp - s * w->F0[i] - w->g[i] * v / sqrt(1.0 + v * v);
       if (size > 0.0 && fabs(w->res[i]) / size > norm)
         norm = fabs(w->res[i]) / size;
     }
@@ -207,6 +209,8 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   w.p = malloc(Nb * sizeof(double));
   w.v = malloc(N * sizeof(double));
   w.res = malloc(Nb * sizeof(double));
+  w.F0 = malloc(N * sizeof(double));
+  w.K0 = malloc(N * sizeof(double));
   double *pgood = malloc(Nb * sizeof(double));
   w.J = sws->Amat;
   int status = SD_ENOMEM;
@@ -214,7 +218,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     w.scol = malloc(2 * N * sizeof(double));
     w.crow = calloc(N, sizeof(double));
   }
-  if (!w.R || !w.K || !w.F || !w.g || !w.p || !w.v || !w.res || !pgood ||
+  if (!w.R || !w.K || !w.F || !w.g || !w.p || !w.v || !w.res || !pgood || !w.F0 || !w.K0 ||
       (bordered && (!w.scol || !w.crow)))
     goto done;
   double t0 = sd_clock();
@@ -228,6 +232,15 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   for (size_t i = 0; i < N; i++) {
     double u = mesh->u[i];
     w.g[i] = (u < 0.0 ? sol->G_wet : sol->G_dry) * (axi ? 1.0 + u : 1.0);
+    /* the lens p0 (lens.c) is known: the rows took R p0 + K p0 off F; put
+     * K p0 back as its own term, inside phi (tail: the lens cut at L) */
+    w.K0[i] = 0.0;
+    if (sol->lens.on) {
+      double k = 1.5 * scene->softness * (u < 0.0 ? sol->G_wet : sol->G_dry);
+      w.K0[i] = sd_lens_forcing(&sol->lens, u, k) - sd_lens_running(&sol->lens, u) -
+                k * sd_lens_tail_hilbert(&sol->lens, u);
+    }
+    w.F0[i] = w.F[i] + w.K0[i];
   }
   /* the linear solve: the start of Newton and of the theta iteration */
   t0 = sd_clock();
@@ -355,6 +368,6 @@ done:
     sd_blas_mapped();
   sd_system_workspace_free(own);
   free(w.R); free(w.K); free(w.F); free(w.g); free(w.p); free(w.v); free(w.res);
-  free(w.scol); free(w.crow); free(pgood);
+  free(w.scol); free(w.crow); free(pgood); free(w.F0); free(w.K0);
   return status;
 }

@@ -96,8 +96,18 @@ double sd_solution_height(const sd_solution *sol, double u,
  * in closed form (lens.c), and the constant is what the potential at x = 1
  * differs from that.  (Read at one far point instead, x = L/20, the
  * constant kept 1/35 .. 1/160 of its error: the potential's error is not
- * exactly constant.) */
-void sd_solution_far_offset(sd_solution *sol)
+ * exactly constant.)
+ *
+ * The far field is that of the linear equation with the dry tension G_d
+ * everywhere and the source f + n' (2D) or f + (r n)'/r (axisymmetric),
+ * where n = T - G_d h1' is what the tension force T = P - F ((Q - F)/r)
+ * has beyond G_d h1': (G_w - G_d) h1' under the drop for unequal tensions,
+ * G (phi(h') - h')/sin(theta) with --nonlinear, zero otherwise.  Its
+ * transform adds 2 q^2 M1 - q^4 M3 / 3 (2D, M_j = Int_0^inf x^j n) or
+ * q^2 M2 / 2 - q^4 M4 / 16 (axisymmetric) to fh(q), that is to the two
+ * multipoles of the far field.  (Without it, --young 60 at S = 1e4 moved
+ * h(1) by 1.6 % from x_m = 1e3 to 1e5.) */
+void sd_solution_far_offset_at(sd_solution *sol, double x_match)
 {
   sol->height_offset = 0.0;
   /* below k = 300 the constant is smaller than what fixing it costs (measured at c = 1, tol 1e-10: h(1) 1e-13 relative
@@ -105,8 +115,16 @@ void sd_solution_far_offset(sd_solution *sol)
    * on 1.2e-13 with it against 1.9e-12 without) */
   if (!sol->lens.on || 1.5 * sol->softness * sol->G_dry < SD_LENS_OFFSET_K)
     return;
+  int axi = sol->geometry == SD_GEOMETRY_AXI;
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(sol->mesh->order);
-  if (!ws) {
+  gsl_integration_glfixed_table *own = NULL;
+  const void *tab = sol->lens.gl;
+  if (axi && !tab)
+    tab = own = gsl_integration_glfixed_table_alloc(20);
+  if (!ws || (axi && !tab)) {
+    sd_kernel_workspace_free(ws);
+    if (own)
+      gsl_integration_glfixed_table_free(own);
     sol->height_offset = NAN; /* the heights come out NaN: SD_ENAN */
     return;
   }
@@ -114,26 +132,42 @@ void sd_solution_far_offset(sd_solution *sol)
    * multipoles: 1e-16 h there) and the slopes, which keep their digits;
    * the constant is what the potential at x = 1 differs from it */
   const sd_mesh *m = sol->mesh;
-  int axi = sol->geometry == SD_GEOMETRY_AXI;
-  double r[SD_MAX_ORDER], integral = 0.0, um = 0.0;
+  int moments = sol->nonlinear || sol->G_wet != sol->G_dry;
+  double r[SD_MAX_ORDER], integral = 0.0, um = 0.0, mlo = 0.0, mhi = 0.0;
   for (size_t j = 0; j < m->npanels; j++) {
-    if (m->ua[j] < 0.0)
+    if (m->ua[j] < 0.0 && !moments)
       continue;
     const sd_rule *rule = m->prule[j];
     double mid = 0.5 * (m->ua[j] + m->ub[j]), half = 0.5 * (m->ub[j] - m->ua[j]);
+    double G = m->ub[j] <= 0.0 ? sol->G_wet : sol->G_dry;
     for (size_t q = 0; q < rule->order; q++) {
-      double u = mid + half * rule->t[q];
-      integral += half * rule->w[q] *
-                  (sd_solution_running(sol, j, u, ws, r) - sd_solution_forcing(sol, u)) /
-                  (axi ? 1.0 + u : 1.0);
+      double u = mid + half * rule->t[q], x = 1.0 + u;
+      double T = (sd_solution_running(sol, j, u, ws, r) - sd_solution_forcing(sol, u)) /
+                 (axi ? x : 1.0);
+      double slope = sd_solution_slope_map(sol, T / G);
+      if (u >= 0.0)
+        integral += half * rule->w[q] * slope;
+      if (moments) {
+        double n = T - sol->G_dry * slope, x2 = x * x, xn = axi ? x2 * n : x * n;
+        mlo += half * rule->w[q] * xn;
+        mhi += half * rule->w[q] * xn * x2;
+      }
     }
     um = m->ub[j];
-    if (um >= SD_FAR_MATCH - 1.0)
+    if (um >= x_match - 1.0)
       break;
   }
-  integral /= sol->G_dry;
-  sol->height_offset = height_potential(sol, 0.0, ws) - (sd_lens_far_height(&sol->lens, um) - integral);
+  double dphi0 = axi ? 0.5 * mlo : 2.0 * mlo, dphi1 = axi ? -mhi / 16.0 : -mhi / 3.0;
+  sol->height_offset = height_potential(sol, 0.0, ws) -
+                       (sd_lens_far_height(&sol->lens, um, dphi0, dphi1, tab) - integral);
   sd_kernel_workspace_free(ws);
+  if (own)
+    gsl_integration_glfixed_table_free(own);
+}
+
+void sd_solution_far_offset(sd_solution *sol)
+{
+  sd_solution_far_offset_at(sol, SD_FAR_MATCH);
 }
 
 static double height_potential(const sd_solution *sol, double u,

@@ -289,6 +289,92 @@ int main(void)
     }
   }
 
+  /* 3e. unequal tensions (--young 60) and --nonlinear on soft solids.  The
+   * far field that fixes the heights' constant is that of G_d with the
+   * source f + n', n = T - G_d h1' (solution.c).  Two checks of it:
+   * (i) h(1) does not depend on the point x_m where the far field is
+   * matched (before, it moved by 1.6 % from 1e3 to 1e5 with --young 60);
+   * (ii) the soft branch, derived here in closed form: with the lens limit
+   * T = x under the drop, phi0 of the far field becomes -2 G_d I, and
+   * d(S h(1))/d(ln S) = (4 c_d I / (3 pi)) sin(theta), where
+   *   linear:    I = 1/(3 G_w), so the slope is 4 c_w c_d sin(theta)/(9 pi);
+   *   nonlinear: I = Int_0^1 x^2 / sqrt(G_w^2 - s^2 x^2) dx
+   *            = (G_w^2 asin(s/G_w) - s sqrt(G_w^2 - s^2)) / (2 s^3),
+   *   the circular lens of the exact tension balance, s = sin(theta).
+   * The next term falls like 1/S (measured 0.04/S relative). */
+  {
+    double Sy[4] = {1e5, 1e6, 1e7, 1e8}, Shy[4], thy[4];
+    for (int nl = 0; nl < 2; nl++) {
+      int n = nl ? 2 : 4, first = nl ? 1 : 0;
+      for (int i = first; i < first + n; i++) {
+        sd_scene sc = test_scene(SD_GEOMETRY_2D, Sy[i], 0.1, 0.0, nl && i == 1 ? 1e-10 : (nl ? 1e-8 : 1e-10));
+        sc.young_deg = 60.0;
+        sc.nonlinear = nl;
+        sd_result r;
+        sd_solution *sol = NULL;
+        sd_mesh *m = NULL;
+        int st = sd_solve_scene_keep(&sc, &r, &sol, &m);
+        check_true(st == SD_SUCCESS, "%s --young 60 S=%g: status %d, estimate %.2e (tol %g)",
+                   nl ? "nonlinear" : "linear", Sy[i], st, r.error_estimate, sc.tol);
+        Shy[i] = Sy[i] * r.h1;
+        thy[i] = r.theta;
+        if (sol && (i == 1 || (!nl && i == 3))) {
+          /* (i): matched at 1e3 and 3e4 instead of 1e4 */
+          sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
+          double s = sin(r.theta), h[2];
+          for (int j = 0; j < 2; j++) {
+            sd_solution_far_offset_at(sol, j ? 3e4 : 1e3);
+            h[j] = s * sd_solution_height(sol, 0.0, ws);
+          }
+          sd_solution_far_offset(sol);
+          sd_kernel_workspace_free(ws);
+          for (int j = 0; j < 2; j++)
+            check_close(h[j], r.h1, sc.tol, 0, "%s --young 60 S=%g: h(1) with the far field matched at x = %g",
+                        nl ? "nonlinear" : "linear", Sy[i], j ? 3e4 : 1e3);
+        }
+        if (nl && i == 1) {
+          /* the exact Neumann triangle of the three tensions, and its lens
+           * limit (the dry solid flat): G_w sin(theta_SL) = sin(theta),
+           * G_d - G_w cos(theta_SL) = cos(theta), by bisection here */
+          double Gw, Gd;
+          sd_scene_tensions(&sc, &Gw, &Gd);
+          check_close(Gw * sin(r.theta_sl) + Gd * sin(r.theta_sv), sin(r.theta), 1e-13, 0,
+                      "nonlinear S=1e6: vertical Neumann balance of three tensions");
+          check_close(Gd * cos(r.theta_sv) - Gw * cos(r.theta_sl), cos(r.theta), 1e-13, 0,
+                      "nonlinear S=1e6: horizontal Neumann balance of three tensions");
+          double a = 0.01, b = 3.1;
+          for (int it = 0; it < 200; it++) {
+            double t = 0.5 * (a + b), ft = Gd - sqrt(Gw * Gw - sin(t) * sin(t)) - cos(t);
+            if ((Gd - sqrt(Gw * Gw - sin(a) * sin(a)) - cos(a)) * ft <= 0.0)
+              b = t;
+            else
+              a = t;
+          }
+          /* theta_SV = O(1/S) moves theta by about as much */
+          check_close(r.theta, 0.5 * (a + b), 0.0, 10.0 * fabs(r.theta_sv),
+                      "nonlinear S=1e6: theta against the lens limit of the Neumann triangle (within 10 theta_SV = %.1e)",
+                      10.0 * fabs(r.theta_sv));
+        }
+        if (sol) {
+          sd_solution_free(sol);
+          sd_mesh_free(m);
+        }
+      }
+      for (int i = first; i + 1 < first + n; i++) {
+        double Gw, Gd, th = 0.5 * (thy[i] + thy[i + 1]), s = sin(th);
+        sd_scene sc = test_scene(SD_GEOMETRY_2D, 1.0, 0.1, 0.0, 1e-8);
+        sc.young_deg = 60.0;
+        sd_scene_tensions(&sc, &Gw, &Gd);
+        double I = nl ? (Gw * Gw * asin(s / Gw) - s * sqrt(Gw * Gw - s * s)) / (2.0 * s * s * s)
+                      : 1.0 / (3.0 * Gw);
+        double slope = (Shy[i + 1] - Shy[i]) / log(Sy[i + 1] / Sy[i]);
+        check_close(slope, 4.0 * I * s / (3.0 * M_PI * Gd), 1.0 / Sy[i], 0,
+                    "%s --young 60 soft branch S=%g..%g: d(S h(1))/d(ln S) = 4 c_d I sin(theta)/(3 pi)",
+                    nl ? "nonlinear" : "linear", Sy[i], Sy[i + 1]);
+      }
+    }
+  }
+
   /* 4. loose tolerances are met too (the default scene, and S = 100) */
   double tols[] = {1e-2, 1e-3, 1e-4, 1e-5};
   for (int i = 0; i < 4; i++) {
