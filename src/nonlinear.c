@@ -20,6 +20,12 @@
  * iteration from the linear theta overshot in the lens limit, where theta
  * moves by 14 degrees.)  A Newton solve that does not converge, or a
  * slope that would need |sin| >= 1, fails the scene (SD_EMAXITER).
+ * Soft solids (k >= 1, lens.c): the unknown is p - sin(theta) p0, p0 the
+ * linear lens's traction; the rows took R p0 + K p0 off F, and K p0 goes
+ * back inside phi, v = -(K (p - s p0) + s K p0)/g, so that the heights are
+ * read from the small part (the far field fixes their constant with the
+ * moments of G (phi(h') - h'), solution.c).  Not axisymmetric A > 0, whose
+ * lens carries a fixed log (assemble.c).
  * With A = 0 the log coefficient of the split-off singularity (singular.c)
  * is not the linear one, so it joins the unknowns with the continuity of
  * the smooth part at the contact line as its row (as in system.c for
