@@ -40,6 +40,13 @@ LIBS=$save_LIBS
 
 AC_SEARCH_LIBS([cos], [m])
 AC_OPENMP
+dnl FFTW's OpenMP threads for the Fourier reference (libfftw3_omp, in
+dnl Debian's libfftw3-dev); without it the transforms run on one thread
+AC_CHECK_LIB([fftw3_omp], [fftw_init_threads],
+  [FFTW_LIBS="-lfftw3_omp $FFTW_LIBS"; FFTW_OMP_LIBS=-lfftw3_omp
+   AC_DEFINE([HAVE_FFTW3_OMP], [1], [FFTW's OpenMP threads])],
+  [], [$FFTW_LIBS $OPENMP_CFLAGS])
+AC_SUBST([FFTW_OMP_LIBS])
 AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 

@@ -29,6 +29,10 @@
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
+#include <sys/mman.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <fftw3.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -62,11 +66,6 @@ static void far_model_set(struct far_model *fm, double S, double k, double A)
   fm->c1 = s1 - fm->c2;
 }
 
-static double far_model_q(const struct far_model *fm, double q)
-{
-  return M_PI * (fm->c1 / fm->b1 * exp(-fm->b1 * q) + fm->c2 / fm->b2 * exp(-fm->b2 * q));
-}
-
 static void far_model_x(const struct far_model *fm, double x, double *h, double *dh)
 {
   double d1 = x * x + fm->b1 * fm->b1, d2 = x * x + fm->b2 * fm->b2;
@@ -76,7 +75,8 @@ static void far_model_x(const struct far_model *fm, double x, double *h, double 
 
 double sd_fft_memory(size_t n)
 {
-  return 16.0 * (n / 2 + 1) + 8.0 * n + 4096.0;
+  /* one in-place buffer of n + 2 doubles, rounded up to 2 MB pages */
+  return 8.0 * (n + 2) + 2097152.0 + 4096.0;
 }
 
 double sd_memory_available(void)
@@ -113,74 +113,151 @@ void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L
   *n = nn > 9e18 ? (size_t)9e18 : (size_t)nn;
 }
 
-struct grid_values { size_t n; double L, dx; double *h, *dh; };
+/* The grid: one buffer of n + 2 doubles, transformed in place.  After
+ * grid_solve, buf[j] holds h_j and buf[n - j] holds h'_j (0 < j < n/2) on
+ * x_j = j dx, far field added back; h' is 0 at j = 0 and j = n/2. */
+struct grid_values { size_t n; double L, dx; double *buf; };
 
-/* h1 and h1' on the grid x_j = j dx, j <= n/2 */
+static double grid_h(const struct grid_values *g, size_t j) { return g->buf[j]; }
+static double grid_dh(const struct grid_values *g, size_t j)
+{
+  return j == 0 || j >= g->n / 2 ? 0.0 : g->buf[g->n - j];
+}
+
+/* threads for the fill and the transform: the OpenMP team, one when
+ * already inside a parallel region */
+static int fft_threads(void)
+{
+#ifdef _OPENMP
+  return omp_in_parallel() ? 1 : omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+/* one buffer on 2 MB boundaries, advised to transparent huge pages (a grid
+ * of 2^23 points faults 32 pages instead of 16384) */
+static double *grid_buffer(size_t n, size_t *bytes)
+{
+  const size_t hp = (size_t)1 << 21;
+  if (n > (SIZE_MAX - hp) / sizeof(double) - 2)
+    return NULL;
+  size_t b = ((n + 2) * sizeof(double) + hp - 1) / hp * hp;
+  void *p = NULL;
+  if (posix_memalign(&p, hp, b))
+    return NULL;
+#ifdef MADV_HUGEPAGE
+  madvise(p, b, MADV_HUGEPAGE);
+#endif
+  *bytes = b;
+  return p;
+}
+
+/* samples of F per block: cos q, sin q, exp(-A^2 q^2/2) and exp(-b1 q) by
+ * recurrences within a block, each block seeded by libm (relative drift
+ * about B eps) */
+#define FILL_BLOCK 64
+
+/* the transform's input: F - far model (and q times it) for m <= n/2 */
+static void grid_fill(fftw_complex *in, size_t n, double L, double S, double k,
+                      double A, int far_field, const struct far_model *fm, int threads)
+{
+  size_t half = n / 2, nb = (half + FILL_BLOCK) / FILL_BLOCK;
+  double dq = M_PI / L, a = 0.5 * A * A, a2 = A * A + 2.0 / 3.0;
+  double cd = cos(dq), sd = sin(dq), w = exp(-2.0 * a * dq * dq), e1d = exp(-fm->b1 * dq);
+  double f1 = far_field ? M_PI * fm->c1 / fm->b1 : 0.0, f2 = far_field ? M_PI * fm->c2 / fm->b2 : 0.0;
+  double pref = 3.0 * S;
+  (void)threads;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (size_t ib = 0; ib < nb; ib++) {
+    size_t m0 = ib * FILL_BLOCK, m1 = m0 + FILL_BLOCK > half + 1 ? half + 1 : m0 + FILL_BLOCK;
+    double q0 = m0 * dq;
+    double cq = cos(q0), sq = sin(q0), g = exp(-a * q0 * q0);
+    double r = exp(-a * dq * dq * (2.0 * m0 + 1.0)), e1 = exp(-fm->b1 * q0);
+    for (size_t m = m0; m < m1; m++) {
+      double q = m * dq, F;
+      /* below 1e-4 the series fhat/2 = -(A^2 + 2/3) q^2/2, which keeps its digits */
+      double fh = q < 1e-4 ? -0.5 * a2 * q * q : g * cq - sq / q;
+      F = m == 0 ? 0.0 : pref * fh / (q * (1.0 + k * q));
+      F -= f1 * e1 + f2 * e1 * e1;
+      in[m][0] = F;
+      in[m][1] = q * F;
+      double ct = cq * cd - sq * sd;
+      sq = sq * cd + cq * sd;
+      cq = ct;
+      g *= r;
+      r *= w;
+      e1 *= e1d;
+    }
+  }
+  in[half][1] = 0.0;
+}
+
+/* h1 and h1' on the grid x_j = j dx, j <= n/2 (grid_values above) */
 static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
                       struct grid_values *gv)
 {
   double S = sc->softness, k = 1.5 * S / sc->gamma_ratio, A = sc->width;
-  fftw_complex *in = fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1));
-  double *out = fftw_malloc(sizeof(double) * n);
-  if (!in || !out) {
-    fftw_free(in);
-    fftw_free(out);
+  size_t bytes = 0;
+  double *buf = grid_buffer(n, &bytes);
+  if (!buf)
     return SD_ENOMEM;
-  }
+  fftw_complex *in = (fftw_complex *)buf;
   /* the 64-bit interface: n may exceed INT_MAX */
   fftw_iodim64 dim = {(ptrdiff_t)n, 1, 1};
   fftw_plan plan = NULL;
+  int threads = fft_threads();
   /* FFTW's planner is not thread-safe: plans are made and destroyed one at
-   * a time, whoever the threads (the execution itself is safe) */
+   * a time, whoever the threads (the execution itself is safe).  Estimate
+   * plans: most of their cost is FFTW's twiddle tables, which measuring
+   * would not save. */
   if (n <= (size_t)PTRDIFF_MAX) {
 #pragma omp critical (sd_fftw_planner)
-    plan = fftw_plan_guru64_dft_c2r(1, &dim, 0, NULL, in, out, FFTW_ESTIMATE);
+    {
+#ifdef HAVE_FFTW3_OMP
+      if (fftw_init_threads())
+        fftw_plan_with_nthreads(threads);
+#endif
+      plan = fftw_plan_guru64_dft_c2r(1, &dim, 0, NULL, in, buf, FFTW_ESTIMATE);
+#ifdef HAVE_FFTW3_OMP
+      fftw_plan_with_nthreads(1);
+#endif
+    }
   }
   if (!plan) {
-    fftw_free(in);
-    fftw_free(out);
+    free(buf);
     return SD_ENOMEM;
   }
   struct far_model fm;
   far_model_set(&fm, S, k, A);
-  double dq = M_PI / L;
-  for (size_t m = 0; m <= n / 2; m++) {
-    double q = m * dq, F = m == 0 ? 0.0 : transform(q, S, k, A);
-    if (far_field)
-      F -= far_model_q(&fm, q);
-    in[m][0] = F;
-    in[m][1] = q * F;
-  }
-  in[n / 2][1] = 0.0;
+  grid_fill(in, n, L, S, k, A, far_field, &fm, threads);
   fftw_execute(plan);
-  size_t half = n / 2;
-  gv->n = n;
-  gv->L = L;
-  gv->dx = 2.0 * L / n;
-  gv->h = malloc((half + 1) * sizeof(double));
-  gv->dh = malloc((half + 1) * sizeof(double));
-  int status = SD_SUCCESS;
-  if (!gv->h || !gv->dh) {
-    status = SD_ENOMEM;
-  } else {
-    double norm = 1.0 / (4.0 * L);
-    for (size_t j = 0; j <= half; j++) {
-      size_t jm = j == 0 ? 0 : n - j;
-      gv->h[j] = (out[j] + out[jm]) * norm;
-      gv->dh[j] = (out[j] - out[jm]) * norm;
-      if (far_field) {
-        double hm, dhm;
-        far_model_x(&fm, j * gv->dx, &hm, &dhm);
-        gv->h[j] += hm;
-        gv->dh[j] += dhm;
-      }
-    }
-  }
 #pragma omp critical (sd_fftw_planner)
   fftw_destroy_plan(plan);
-  fftw_free(in);
-  fftw_free(out);
-  return status;
+  size_t half = n / 2;
+  double dx = 2.0 * L / n, norm = 1.0 / (4.0 * L);
+  /* h_j to buf[j], h'_j to buf[n - j] */
+  (void)threads;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (size_t j = 1; j < half; j++) {
+    double u = buf[j], v = buf[n - j], hm = 0.0, dhm = 0.0;
+    if (far_field)
+      far_model_x(&fm, j * dx, &hm, &dhm);
+    buf[j] = (u + v) * norm + hm;
+    buf[n - j] = (u - v) * norm + dhm;
+  }
+  double h0m = 0.0, hLm = 0.0, dum;
+  if (far_field) {
+    far_model_x(&fm, 0.0, &h0m, &dum);
+    far_model_x(&fm, L, &hLm, &dum);
+  }
+  buf[0] = 2.0 * buf[0] * norm + h0m;
+  buf[half] = 2.0 * buf[half] * norm + hLm;
+  gv->n = n;
+  gv->L = L;
+  gv->dx = dx;
+  gv->buf = buf;
+  return SD_SUCCESS;
 }
 
 /* degree-15 Lagrange interpolant of the grid slope round index j0 */
@@ -200,28 +277,30 @@ static double interp_slope(double x, void *vp)
     for (int b = 0; b < 2 * w; b++)
       if (b != a)
         la *= (x - (lo + b) * g->dx) / (xa - (lo + b) * g->dx);
-    s += la * g->dh[lo + a];
+    s += la * grid_dh(g, lo + a);
   }
   return -ip->sign * s;
 }
 
 /* the extremum of the interpolated slope round grid point j0 (sign +1:
- * the maximum) in *out.  When the grid neighbours do not bracket a
- * minimum of -sign h' (a tie, or j0 at the end of the grid) the extremum
- * over [x_{j0-1}, x_{j0+1}] is the best of the three points.  GSL's error
- * handler is off while the minimizer runs, and the caller's restored on
- * every return. */
-static int refine_extremum(const struct grid_values *g, size_t j0, double sign, double *out)
+ * the maximum) in *out, where in *xout.  When the grid neighbours do not
+ * bracket a minimum of -sign h' (a tie, or j0 at the end of the grid) the
+ * extremum over [x_{j0-1}, x_{j0+1}] is the best of the three points.
+ * GSL's error handler is off while the minimizer runs, and the caller's
+ * restored on every return. */
+static int refine_extremum(const struct grid_values *g, size_t j0, double sign,
+                           double *out, double *xout)
 {
   struct interp ip = {g, j0, sign};
   gsl_function F = {interp_slope, &ip};
   double a = (j0 - 1.0) * g->dx, b = (j0 + 1.0) * g->dx, x = j0 * g->dx;
-  double best = interp_slope(x, &ip);
+  double best = interp_slope(x, &ip), xb = x;
   double fa = interp_slope(a, &ip), fb = interp_slope(b, &ip);
   int status = SD_SUCCESS;
   gsl_error_handler_t *saved = gsl_set_error_handler_off();
   if (!(best < fa && best < fb)) {
-    best = fmin(best, fmin(fa, fb));
+    if (fa < best) { best = fa; xb = a; }
+    if (fb < best) { best = fb; xb = b; }
   } else {
     gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
     if (!m) {
@@ -237,8 +316,10 @@ static int refine_extremum(const struct grid_values *g, size_t j0, double sign, 
           break;
       }
       double v = gsl_min_fminimizer_f_minimum(m);
-      if (v < best)
+      if (v < best) {
         best = v;
+        xb = gsl_min_fminimizer_x_minimum(m);
+      }
     } else {
       status = SD_EMAXITER;
     }
@@ -246,11 +327,12 @@ static int refine_extremum(const struct grid_values *g, size_t j0, double sign, 
   }
   gsl_set_error_handler(saved);
   *out = -sign * best;
+  *xout = xb;
   return isfinite(best) ? status : SD_ENAN;
 }
 
-/* a grid the method can use: n a multiple of 4 (the estimate's grids have
- * n/2 points, each even), at least 64, and a positive period */
+/* a grid the method can use: n a multiple of 4 (the estimate reads the
+ * band above n/4), at least 64, and a positive period */
 static int grid_ok(size_t n, double L, sd_result *r)
 {
   if (n >= 64 && n % 4 == 0 && isfinite(L) && L > 0.0)
@@ -260,6 +342,10 @@ static int grid_ok(size_t n, double L, sd_result *r)
            n, L);
   return SD_EINVAL;
 }
+
+/* what the estimate needs of a grid solve: the slopes and heights per unit
+ * sin(theta) and where the slope extrema are */
+struct grid_read { double mw, md, xw, xd, h0, h1; };
 
 /* one grid: the numbers of sd_result that the Fourier method gives */
 int sd_fft_solve_grid(const sd_scene *sc, size_t n, double L, int far_field,
@@ -271,7 +357,8 @@ int sd_fft_solve_grid(const sd_scene *sc, size_t n, double L, int far_field,
 /* grid_extrema = 1 (A = 0 only): the paper's reading, the extrema of h' on
  * the grid, which converge to the Gibbs overshoot; kept for comparison */
 static int grid_slopes(const sd_scene *sc, size_t n, double L,
-                       int far_field, int grid_extrema, sd_result *r);
+                       int far_field, int grid_extrema, sd_result *r,
+                       struct grid_read *rd);
 
 int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
                              int far_field, int grid_extrema, sd_result *r)
@@ -280,53 +367,52 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
   sd_result_reset(r);
   int st = grid_ok(n, L, r);
   if (!st)
-    st = grid_slopes(sc, n, L, far_field, grid_extrema, r);
+    st = grid_slopes(sc, n, L, far_field, grid_extrema, r, NULL);
   gsl_set_error_handler(old);
   return st;
 }
 
 static int grid_slopes(const sd_scene *sc, size_t n, double L,
-                       int far_field, int grid_extrema, sd_result *r)
+                       int far_field, int grid_extrema, sd_result *r,
+                       struct grid_read *rd)
 {
   double t0 = sd_clock();
-  struct grid_values g = {0, 0, 0, NULL, NULL};
+  struct grid_values g = {0, 0, 0, NULL};
   r->stage = "FFT of the transform on the grid";
   int st = grid_solve(sc, n, L, far_field, &g);
-  if (st) {
-    free(g.h);
-    free(g.dh);
+  if (st)
     return st;
-  }
   r->stage = "Neumann condition for theta";
   size_t i1 = (size_t)llround(1.0 / g.dx), half = n / 2;
   if (i1 + 8 >= half) { /* x = 1 not inside the grid, with room for the search */
-    free(g.h);
-    free(g.dh);
+    free(g.buf);
     return SD_EINVAL;
   }
-  double c = sc->gamma_ratio, mw, md;
+  double c = sc->gamma_ratio, mw, md, xw = 1.0, xd = 1.0;
   if (sc->width == 0.0 && grid_extrema) {
     size_t jw = 0, jd = i1;
     for (size_t j = 0; j <= i1; j++)
-      if (g.dh[j] > g.dh[jw]) jw = j;
+      if (grid_dh(&g, j) > grid_dh(&g, jw)) jw = j;
     for (size_t j = i1; j < half; j++)
-      if (g.dh[j] < g.dh[jd]) jd = j;
-    mw = g.dh[jw];
-    md = g.dh[jd];
+      if (grid_dh(&g, j) < grid_dh(&g, jd)) jd = j;
+    mw = grid_dh(&g, jw);
+    md = grid_dh(&g, jd);
+    xw = jw * g.dx;
+    xd = jd * g.dx;
   } else if (sc->width == 0.0) {
-    double mean = g.dh[i1];
+    double mean = grid_dh(&g, i1);
     mw = mean + 0.5 * c;
     md = mean - 0.5 * c;
   } else {
     size_t jw = 0, jd = i1;
     for (size_t j = 0; j <= i1; j++)
-      if (g.dh[j] > g.dh[jw]) jw = j;
+      if (grid_dh(&g, j) > grid_dh(&g, jw)) jw = j;
     size_t jend = half - 8;
     for (size_t j = i1; j < jend; j++)
-      if (g.dh[j] < g.dh[jd]) jd = j;
-    st = refine_extremum(&g, jw, 1.0, &mw);
+      if (grid_dh(&g, j) < grid_dh(&g, jd)) jd = j;
+    st = refine_extremum(&g, jw, 1.0, &mw, &xw);
     if (!st)
-      st = refine_extremum(&g, jd, -1.0, &md);
+      st = refine_extremum(&g, jd, -1.0, &md, &xd);
   }
   if (!st)
     st = sd_theta_solve(c, mw, md, &r->theta);
@@ -336,18 +422,25 @@ static int grid_slopes(const sd_scene *sc, size_t n, double L,
     r->theta_sv = -atan(s * md);
     r->theta_s = M_PI - r->theta_sl - r->theta_sv;
     r->epsilon = 0.5 * (r->theta_sl - r->theta_sv);
-    r->h0 = s * g.h[0];
-    r->h1 = s * g.h[i1];
+    r->h0 = s * grid_h(&g, 0);
+    r->h1 = s * grid_h(&g, i1);
+    if (rd) {
+      struct grid_read v = {mw, md, xw, xd, grid_h(&g, 0), grid_h(&g, i1)};
+      *rd = v;
+    }
     /* energies on the grid: F_el = -2 Int_0^L P h', P = h'/c + F */
-    double el = 0.0, fs = 0.0, ar = 0.0;
+    double el = 0.0, fs = 0.0, ar = 0.0, A = sc->width, dx = g.dx;
+    int threads = fft_threads();
+    (void)threads;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : el, fs, ar)
     for (size_t j = 0; j <= half; j++) {
-      double u = j * g.dx - 1.0, wj = (j == 0 || j == half) ? 0.5 * g.dx : g.dx;
-      double dh = s * g.dh[j];
-      double P = g.dh[j] / c + sd_line_force_cumulative(u, sc->width);
+      double u = j * dx - 1.0, wj = (j == 0 || j == half) ? 0.5 * dx : dx;
+      double dh1 = grid_dh(&g, j), dh = s * dh1;
+      double P = dh1 / c + sd_line_force_cumulative(u, A);
       el -= wj * s * P * dh;
       fs += wj * dh * dh / (sqrt(1.0 + dh * dh) + 1.0);
       if (j <= i1)
-        ar += (j == i1 ? 0.5 * g.dx : wj) * (1.0 + u) * dh;
+        ar += (j == i1 ? 0.5 * dx : wj) * (1.0 + u) * dh;
     }
     r->F_el = el;
     r->F_S = 2.0 * fs / c;
@@ -361,10 +454,104 @@ static int grid_slopes(const sd_scene *sc, size_t n, double L,
     r->u_wet = r->u_dry = 0.0;
     r->seconds_assembly = r->seconds_factor = 0.0;
   }
-  free(g.h);
-  free(g.dh);
+  free(g.buf);
   r->seconds = sd_clock() - t0;
   return st;
+}
+
+/* ---- the error estimate, from sums over the fine grid's own samples at
+ * the four points read (h at x = 0 and 1, h' at the two extrema):
+ *  - periodic images: the (n/2, L/2) grid samples every other q of the
+ *    fine one, so its difference from the fine grid at a point is the
+ *    alternating sum (1/2L) sum' (-1)^m F_m w(q_m x); the images fall like
+ *    L^-6 (corrected) or L^-2 (plain), which divides it by 63 or 3;
+ *  - spacing: the (n/2, L) grid drops the band n/4 < m <= n/2.  Its
+ *    Gaussian part (exp(-A^2 q^2/2) cos q) converges spectrally: the fine
+ *    grid's truncation is about the band times exp(-3 (A q_N)^2/8), q_N =
+ *    pi/dx; the rest (the Laplace pressure, the far-field model) converges
+ *    algebraically, at least first order: the band itself bounds the rest
+ *    of the series beyond q_N. */
+struct est_sums { double img[4], dg[4], dp[4]; };
+
+#define EST_BLOCK 256
+
+static void estimate_sums(size_t n, double L, double S, double k, double A,
+                          int far_field, const struct far_model *fm,
+                          const double *xs, struct est_sums *es, int threads)
+{
+  size_t half = n / 2, nb = (half + EST_BLOCK) / EST_BLOCK, quarter = n / 4;
+  double dq = M_PI / L, a = 0.5 * A * A, a2 = A * A + 2.0 / 3.0;
+  double cd = cos(dq), sd = sin(dq), w = exp(-2.0 * a * dq * dq), e1d = exp(-fm->b1 * dq);
+  double f1 = far_field ? M_PI * fm->c1 / fm->b1 : 0.0, f2 = far_field ? M_PI * fm->c2 / fm->b2 : 0.0;
+  double pref = 3.0 * S, cx[4], sx[4];
+  for (int p = 0; p < 4; p++) {
+    cx[p] = cos(dq * xs[p]);
+    sx[p] = sin(dq * xs[p]);
+  }
+  double *part = malloc(nb * 12 * sizeof(double));
+  if (!part) {
+    for (int p = 0; p < 4; p++)
+      es->img[p] = es->dg[p] = es->dp[p] = INFINITY;
+    return;
+  }
+  (void)threads;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (size_t ib = 0; ib < nb; ib++) {
+    size_t m0 = ib * EST_BLOCK, m1 = m0 + EST_BLOCK > half + 1 ? half + 1 : m0 + EST_BLOCK;
+    double q0 = m0 * dq;
+    double cq = cos(q0), sq = sin(q0), g = exp(-a * q0 * q0);
+    double r = exp(-a * dq * dq * (2.0 * m0 + 1.0)), e1 = exp(-fm->b1 * q0);
+    double cp[4], sp[4], acc[12] = {0};
+    for (int p = 0; p < 4; p++) {
+      cp[p] = cos(q0 * xs[p]);
+      sp[p] = sin(q0 * xs[p]);
+    }
+    for (size_t m = m0; m < m1; m++) {
+      double q = m * dq, FG = 0.0, FP = 0.0;
+      if (m > 0) {
+        double den = 1.0 / (q * (1.0 + k * q));
+        if (q < 1e-4)
+          FP = -0.5 * pref * a2 * q * q * den;
+        else {
+          FG = pref * g * cq * den;
+          FP = -pref * sq / q * den;
+        }
+      }
+      FP -= f1 * e1 + f2 * e1 * e1;
+      double wt = (m == 0 || m == half) ? 1.0 : 2.0, wb = (m == quarter || m == half) ? 1.0 : 2.0;
+      double sg = (m & 1) ? -wt : wt;
+      int band = m >= quarter;
+      for (int p = 0; p < 4; p++) {
+        double v = p < 2 ? cp[p] : -q * sp[p];
+        acc[p] += sg * (FG + FP) * v;
+        if (band) {
+          acc[4 + p] += wb * FG * v;
+          acc[8 + p] += wb * FP * v;
+        }
+        double ct = cp[p] * cx[p] - sp[p] * sx[p];
+        sp[p] = sp[p] * cx[p] + cp[p] * sx[p];
+        cp[p] = ct;
+      }
+      double ct = cq * cd - sq * sd;
+      sq = sq * cd + cq * sd;
+      cq = ct;
+      g *= r;
+      r *= w;
+      e1 *= e1d;
+    }
+    memcpy(part + 12 * ib, acc, sizeof acc);
+  }
+  double tot[12] = {0};
+  for (size_t ib = 0; ib < nb; ib++) /* in order: the same sums whatever the threads */
+    for (int i = 0; i < 12; i++)
+      tot[i] += part[12 * ib + i];
+  free(part);
+  double norm = 1.0 / (2.0 * L);
+  for (int p = 0; p < 4; p++) {
+    es->img[p] = tot[p] * norm;
+    es->dg[p] = tot[4 + p] * norm;
+    es->dp[p] = tot[8 + p] * norm;
+  }
 }
 
 static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
@@ -404,23 +591,44 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
     r->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }
-  sd_result rdx, rL;
-  int st = grid_slopes(sc, n, L, far_field, 0, r);
-  if (!st)
-    st = grid_slopes(sc, n / 2, L, far_field, 0, &rdx); /* dx doubled */
-  if (!st)
-    st = grid_slopes(sc, n / 2, L / 2, far_field, 0, &rL); /* period halved */
+  struct grid_read rd;
+  int st = grid_slopes(sc, n, L, far_field, 0, r, &rd);
   if (st)
     return st;
-  /* dx: spectral (A > 0) or first order (A = 0): the difference itself;
-   * period: images fall like L^-6 (corrected) or L^-2 (plain) */
-  double pL = far_field ? 63.0 : 3.0;
-  double e = fmax(sd_result_distance(r, &rdx), sd_result_distance(r, &rL) / pL);
-  r->error_estimate = fmax(e, 1e-15);
+  double S = sc->softness, c = sc->gamma_ratio, k = 1.5 * S / c, A = sc->width;
+  struct far_model fm;
+  far_model_set(&fm, S, k, A);
+  double xs[4] = {0.0, 1.0, rd.xw, rd.xd};
+  struct est_sums es;
+  estimate_sums(n, L, S, k, A, far_field, &fm, xs, &es, fft_threads());
+  double pL = far_field ? 63.0 : 3.0, qN = M_PI * n / (2.0 * L);
+  double rho = A > 0.0 ? fmin(1.0, exp(-0.375 * A * A * qN * qN)) : 1.0;
+  double e[4];
+  for (int p = 0; p < 4; p++)
+    e[p] = fabs(es.img[p]) / pL + rho * fabs(es.dg[p]) + fabs(es.dp[p]);
+  /* the bounds through the Neumann condition: every sign of the slopes'
+   * errors, the heights' away from zero */
+  double est = 0.0;
+  for (int sw = -1; sw <= 1; sw += 2)
+    for (int sdr = -1; sdr <= 1; sdr += 2) {
+      sd_result q = *r;
+      double mw = rd.mw + sw * e[2], md = rd.md + sdr * e[3];
+      if (sd_theta_solve(c, mw, md, &q.theta)) {
+        est = INFINITY;
+        continue;
+      }
+      double s = sin(q.theta);
+      q.theta_sl = atan(s * mw);
+      q.theta_sv = -atan(s * md);
+      q.epsilon = 0.5 * (q.theta_sl - q.theta_sv);
+      q.h0 = s * (rd.h0 + copysign(e[0], rd.h0));
+      q.h1 = s * (rd.h1 + copysign(e[1], rd.h1));
+      est = fmax(est, sd_result_distance(r, &q));
+    }
+  r->error_estimate = isfinite(est) ? fmax(est, 1e-15) : INFINITY;
   r->seconds = sd_clock() - t0;
   return r->error_estimate <= sc->tol ? SD_SUCCESS : SD_ETOL;
 }
-
 /* ---- point values by oscillatory quadrature (GSL QAWF)
  *
  * For k >= 1 (soft solids) the transform is split as the heights' of the
