@@ -464,14 +464,17 @@ static int grid_slopes(const sd_scene *sc, size_t n, double L,
  *  - periodic images: the (n/2, L/2) grid samples every other q of the
  *    fine one, so its difference from the fine grid at a point is the
  *    alternating sum (1/2L) sum' (-1)^m F_m w(q_m x); the images fall like
- *    L^-6 (corrected) or L^-2 (plain), which divides it by 63 or 3;
+ *    L^-6 (corrected) or L^-2 (plain), which would divide it by 63 or 3:
+ *    by 32 or 2, for a margin (measured 64 to 67 where L^-6 holds), or
+ *    by the factor measured from the (n/4, L/4) grid's sum (weights
+ *    4 [m = 0 mod 4] - 1) where that is smaller;
  *  - spacing: the (n/2, L) grid drops the band n/4 < m <= n/2.  Its
  *    Gaussian part (exp(-A^2 q^2/2) cos q) converges spectrally: the fine
  *    grid's truncation is about the band times exp(-3 (A q_N)^2/8), q_N =
  *    pi/dx; the rest (the Laplace pressure, the far-field model) converges
  *    algebraically, at least first order: the band itself bounds the rest
  *    of the series beyond q_N. */
-struct est_sums { double img[4], dg[4], dp[4]; };
+struct est_sums { double img[4], img4[4], dg[4], dp[4]; };
 
 #define EST_BLOCK 256
 
@@ -488,10 +491,10 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
     cx[p] = cos(dq * xs[p]);
     sx[p] = sin(dq * xs[p]);
   }
-  double *part = malloc(nb * 12 * sizeof(double));
+  double *part = malloc(nb * 16 * sizeof(double));
   if (!part) {
     for (int p = 0; p < 4; p++)
-      es->img[p] = es->dg[p] = es->dp[p] = INFINITY;
+      es->img[p] = es->img4[p] = es->dg[p] = es->dp[p] = INFINITY;
     return;
   }
   (void)threads;
@@ -501,7 +504,7 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
     double q0 = m0 * dq;
     double cq = cos(q0), sq = sin(q0), g = exp(-a * q0 * q0);
     double r = exp(-a * dq * dq * (2.0 * m0 + 1.0)), e1 = exp(-fm->b1 * q0);
-    double cp[4], sp[4], acc[12] = {0};
+    double cp[4], sp[4], acc[16] = {0};
     for (int p = 0; p < 4; p++) {
       cp[p] = cos(q0 * xs[p]);
       sp[p] = sin(q0 * xs[p]);
@@ -519,11 +522,12 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
       }
       FP -= f1 * e1 + f2 * e1 * e1;
       double wt = (m == 0 || m == half) ? 1.0 : 2.0, wb = (m == quarter || m == half) ? 1.0 : 2.0;
-      double sg = (m & 1) ? -wt : wt;
+      double sg = (m & 1) ? -wt : wt, s4 = (m & 3) ? -wt : 3.0 * wt;
       int band = m >= quarter;
       for (int p = 0; p < 4; p++) {
         double v = p < 2 ? cp[p] : -q * sp[p];
         acc[p] += sg * (FG + FP) * v;
+        acc[12 + p] += s4 * (FG + FP) * v;
         if (band) {
           acc[4 + p] += wb * FG * v;
           acc[8 + p] += wb * FP * v;
@@ -539,16 +543,17 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
       r *= w;
       e1 *= e1d;
     }
-    memcpy(part + 12 * ib, acc, sizeof acc);
+    memcpy(part + 16 * ib, acc, sizeof acc);
   }
-  double tot[12] = {0};
+  double tot[16] = {0};
   for (size_t ib = 0; ib < nb; ib++) /* in order: the same sums whatever the threads */
-    for (int i = 0; i < 12; i++)
-      tot[i] += part[12 * ib + i];
+    for (int i = 0; i < 16; i++)
+      tot[i] += part[16 * ib + i];
   free(part);
   double norm = 1.0 / (2.0 * L);
   for (int p = 0; p < 4; p++) {
     es->img[p] = tot[p] * norm;
+    es->img4[p] = tot[12 + p] * norm;
     es->dg[p] = tot[4 + p] * norm;
     es->dp[p] = tot[8 + p] * norm;
   }
@@ -601,11 +606,18 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
   double xs[4] = {0.0, 1.0, rd.xw, rd.xd};
   struct est_sums es;
   estimate_sums(n, L, S, k, A, far_field, &fm, xs, &es, fft_threads());
-  double pL = far_field ? 63.0 : 3.0, qN = M_PI * n / (2.0 * L);
+  double pL = far_field ? 32.0 : 2.0, qN = M_PI * n / (2.0 * L);
   double rho = A > 0.0 ? fmin(1.0, exp(-0.375 * A * A * qN * qN)) : 1.0;
   double e[4];
-  for (int p = 0; p < 4; p++)
-    e[p] = fabs(es.img[p]) / pL + rho * fabs(es.dg[p]) + fabs(es.dp[p]);
+  for (int p = 0; p < 4; p++) {
+    /* images: the factor R per halving of L from the (n/4, L/4) grid as
+     * well (every fourth sample), d2/d1 = R + 1 if geometric; before the
+     * asymptotic L^-6 (L not far above k) R is smaller, and no evidence of
+     * convergence (R < 2) leaves the two differences themselves */
+    double d1 = fabs(es.img[p]), d2 = fabs(es.img4[p]), R = d1 > 0.0 ? d2 / d1 - 1.0 : pL + 1.0;
+    double ei = R >= 2.0 ? d1 / fmin(R - 1.0, pL) : d1 + d2;
+    e[p] = ei + rho * fabs(es.dg[p]) + fabs(es.dp[p]);
+  }
   /* the bounds through the Neumann condition: every sign of the slopes'
    * errors, the heights' away from zero */
   double est = 0.0;
@@ -625,6 +637,10 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
       q.h1 = s * (rd.h1 + copysign(e[1], rd.h1));
       est = fmax(est, sd_result_distance(r, &q));
     }
+  /* a period not well above k = 3S/(2c) samples nothing of the solid's
+   * softness scale: the images are then of the size of h itself */
+  if (L < 2.0 * fmax(1.0, k))
+    est = fmax(est, 1.0);
   r->error_estimate = isfinite(est) ? fmax(est, 1e-15) : INFINITY;
   r->seconds = sd_clock() - t0;
   return r->error_estimate <= sc->tol ? SD_SUCCESS : SD_ETOL;

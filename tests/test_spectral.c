@@ -6,7 +6,10 @@
  *  - the FFT on a periodic grid at A = 1e-2: angles and heights against the
  *    Gaussian convolution, within its own estimate;
  *  - the periodic images: the plain method's error falls like L^-2, the
- *    far-field-corrected one much faster (measured order >= 4). */
+ *    far-field-corrected one much faster (measured order >= 4);
+ *  - the FFT's error estimate against its true error (the Gaussian
+ *    convolution or the closed form): never below it, at most 10 times it,
+ *    and the results within --tol of the reference. */
 #include <stdlib.h>
 #include "softdrop.h"
 #include "internal.h"
@@ -87,6 +90,45 @@ int main(void)
     check_true(p_sub >= 4.0, "far field subtracted: order %.2f >= 4 (errors %.1e %.1e %.1e)", p_sub,
                err[1][0], err[1][1], err[1][2]);
     check_true(err[1][0] < err[0][0] / 100, "subtraction gains 100x at L = 4: %.1e vs %.1e", err[1][0], err[0][0]);
+  }
+  /* the estimate against the true error: the automatic grid at S = 1e-3,
+   * A = 1e-3 (its error: the images), a coarse period and spacing (L = 4,
+   * dx = A/2), and A = 0 (first order in dx at the slope jump) */
+  {
+    struct { double S, c, A, tol; size_t n; double L; } sc[] = {
+      {1e-3, 0.1, 1e-3, 1e-8, 0, 0.0},
+      {1e-2, 0.1, 1e-2, 1e-8, 2 * 4 * 256, 4.0},
+      {1e-3, 0.1, 0.0, 1e-6, 2 * 8 * 16384, 8.0},
+    };
+    for (int i = 0; i < 3; i++) {
+      sd_scene s = scene(sc[i].S, sc[i].c, sc[i].A, sc[i].tol);
+      size_t n = sc[i].n;
+      double L = sc[i].L;
+      if (!n)
+        sd_fft_grid_for_tol(&s, 1, &n, &L);
+      sd_result r;
+      int st = sd_fft_solve_scene(&s, 1, n, L, &r);
+      struct ref_values v;
+      ref_scene(sc[i].S, sc[i].c, sc[i].A, &v);
+      sd_result t = r;
+      t.theta = v.theta;
+      t.theta_sl = v.theta_sl;
+      t.theta_sv = v.theta_sv;
+      t.epsilon = 0.5 * (v.theta_sl - v.theta_sv);
+      t.h0 = v.h0;
+      t.h1 = v.h1;
+      double e = r.error_estimate, te = sd_result_distance(&r, &t);
+      check_true(e >= te, "FFT S=%g A=%g N=%zu L=%g: estimate %.2e >= true error %.2e",
+                 sc[i].S, sc[i].A, n, L, e, te);
+      check_true(e <= 10.0 * te, "FFT S=%g A=%g N=%zu L=%g: estimate %.2e <= 10 x true error %.2e",
+                 sc[i].S, sc[i].A, n, L, e, te);
+      if (!sc[i].n) {
+        check_true(st == SD_SUCCESS, "FFT S=%g A=%g, automatic grid: reaches --tol %g (estimate %.2e)",
+                   sc[i].S, sc[i].A, sc[i].tol, e);
+        check_true(te <= sc[i].tol, "FFT S=%g A=%g, automatic grid: true error %.2e <= --tol %g",
+                   sc[i].S, sc[i].A, te, sc[i].tol);
+      }
+    }
   }
   return check_summary();
 }
