@@ -472,8 +472,8 @@ static int grid_slopes(const sd_scene *sc, size_t n, double L,
  *    Gaussian part (exp(-A^2 q^2/2) cos q) converges spectrally: the fine
  *    grid's truncation is about the band times exp(-3 (A q_N)^2/8), q_N =
  *    pi/dx; the rest (the Laplace pressure, the far-field model) converges
- *    algebraically, at least first order: the band itself bounds the rest
- *    of the series beyond q_N. */
+ *    algebraically, at least first order: the band (first order: as large
+ *    as the rest of the series beyond q_N), doubled for a margin. */
 struct est_sums { double img[4], img4[4], dg[4], dp[4]; };
 
 #define EST_BLOCK 256
@@ -616,7 +616,7 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
      * convergence (R < 2) leaves the two differences themselves */
     double d1 = fabs(es.img[p]), d2 = fabs(es.img4[p]), R = d1 > 0.0 ? d2 / d1 - 1.0 : pL + 1.0;
     double ei = R >= 2.0 ? d1 / fmin(R - 1.0, pL) : d1 + d2;
-    e[p] = ei + rho * fabs(es.dg[p]) + fabs(es.dp[p]);
+    e[p] = ei + rho * fabs(es.dg[p]) + 2.0 * fabs(es.dp[p]);
   }
   /* the bounds through the Neumann condition: every sign of the slopes'
    * errors, the heights' away from zero */
