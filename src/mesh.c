@@ -30,7 +30,7 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
    * 0.11), so that loose tolerances exited 1 where 1e-6 passed */
   p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 1e-7 ? 18 : 16));
   p->ratio = 2.0;
-  p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
+  p->far_ratio = getenv("FR") ? atof(getenv("FR")) : (t < 3e-9 ? 2.0 : 3.0);
   /* A = 0: the first panel, over min(k, 1).  Measured over c in {0.01,
    * 0.1, 1} and S in {1e-10 .. 1e2} against the closed form: 1e-2 keeps
    * every true error below tol and exits 1 no more often than 1e-3 down to
@@ -55,12 +55,12 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
    * A = 1e-2; 4.5e-3 at S = 1, c = 1): 20/sqrt(tol) keeps it a thousand
    * times below tol.  The order-difference estimate does not see it, so
    * it is bounded here a priori */
-  p->extent = 20.0 / sqrt(t);
+  p->extent = getenv("EX") ? atof(getenv("EX")) : 20.0 / sqrt(t);
   /* the pressure step at the contact line leaves a u ln|u| term in p whose
    * error on a panel of size d is about 1e-4 d^2 (measured at A = 1e-2,
    * c = 1), and it does not fall with the order, so the estimate cannot see
    * it: grade the force core toward it down to sqrt(tol) */
-  p->step_panel = sqrt(t);
+  p->step_panel = getenv("SP") ? atof(getenv("SP")) : sqrt(t);
 }
 
 /* distances from the contact line, increasing, first = 0, last = dmax */
@@ -192,9 +192,15 @@ int sd_mesh_set_panels(sd_mesh *m, const double *ua, const double *ub)
  * weight: the length of a panel between the force core and the scale
  * where p is O(1) over min(k, 1) (the traction there is at most the
  * log-singular ~ 1/k), and the square of the far-field scale over its
- * distance beyond 10 max(1, k) (the traction decays like x^-4).  On the
- * ratio-2 grading the Gauss error falls by 3 + sqrt 8 per point, so a
- * weight w saves log(1/w) / log(5.83) points. */
+ * distance beyond 10 max(1, k) (the traction decays like x^-4).  On a
+ * panel [d, r d] graded toward the contact line the Gauss error falls by
+ * rho = b + sqrt(b^2 - 1), b = (r + 1)/(r - 1), per point: 3 + sqrt 8 at
+ * ratio 2, for which the full order is set, but only 2 + sqrt 3 at the
+ * ratio 3 of the far field (where it had cost 1.2e-9 in h(1) at A = 0.1,
+ * tol 1e-8, and an estimate 12 times that).  So a far panel takes the
+ * points that bring w rho^-n to the error 5.83^-order of a full panel.
+ * (The near ones keep the full order: the compression needs one order on
+ * the graded chain and its mirror.) */
 static int panel_order(const sd_mesh_params *par, double d0, double d1,
                        double near, double far)
 {
@@ -203,8 +209,15 @@ static int panel_order(const sd_mesh_params *par, double d0, double d1,
     w = d1 / near;
   else if (d0 > far)
     w = (far / d0) * (far / d0);
-  int save = (int)floor(log(1.0 / w) / log(3.0 + sqrt(8.0)));
-  int o = par->order - save;
+  double rho2 = 3.0 + sqrt(8.0), rho = rho2;
+  if (d0 >= far && d1 > 2.0 * d0) {
+    double b = (d1 + d0) / (d1 - d0);
+    rho = b + sqrt(b * b - 1.0);
+  }
+  double n = (par->order * log(rho2) - log(1.0 / w)) / log(rho);
+  int o = (int)ceil(n - 1e-9);
+  if (o > par->order + par->order / 2)
+    o = par->order + par->order / 2;
   return o < par->min_order ? par->min_order : o;
 }
 
