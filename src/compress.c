@@ -55,54 +55,6 @@ static void mm(int m, int n, int k, const double *A, const double *B,
   mm_ld(m, n, k, A, k, B, n, beta, C, n);
 }
 
-/* an equilibrated LU of a row-major square matrix, kept for later solves */
-typedef struct {
-  int n;
-  double *a, *rs, *cs;
-  int *ipiv;
-} lu_t;
-
-static void lu_free(lu_t *f)
-{
-  free(f->a); free(f->rs); free(f->cs); free(f->ipiv);
-  memset(f, 0, sizeof *f);
-}
-
-/* takes A (row-major, n x n, malloc'ed) */
-static int lu_factor(lu_t *f, double *A, int n)
-{
-  int info = 0;
-  f->n = n;
-  f->a = A;
-  f->rs = malloc(n * sizeof(double));
-  f->cs = malloc(n * sizeof(double));
-  f->ipiv = malloc(n * sizeof(int));
-  if (!f->rs || !f->cs || !f->ipiv)
-    return SD_ENOMEM;
-  if (sd_equilibrate(A, n, f->rs, f->cs))
-    return SD_ESING;
-  dgetrf_(&n, &n, A, &n, f->ipiv, &info);
-  return info ? SD_ESING : SD_SUCCESS;
-}
-
-/* B (row-major, n x nrhs) := A^-1 B */
-static int lu_solve(const lu_t *f, double *B, int nrhs)
-{
-  int n = f->n, info = 0;
-  double *t = malloc((size_t)n * nrhs * sizeof(double));
-  if (!t)
-    return SD_ENOMEM;
-  for (int i = 0; i < n; i++)
-    for (int r = 0; r < nrhs; r++)
-      t[(size_t)r * n + i] = f->cs[i] * B[(size_t)i * nrhs + r];
-  dgetrs_("T", &n, &nrhs, f->a, &n, f->ipiv, t, &n, &info, 1);
-  for (int i = 0; i < n; i++)
-    for (int r = 0; r < nrhs; r++)
-      B[(size_t)i * nrhs + r] = f->rs[i] * t[(size_t)r * n + i];
-  free(t);
-  return info ? SD_ESING : SD_SUCCESS;
-}
-
 /* the interpolation (nf x nc, row-major) from coarse panels (Gauss nodes of
  * order n on [ca, cb]; exact ones coincide with a fine panel) to the nodes
  * of the fine mesh; its weighted transpose Q = W_c^-1 P^T W_f (nc x nf) */
@@ -153,7 +105,7 @@ typedef struct {
   double *R, *y;          /* R_j (4n x 4n), y_j (4n per right-hand side) */
   double *U, *Lbc, *Lcb;  /* R_j L_CB (4n x 2n), L_BC (2n x 4n), L_CB */
   double *bB, *Pcb;       /* b on B (2n per right-hand side), P_cb (6n x 4n) */
-  lu_t S;                 /* the Schur complement (2n) */
+  sd_lu *S;               /* the Schur complement (2n) */
 } level_t;
 
 struct sd_compress {
@@ -161,7 +113,7 @@ struct sd_compress {
   int n, J;
   size_t c0, i0;     /* first dry panel; d_j = ub[c0 + i0 + j] */
   level_t *lev;      /* j = 1 .. J-1 */
-  lu_t Z;            /* M_1, the direct zone */
+  sd_lu *Z;          /* M_1, the direct zone */
   int nr;            /* right-hand sides: b, and the singular column */
   double *P1, *bZ;   /* P_1 (nZ x 4n), b_1 */
   size_t z0, nZ;     /* fine nodes of the direct zone */
@@ -242,10 +194,10 @@ void sd_compress_free(sd_compress *c)
     level_t *l = &c->lev[j];
     free(l->R); free(l->y); free(l->U); free(l->Lbc); free(l->Lcb);
     free(l->bB); free(l->Pcb);
-    lu_free(&l->S);
+    sd_lu_free(l->S);
   }
   free(c->lev);
-  lu_free(&c->Z);
+  sd_lu_free(c->Z);
   free(c->P1); free(c->bZ); free(c->RJ); free(c->yJ); free(c->bf);
   free(c);
 }
@@ -337,24 +289,22 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   }
   if (!lm)
     goto done;
-  A = malloc((size_t)nZ * nZ * sizeof(double));
+  c->Z = sd_lu_alloc(nZ);
   c->bZ = malloc((size_t)nr * nZ * sizeof(double));
   c->P1 = malloc((size_t)nZ * n4 * sizeof(double));
   Q = malloc((size_t)nZ * n4 * sizeof(double) + (size_t)n6 * n4 * sizeof(double));
   R = malloc((size_t)nZ * (n4 + nr) * sizeof(double));
   c->RJ = malloc((size_t)n4 * n4 * sizeof(double));
   c->yJ = malloc((size_t)nr * n4 * sizeof(double));
-  if (!A || !c->bZ || !c->P1 || !Q || !R || !c->RJ || !c->yJ)
+  if (!c->Z || !c->bZ || !c->P1 || !Q || !R || !c->RJ || !c->yJ)
     goto done;
   for (int r = 0; r < nr; r++)
     memcpy(c->bZ + (size_t)r * nZ, c->bf + r * N + c->z0, c->nZ * sizeof(double));
-  if ((status = sd_assemble_mesh(ctx, lm, A, NULL)))
+  if ((status = sd_assemble_mesh(ctx, lm, c->Z->a, NULL)))
     goto done;
   c_panels(dist(m, c0, i0), dist(m, c0, i0 + 1), ca, cb);
   prolongation(lm, 4, ca, cb, rule, c->P1, Q);
-  status = lu_factor(&c->Z, A, nZ);
-  A = NULL; /* owned by the factor */
-  if (status)
+  if ((status = sd_lu_factor(c->Z)))
     goto done;
   /* M_1^-1 [P_1, b_1], then Q_1 of it: R_1 and y_1 */
   int w = n4 + nr;
@@ -363,7 +313,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     for (int r = 0; r < nr; r++)
       R[(size_t)i * w + n4 + r] = c->bZ[(size_t)r * nZ + i];
   }
-  if ((status = lu_solve(&c->Z, R, w)))
+  if ((status = sd_lu_solve(c->Z, R, w)))
     goto done;
   status = SD_ENOMEM;
   if (!(Ry = malloc((size_t)n4 * w * sizeof(double))))
@@ -413,22 +363,19 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     l->Lcb = malloc((size_t)n4 * n2 * sizeof(double));
     l->bB = malloc((size_t)nr * n2 * sizeof(double));
     l->Pcb = malloc((size_t)n6 * n4 * sizeof(double));
-    double *Sm = malloc((size_t)n2 * n2 * sizeof(double));
+    l->S = sd_lu_alloc(n2);
     if (!lm || !c->RJ || !c->yJ || !l->U || !l->Lbc || !l->Lcb || !l->bB ||
-        !l->Pcb || !Sm) {
-      free(Sm);
+        !l->Pcb || !l->S)
       goto done;
-    }
+    double *Sm = l->S->a;
     if (H && dm == 0.5 * d && dp == 2.0 * d) {
       status = plane_level_rows(lm, ctx, d, !cached, H, Rn, A);
       cached = 1;
     } else {
       status = sd_assemble_mesh(ctx, lm, A, NULL);
     }
-    if (status) {
-      free(Sm);
+    if (status)
       goto done;
-    }
     for (int r = 0; r < nr; r++) {
       memcpy(l->bB + r * n2, c->bf + r * N + m->start[c0 - 2 - i0 - j], n * sizeof(double));
       memcpy(l->bB + r * n2 + n, c->bf + r * N + m->start[c0 + i0 + j + 1], n * sizeof(double));
@@ -447,13 +394,12 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     mm(n2, n2, n4, l->Lbc, l->U, -1.0, Sm); /* L_BC U - L_BB */
     for (int r = 0; r < n2 * n2; r++)
       Sm[r] = -Sm[r]; /* S = L_BB - L_BC U */
-    status = lu_factor(&l->S, Sm, n2);
-    if (status)
+    if ((status = sd_lu_factor(l->S)))
       goto done;
     /* V = S^-1 L_BC R_j (2n x 4n), in Rb's B rows */
     double *V = X; /* scratch */
     mm(n2, n4, n4, l->Lbc, l->R, 0.0, V);
-    if ((status = lu_solve(&l->S, V, n4)))
+    if ((status = sd_lu_solve(l->S, V, n4)))
       goto done;
     /* R_b in C + B order (rows and columns: C 0..4n-1, B 4n..6n-1) */
     double *RbCC = Rb;
@@ -471,7 +417,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     mm(n4, n4, n2, l->U, V, 0.0, tmp);
     for (int r = 0; r < n2 * n2; r++)
       Si[r] = (r / n2 == r % n2) ? 1.0 : 0.0;
-    if ((status = lu_solve(&l->S, Si, n2))) {
+    if ((status = sd_lu_solve(l->S, Si, n2))) {
       free(tmp); free(Si); free(US);
       goto done;
     }
@@ -501,7 +447,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
           s -= l->Lbc[(size_t)r * n4 + q] * yj[q];
         y6[n4 + r] = s;
       }
-      if ((status = lu_solve(&l->S, y6 + n4, 1)))
+      if ((status = sd_lu_solve(l->S, y6 + n4, 1)))
         goto done;
       for (int r = 0; r < n4; r++) {
         double s = yj[r];
@@ -592,7 +538,7 @@ static int reconstruct(const sd_compress *c, const double *eJ, int t,
         s -= l->Lbc[(size_t)r * n4 + q] * yC[q];
       pB[r] = s;
     }
-    if ((status = lu_solve(&l->S, pB, 1)))
+    if ((status = sd_lu_solve(l->S, pB, 1)))
       return status;
     size_t wet = m->start[c0 - 2 - i0 - j], dry = m->start[c0 + i0 + j + 1];
     memcpy(p + wet, pB, n * sizeof(double));
@@ -613,7 +559,7 @@ static int reconstruct(const sd_compress *c, const double *eJ, int t,
       s -= c->P1[(size_t)i * n4 + q] * e[q];
     z[i] = s;
   }
-  return lu_solve(&c->Z, z, 1);
+  return sd_lu_solve(c->Z, z, 1);
 }
 
 int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,

@@ -1,8 +1,9 @@
 /* dense.c: the dense direct solve shared by the linear and nonlinear
  * solves, the compression and the sparse path: the system workspace,
  * row and column equilibration, LAPACK LU with a reciprocal condition
- * estimate, and iterative refinement with residuals in long double.  Calls
- * nothing of softdrop's but this header.
+ * estimate, and iterative refinement with residuals in long double; and
+ * the small equilibrated LU object (sd_lu) the compression keeps for its
+ * blocks.  Calls nothing of softdrop's but this header.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -156,3 +157,58 @@ int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
   return sd_dense_resolve(Amat, b, M, sws, corr); /* dgecon is done with work */
 }
 
+
+sd_lu *sd_lu_alloc(int n)
+{
+  sd_lu *lu = calloc(1, sizeof *lu);
+  if (!lu)
+    return NULL;
+  lu->n = n;
+  lu->a = malloc((size_t)n * n * sizeof(double));
+  lu->rs = malloc(n * sizeof(double));
+  lu->cs = malloc(n * sizeof(double));
+  lu->ipiv = malloc(n * sizeof(int));
+  if (!lu->a || !lu->rs || !lu->cs || !lu->ipiv) {
+    sd_lu_free(lu);
+    return NULL;
+  }
+  return lu;
+}
+
+void sd_lu_free(sd_lu *lu)
+{
+  if (!lu)
+    return;
+  free(lu->a); free(lu->rs); free(lu->cs); free(lu->ipiv);
+  free(lu);
+}
+
+/* row and column equilibration (sd_equilibrate), then LU (dgetrf) of the
+ * equilibrated matrix in place */
+int sd_lu_factor(sd_lu *lu)
+{
+  int n = lu->n, info = 0;
+  if (sd_equilibrate(lu->a, n, lu->rs, lu->cs))
+    return SD_ESING;
+  dgetrf_(&n, &n, lu->a, &n, lu->ipiv, &info);
+  return info ? SD_ESING : SD_SUCCESS;
+}
+
+/* B := A^-1 B: A~ Y = cs B with the factors (A row-stored, so LAPACK's
+ * transpose), B = rs Y */
+int sd_lu_solve(const sd_lu *lu, double *B, int nrhs)
+{
+  int n = lu->n, info = 0;
+  double *t = malloc((size_t)n * nrhs * sizeof(double));
+  if (!t)
+    return SD_ENOMEM;
+  for (int i = 0; i < n; i++)
+    for (int r = 0; r < nrhs; r++)
+      t[(size_t)r * n + i] = lu->cs[i] * B[(size_t)i * nrhs + r];
+  dgetrs_("T", &n, &nrhs, lu->a, &n, lu->ipiv, t, &n, &info, 1);
+  for (int i = 0; i < n; i++)
+    for (int r = 0; r < nrhs; r++)
+      B[(size_t)i * nrhs + r] = lu->rs[i] * t[(size_t)r * n + i];
+  free(t);
+  return info ? SD_ESING : SD_SUCCESS;
+}

@@ -25,4 +25,19 @@ int sd_dense_resolve(const double *Amat, double *b, int M,
                      sd_system_workspace *sws, double *corr);
 /* equilibration in place (A~_ij = cs_i a_ij rs_j), for both paths */
 int sd_equilibrate(double *Amat, int M, double *rs, double *cs);
+
+/* An equilibrated LU of a row-stored n x n matrix kept for later solves
+ * (the compression's small blocks): fill a, factor it in place, then
+ * solve for any number of right-hand sides.  No refinement. */
+typedef struct {
+  int n;
+  double *a;       /* the matrix; its LU factors after sd_lu_factor */
+  double *rs, *cs; /* the equilibration */
+  int *ipiv;
+} sd_lu;
+sd_lu *sd_lu_alloc(int n);
+void sd_lu_free(sd_lu *lu);
+int sd_lu_factor(sd_lu *lu);
+/* B (row-stored, n x nrhs) := A^-1 B */
+int sd_lu_solve(const sd_lu *lu, double *B, int nrhs);
 #endif
