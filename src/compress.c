@@ -564,13 +564,12 @@ static int reconstruct(const sd_compress *c, const double *eJ, int t,
 
 int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
                       sd_system_workspace *sws, double *p, double *dp,
-                      double *alpha, double *rcond, double *seconds_assembly,
-                      double *seconds_factor)
+                      double *alpha, double *rcond, sd_stats *stats)
 {
   const sd_mesh *m = c->mesh;
   int n = c->n, n4 = 4 * n, nr = c->nr;
   size_t c0 = c->c0, dJ = c->i0 + c->J, np = m->npanels, N = m->n;
-  double t0 = sd_clock();
+  sd_stats_begin(stats);
   int status = compress_levels(c, ctx);
   if (status)
     return status;
@@ -627,8 +626,7 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
     for (int q = 0; q < n4; q++)
       row[oc + q] = r == q ? 1.0 : 0.0;
   }
-  *seconds_assembly = sd_clock() - t0;
-  *seconds_factor = 0.0;
+  sd_stats_end(stats, SD_STAT_ASSEMBLY);
   /* one factorization; the singular column (bordered) is a second
    * right-hand side for it */
   for (int t = 0; t < nr; t++) {
@@ -637,10 +635,10 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
     memcpy(b, bf, oc * sizeof(double));
     memcpy(b + oc + n4, bf + odry, (Nc - oc - n4) * sizeof(double));
     memcpy(b + oc, c->yJ + (size_t)t * n4, n4 * sizeof(double));
-    t0 = sd_clock();
+    sd_stats_begin(stats);
     status = t ? sd_dense_resolve(A, b, (int)Nc, sws, corr)
                : sd_dense_solve(A, b, (int)Nc, sws, rcond, corr);
-    *seconds_factor += sd_clock() - t0;
+    sd_stats_end(stats, SD_STAT_FACTOR);
     if (status)
       goto done;
     /* the outside's field in zone J, then the zone's fine traction (and

@@ -9,7 +9,6 @@
  */
 #include <math.h>
 #include <stdlib.h>
-#include <time.h>
 #include "softdrop.h"
 #include "internal.h"
 
@@ -109,6 +108,8 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   }
   sd_solution *sol = sd_solution_alloc(mesh);
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+  sd_stats stats; /* where the linear solve's time went */
+  sd_stats_reset(&stats);
   int status = SD_ENOMEM;
   res->stage = "allocation";
   if (!sol || !ws)
@@ -123,7 +124,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
     res->newton_total = rep.total;
   } else {
     res->stage = "assembly and LU solve of the traction";
-    status = sd_solve_linear(scene, sol, sws);
+    status = sd_solve_linear(scene, sol, sws, &stats);
     if (status)
       goto done;
   }
@@ -140,8 +141,11 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   res->nodes = mesh->n;
   res->rcond = sol->rcond;
   res->nonzeros = sol->nonzeros;
-  res->seconds_assembly = sol->seconds_assembly;
-  res->seconds_factor = sol->seconds_factor;
+  /* the nonlinear solve still times itself into the solution */
+  res->seconds_assembly = scene->nonlinear ? sol->seconds_assembly
+                                           : stats.seconds[SD_STAT_ASSEMBLY];
+  res->seconds_factor = scene->nonlinear ? sol->seconds_factor
+                                         : stats.seconds[SD_STAT_FACTOR];
   /* every reported number finite, or the solve failed (a Young's angle of
    * 1e-6 deg gave theta = 0 and F_gamma = 0/0, printed as -nan, exit 0) */
   int axi = scene->geometry == SD_GEOMETRY_AXI;

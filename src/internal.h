@@ -134,7 +134,9 @@ typedef struct {
   double rcond;        /* reciprocal condition estimate after equilibration */
   double *dp;          /* the last refinement correction of p and alpha
                           (N + 1): what the rounding of the solve cost */
-  double seconds_assembly, seconds_factor; /* where the time went */
+  double seconds_assembly, seconds_factor; /* where the time went: written
+                          by the nonlinear solve only (the linear solve
+                          records into the caller's sd_stats) */
   size_t nonzeros;     /* entries kept in the factored matrix (dense: N^2) */
   int refinements;     /* sparse path: refinement steps against the full matrix */
   size_t unknowns;     /* of the solved system (compressed: fewer than the nodes) */
@@ -147,9 +149,10 @@ void sd_solution_free(sd_solution *sol);
 
 
 /* Assemble P + (3 S G / 2) Hilb[p] = F, factor (LAPACK LU with
- * equilibration) and solve, in ws (NULL: a temporary one). */
+ * equilibration) and solve, in ws (NULL: a temporary one); the time of
+ * the assembly and of the factorization added to stats (may be NULL). */
 int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
-                    sd_system_workspace *ws);
+                    sd_system_workspace *ws, sd_stats *stats);
 
 double sd_line_force_cumulative(double u, double width); /* F(x), x = 1 + u */
 double sd_line_force(double u, double width);            /* f(x) */

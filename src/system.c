@@ -72,7 +72,7 @@ size_t sd_system_size(const sd_scene *scene, const sd_mesh *mesh)
 }
 
 int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
-                    sd_system_workspace *sws)
+                    sd_system_workspace *sws, sd_stats *stats)
 {
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
@@ -110,7 +110,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     double alpha = 0.0;
     sol->dp[N] = 0.0;
     status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &alpha, &sol->rcond,
-                               &sol->seconds_assembly, &sol->seconds_factor);
+                               stats);
     if (status)
       goto done;
     if (bordered)
@@ -119,7 +119,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     goto finish;
   }
   double *Amat = sws->Amat, *b = sws->b;
-  double t0 = sd_clock();
+  sd_stats_begin(stats);
   status = sd_assemble_rows(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
                     &sol->sing, &sol->lens, Amat, NULL, b, scol, M);
   if (!status && bordered) {
@@ -131,10 +131,10 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     status = sd_continuity_row(mesh, last);
     b[N] = 0.0;
   }
-  sol->seconds_assembly = sd_clock() - t0;
-  t0 = sd_clock();
+  sd_stats_end(stats, SD_STAT_ASSEMBLY);
   if (status)
     goto done;
+  sd_stats_begin(stats);
   if (!bordered && sd_assembly_choice(scene, N) == SD_ASSEMBLY_SPARSE) {
     status = sd_sparse_solve(Amat, b, M, scene->tol, sws, &sol->rcond,
                              sol->dp, &sol->nonzeros, &sol->refinements);
@@ -142,7 +142,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     status = sd_dense_solve(Amat, b, M, sws, &sol->rcond, sol->dp);
     sol->nonzeros = Nb * Nb;
   }
-  sol->seconds_factor = sd_clock() - t0;
+  sd_stats_end(stats, SD_STAT_FACTOR);
   if (status)
     goto done;
   memcpy(sol->p, b, N * sizeof(double));

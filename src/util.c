@@ -1,5 +1,6 @@
-/* util.c: the bottom layer: a monotonic clock for the timings the
- * solves report. */
+/* util.c: the bottom layer: the monotonic clock, and the stats record
+ * (sd_stats) through which the numerical routines report the time of
+ * their phases without reading a clock themselves. */
 #include <time.h>
 #include "util.h"
 
@@ -10,3 +11,23 @@ double sd_clock(void)
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+void sd_stats_reset(sd_stats *st)
+{
+  if (!st)
+    return;
+  for (int i = 0; i < SD_STAT_PHASES; i++)
+    st->seconds[i] = 0.0;
+  st->mark = 0.0;
+}
+
+void sd_stats_begin(sd_stats *st)
+{
+  if (st)
+    st->mark = sd_clock();
+}
+
+void sd_stats_end(sd_stats *st, int phase)
+{
+  if (st && phase >= 0 && phase < SD_STAT_PHASES)
+    st->seconds[phase] += sd_clock() - st->mark;
+}

@@ -3,4 +3,17 @@
 #ifndef SD_UTIL_H
 #define SD_UTIL_H
 double sd_clock(void); /* monotonic seconds */
+
+/* Where a solve's time went, like SuiteSparse's Info arrays: the caller
+ * owns it and passes it in, the numerical routines only mark where a
+ * phase begins and ends (sd_stats_begin, sd_stats_end), and the clock is
+ * read here.  Every function takes NULL (nothing recorded). */
+enum { SD_STAT_ASSEMBLY, SD_STAT_FACTOR, SD_STAT_PHASES };
+typedef struct {
+  double seconds[SD_STAT_PHASES]; /* per phase, summed over its calls */
+  double mark;                    /* the clock when the open phase began */
+} sd_stats;
+void sd_stats_reset(sd_stats *st);            /* every phase to 0 */
+void sd_stats_begin(sd_stats *st);            /* a phase begins now */
+void sd_stats_end(sd_stats *st, int phase);   /* ... and ends: its time added */
 #endif
