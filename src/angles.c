@@ -46,9 +46,9 @@ static int theta_solve(double G_wet, double G_dry, double m_wet,
 int sd_theta_solve_tensions(double G_wet, double G_dry, double m_wet,
                             double m_dry, double *theta)
 {
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_error_handler_t *old = sd_gsl_quiet_begin();
   int status = theta_solve(G_wet, G_dry, m_wet, m_dry, theta);
-  gsl_set_error_handler(old);
+  sd_gsl_quiet_end(old);
   return status;
 }
 

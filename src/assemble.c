@@ -186,7 +186,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
   int need_q = axi && b && (sg->alpha != 0.0 || scol);
   /* once, before the threads: failures come back as codes; the caller's
    * handler is back when the rows are done */
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_error_handler_t *old = sd_gsl_quiet_begin();
 #pragma omp parallel if (N > 400 && sd_threads_fit(2))
   {
     sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
@@ -208,7 +208,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
       gsl_integration_workspace_free(qw);
     sd_kernel_workspace_free(ws);
   }
-  gsl_set_error_handler(old);
+  sd_gsl_quiet_end(old);
   return status;
 }
 

@@ -253,7 +253,7 @@ int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
   hk h;
   if (hk_scene(scene, 0, &h))
     return SD_EINVAL;
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_error_handler_t *old = sd_gsl_quiet_begin();
   int gauss = scene->width > 0.0;
   /* the traction transform e J0(k) - 2 J1(k)/k times the response */
   const term t0[] = {{1.0, gauss, 0, 0, -1}, {-2.0, 0, -1, 1, -1}};
@@ -282,7 +282,7 @@ int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
   double half_jump = scene->width > 0.0 ? 0.0 : 0.5 / h.G;
   *m_wet = mean + half_jump;
   *m_dry = mean - half_jump;
-  gsl_set_error_handler(old);
+  sd_gsl_quiet_end(old);
   return status;
 }
 
@@ -295,7 +295,7 @@ int sd_hankel_energies(const sd_scene *scene, double *F_el1, double *F_S1)
   hk h;
   if (hk_scene(scene, 1, &h))
     return SD_EINVAL;
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_error_handler_t *old = sd_gsl_quiet_begin();
   int g = scene->width > 0.0;
   /* ft^2 = e^2 J0^2 - 4 e J0 J1 / k + 4 J1^2 / k^2, and k ft^2 */
   const term te[] = {{1.0, 2 * g, 0, 0, 0}, {-4.0, g, -1, 0, 1}, {4.0, 0, -2, 1, 1}};
@@ -309,6 +309,6 @@ int sd_hankel_energies(const sd_scene *scene, double *F_el1, double *F_S1)
     status = st;
   *F_el1 = M_PI * ve;
   *F_S1 = M_PI * h.G * 1.5 * h.S * vs;
-  gsl_set_error_handler(old);
+  sd_gsl_quiet_end(old);
   return status;
 }

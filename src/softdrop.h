@@ -20,9 +20,16 @@
  * sd_solve_scene, sd_solve_profile and sd_sweep may run in several threads
  * at once on different scenes and results, with two limits that come from
  * the libraries underneath: GSL has one error handler for the whole
- * process, which every call switches off and restores on return, so a
- * program calling from several threads switches it off itself first
- * (gsl_set_error_handler_off()) and restores it after; and FFTW's
+ * process (a global, not per thread), which every call saves, switches
+ * off and restores on return.  Calls in several threads at once
+ * interleave those writes: one thread can restore the caller's handler
+ * while another is still inside (a GSL error there then reaches it, and
+ * GSL's default handler aborts), or save another's "off" and leave it in
+ * place.  So a program calling from several threads switches it off
+ * itself first (gsl_set_error_handler_off()), before the threads start,
+ * and restores it after they end: the calls then only write "off" over
+ * "off".  The library's own threads (the parallel assembly) never touch
+ * it.  And FFTW's
  * planner, which is not thread-safe, is entered by one thread at a time
  * (an OpenMP critical section named sd_fftw_planner), so a program that
  * makes FFTW plans of its own in other threads meanwhile wraps them in the

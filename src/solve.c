@@ -31,7 +31,7 @@ static int solve_fft_auto(const sd_scene *scene, sd_result *r)
 static int solve_any(const sd_scene *scene, sd_result *r, sd_solution **sol,
                      sd_mesh **mesh)
 {
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_error_handler_t *old = sd_gsl_quiet_begin();
   sd_result_reset(r);
   int st = sd_scene_validate(scene, r);
   if (st) {
@@ -54,7 +54,7 @@ static int solve_any(const sd_scene *scene, sd_result *r, sd_solution **sol,
     sd_mesh_free(m);
   }
   sd_result_describe(scene, st, r);
-  gsl_set_error_handler(old);
+  sd_gsl_quiet_end(old);
   return st;
 }
 

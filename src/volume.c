@@ -131,7 +131,7 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
 {
   if (sol) *sol = NULL;
   if (mesh) *mesh = NULL;
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_error_handler_t *old = sd_gsl_quiet_begin();
   sd_result_reset(res);
   sd_scene s0 = *scene;
   s0.fixed_volume = 1;
@@ -139,6 +139,6 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *res,
   if (!status)
     status = fixed_volume(scene, res, sol, mesh);
   sd_result_describe(scene, status, res);
-  gsl_set_error_handler(old);
+  sd_gsl_quiet_end(old);
   return status;
 }
