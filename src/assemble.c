@@ -30,17 +30,17 @@ static void split_kernel_part(double *Kmat, size_t at, double *a, size_t n)
 }
 
 /* the running integral P(X) = Int_0^X p (or Q = Int_0^r p s ds, axi) on
- * panel j of a row whose node X lies in panel pi: whole panels before it,
- * part of its own, nothing after */
-static void add_running(const sd_mesh *mesh, size_t j, size_t pi, double X,
+ * panel j of a row whose node X lies in panel own_panel: whole panels
+ * before it, part of its own, nothing after */
+static void add_running(const sd_mesh *mesh, size_t j, size_t own_panel, double X,
                         int axi, double *a, double *r, sd_kernel_workspace *ws)
 {
   size_t n = mesh->prule[j]->order, o = mesh->start[j];
   const double *u = mesh->u + o, *w = mesh->w + o;
-  if (j < pi) {
+  if (j < own_panel) {
     for (size_t m = 0; m < n; m++)
       a[m] += w[m] * (axi ? 1.0 + u[m] : 1.0);
-  } else if (j == pi) {
+  } else if (j == own_panel) {
     sd_kernel_running_weights(mesh, j, X, r, ws);
     for (size_t m = 0; m < n; m++)
       a[m] += r[m] * (axi ? 1.0 + u[m] : 1.0);
@@ -50,10 +50,10 @@ static void add_running(const sd_mesh *mesh, size_t j, size_t pi, double X,
 /* the panel that holds node i */
 static size_t node_panel(const sd_mesh *mesh, size_t i)
 {
-  size_t pi = 0;
-  while (i >= mesh->start[pi + 1])
-    pi++;
-  return pi;
+  size_t panel = 0;
+  while (i >= mesh->start[panel + 1])
+    panel++;
+  return panel;
 }
 
 /* Row i of the collocation matrix is stored contiguously: Amat[i*M + col],
@@ -73,43 +73,43 @@ typedef struct {
 /* row i's entry of the split-off singular column (assemble: scol), if
  * asked for: its running-integral and kernel parts apart with Kmat, else
  * their sum */
-static void singular_column(const rows_job *jb, size_t i, double run, double ker)
+static void singular_column(const rows_job *job, size_t i, double run, double ker)
 {
-  if (!jb->scol)
+  if (!job->scol)
     return;
-  if (jb->Kmat) {
-    jb->scol[i] = run;
-    jb->scol[jb->mesh->n + i] = ker;
+  if (job->Kmat) {
+    job->scol[i] = run;
+    job->scol[job->mesh->n + i] = ker;
   } else {
-    jb->scol[i] = run + ker;
+    job->scol[i] = run + ker;
   }
 }
 
 /* Axisymmetric row i: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
  * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
-static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *qw)
+static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void *qw)
 {
-  const sd_mesh *mesh = jb->mesh;
-  const sd_singular *sg = jb->sg;
-  size_t np = mesh->npanels, pi = node_panel(mesh, i);
-  int M = jb->M, status = SD_SUCCESS;
+  const sd_mesh *mesh = job->mesh;
+  const sd_singular *sg = job->sg;
+  size_t np = mesh->npanels, own_panel = node_panel(mesh, i);
+  int M = job->M, status = SD_SUCCESS;
   double dg[SD_MAX_ORDER], r[SD_MAX_ORDER];
   double X = mesh->u[i], x = 1.0 + X;
-  double gs = (X < 0.0 ? jb->k_wet : jb->k_dry) / 1.5;
-  double *row = jb->Amat ? jb->Amat + (size_t)M * i : NULL;
-  for (size_t j = 0; jb->Amat && j < np; j++) {
+  double gs = (X < 0.0 ? job->k_wet : job->k_dry) / 1.5;
+  double *row = job->Amat ? job->Amat + (size_t)M * i : NULL;
+  for (size_t j = 0; job->Amat && j < np; j++) {
     size_t n = mesh->prule[j]->order, o = mesh->start[j];
     double *a = row + o;
     sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
     for (size_t m = 0; m < n; m++)
       a[m] = -gs * x * dg[m];
-    split_kernel_part(jb->Kmat, (size_t)M * i + o, a, n);
-    add_running(mesh, j, pi, X, 1, a, r, ws);
+    split_kernel_part(job->Kmat, (size_t)M * i + o, a, n);
+    add_running(mesh, j, own_panel, X, 1, a, r, ws);
   }
-  if (!jb->b)
+  if (!job->b)
     return status;
-  jb->b[i] = sd_line_force_cumulative_axi(X, jb->width);
-  if (sg->alpha != 0.0 || jb->scol) {
+  job->b[i] = sd_line_force_cumulative_axi(X, job->width);
+  if (sg->alpha != 0.0 || job->scol) {
     /* the split-off singular traction alpha s(r - 1) moves to the right;
      * a quadrature that misses its tolerance fails the solve: the
      * right-hand side would be wrong, not just less accurate */
@@ -117,58 +117,58 @@ static int axi_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws, void *
     if (sd_singular_transforms_axi(sg, X, NULL, &D, qw))
       status = SD_EMAXITER;
     double run = sd_singular_running_axi(sg, X), ker = -gs * x * D;
-    jb->b[i] -= sg->alpha * (run + ker);
-    singular_column(jb, i, run, ker);
+    job->b[i] -= sg->alpha * (run + ker);
+    singular_column(job, i, run, ker);
   }
-  if (jb->lens && jb->lens->on)
-    jb->b[i] -= sd_lens_forcing(jb->lens, X, 1.5 * gs);
+  if (job->lens && job->lens->on)
+    job->b[i] -= sd_lens_forcing(job->lens, X, 1.5 * gs);
   return status;
 }
 
 /* 2D row i: P(x) + k Hilb[p](x) = F(x), with the even image; panel pairs
  * far from both the target and its image take a fused loop */
-static int plane_row(const rows_job *jb, size_t i, sd_kernel_workspace *ws)
+static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws)
 {
-  const sd_mesh *mesh = jb->mesh;
-  const sd_singular *sg = jb->sg;
-  size_t np = mesh->npanels, pi = node_panel(mesh, i);
-  int M = jb->M;
+  const sd_mesh *mesh = job->mesh;
+  const sd_singular *sg = job->sg;
+  size_t np = mesh->npanels, own_panel = node_panel(mesh, i);
+  int M = job->M;
   double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
   double X = mesh->u[i], Ximg = -2.0 - X;
   /* the solid tension, and so k = 3 S G / 2, of the side the node is on */
-  double k = X < 0.0 ? jb->k_wet : jb->k_dry, kp = k / M_PI;
-  double *row = jb->Amat ? jb->Amat + (size_t)M * i : NULL;
-  for (size_t j = 0; jb->Amat && j < np; j++) {
+  double k = X < 0.0 ? job->k_wet : job->k_dry, k_over_pi = k / M_PI;
+  double *row = job->Amat ? job->Amat + (size_t)M * i : NULL;
+  for (size_t j = 0; job->Amat && j < np; j++) {
     size_t n = mesh->prule[j]->order, o = mesh->start[j];
     double *a = row + o;
     const double *u = mesh->u + o, *w = mesh->w + o;
     double len = mesh->ub[j] - mesh->ua[j];
-    double dx = X > mesh->ub[j] ? X - mesh->ub[j] : mesh->ua[j] - X;
-    double di = mesh->ua[j] - Ximg; /* the image lies at x <= 0 */
-    if (dx >= len && di >= len) {
+    double gap = X > mesh->ub[j] ? X - mesh->ub[j] : mesh->ua[j] - X;
+    double gap_image = mesh->ua[j] - Ximg; /* the image lies at x <= 0 */
+    if (gap >= len && gap_image >= len) {
       /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
       for (size_t m = 0; m < n; m++)
-        a[m] = kp * w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m]));
+        a[m] = k_over_pi * w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m]));
     } else {
       sd_kernel_panel_weights(mesh, j, X, c, NULL, ws);
       for (size_t m = 0; m < n; m++)
-        a[m] = kp * c[m];
+        a[m] = k_over_pi * c[m];
       sd_kernel_panel_weights(mesh, j, Ximg, c, NULL, ws);
       for (size_t m = 0; m < n; m++)
-        a[m] -= kp * c[m];
+        a[m] -= k_over_pi * c[m];
     }
-    split_kernel_part(jb->Kmat, (size_t)M * i + o, a, n);
-    add_running(mesh, j, pi, X, 0, a, r, ws);
+    split_kernel_part(job->Kmat, (size_t)M * i + o, a, n);
+    add_running(mesh, j, own_panel, X, 0, a, r, ws);
   }
-  if (!jb->b)
+  if (!job->b)
     return SD_SUCCESS;
-  int sing = sg->alpha != 0.0 || jb->scol;
+  int sing = sg->alpha != 0.0 || job->scol;
   double run = sing ? sd_singular_running(sg, X) : 0.0;
   double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
-  jb->b[i] = sd_line_force_cumulative(X, jb->width) - sg->alpha * (run + ker);
-  if (jb->lens && jb->lens->on) /* the lens traction, cut at the mesh's end */
-    jb->b[i] -= sd_lens_forcing(jb->lens, X, k) - k * sd_lens_tail_hilbert(jb->lens, X);
-  singular_column(jb, i, run, ker);
+  job->b[i] = sd_line_force_cumulative(X, job->width) - sg->alpha * (run + ker);
+  if (job->lens && job->lens->on) /* the lens traction, cut at the mesh's end */
+    job->b[i] -= sd_lens_forcing(job->lens, X, k) - k * sd_lens_tail_hilbert(job->lens, X);
+  singular_column(job, i, run, ker);
   return SD_SUCCESS;
 }
 
@@ -180,7 +180,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
                      const sd_singular *sg, const sd_lens *lens, double *Amat,
                      double *Kmat, double *b, double *scol, int M)
 {
-  rows_job jb = {mesh, axi, k_wet, k_dry, width, sg, lens, Amat, Kmat, b, scol, M};
+  rows_job job = {mesh, axi, k_wet, k_dry, width, sg, lens, Amat, Kmat, b, scol, M};
   long N = (long)mesh->n;
   int status = SD_SUCCESS;
   int need_q = axi && b && (sg->alpha != 0.0 || scol);
@@ -196,7 +196,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
     for (long i = 0; i < N; i++) {
       if (mine)
         continue;
-      int st = axi ? axi_row(&jb, (size_t)i, ws, qw) : plane_row(&jb, (size_t)i, ws);
+      int st = axi ? axi_row(&job, (size_t)i, ws, qw) : plane_row(&job, (size_t)i, ws);
       if (st)
         mine = st;
     }

@@ -84,12 +84,12 @@ static void prolongation(const sd_mesh *fine, int ncp, const double *ca,
 
 /* the four panels of C_j: [-d_j, -d_{j-1}], [-d_{j-1}, 0], [0, d_{j-1}],
  * [d_{j-1}, d_j]; and the six of C_j + B */
-static void c_panels(double dm, double d, double *a, double *b)
+static void c_panels(double d_in, double d_out, double *a, double *b)
 {
-  a[0] = -d;  b[0] = -dm;
-  a[1] = -dm; b[1] = 0.0;
-  a[2] = 0.0; b[2] = dm;
-  a[3] = dm;  b[3] = d;
+  a[0] = -d_out; b[0] = -d_in;
+  a[1] = -d_in;  b[1] = 0.0;
+  a[2] = 0.0;    b[2] = d_in;
+  a[3] = d_in;   b[3] = d_out;
 }
 
 static sd_mesh *panels_mesh(const sd_mesh *donor, int np, const double *a,
@@ -122,7 +122,9 @@ struct sd_compress {
                         the other (N each) */
 };
 
-static double dist(const sd_mesh *m, size_t c0, size_t i)
+/* the breakpoint d_i: the outer end of the i-th panel on the dry side of
+ * the contact line (the panel c0 starts at u = 0) */
+static double dry_breakpoint(const sd_mesh *m, size_t c0, size_t i)
 {
   return m->ub[c0 + i];
 }
@@ -141,7 +143,7 @@ static int find_levels(const sd_mesh *m, int n, size_t *c0_out, size_t *i0_out)
   size_t imax = 0;
   int found = 0;
   for (size_t i = 0; c0 + i + 1 < np && i + 2 <= c0; i++) {
-    double d = dist(m, c0, i);
+    double d = dry_breakpoint(m, c0, i);
     if (d > 0.5)
       break;
     if (m->ua[c0 - 1 - i] != -d || (int)m->prule[c0 + i]->order != n ||
@@ -153,7 +155,7 @@ static int find_levels(const sd_mesh *m, int n, size_t *c0_out, size_t *i0_out)
   if (!found)
     return 0;
   size_t i0 = imax;
-  while (i0 > 0 && dist(m, c0, i0) >= 1.999 * dist(m, c0, i0 - 1))
+  while (i0 > 0 && dry_breakpoint(m, c0, i0) >= 1.999 * dry_breakpoint(m, c0, i0 - 1))
     i0--;
   *c0_out = c0;
   *i0_out = i0;
@@ -229,15 +231,15 @@ static int plane_level_rows(const sd_mesh *lm, const sd_assembly_ctx *ctx,
     double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
     for (size_t i = 0; i < N; i++) {
       double X = lm->u[i];
-      size_t pi = i / lm->prule[0]->order;
+      size_t own_panel = i / lm->prule[0]->order;
       for (size_t j = 0; j < np; j++) {
         size_t n = lm->prule[j]->order, o = lm->start[j];
         sd_kernel_panel_weights(lm, j, X, c, NULL, ws);
-        if (j == pi)
+        if (j == own_panel)
           sd_kernel_running_weights(lm, j, X, r, ws);
         for (size_t m = 0; m < n; m++) {
           H[i * N + o + m] = c[m];
-          Rn[i * N + o + m] = (j < pi ? lm->w[o + m] : (j == pi ? r[m] : 0.0)) / d;
+          Rn[i * N + o + m] = (j < own_panel ? lm->w[o + m] : (j == own_panel ? r[m] : 0.0)) / d;
         }
       }
     }
@@ -302,7 +304,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     memcpy(c->bZ + (size_t)r * nZ, c->bf + r * N + c->z0, c->nZ * sizeof(double));
   if ((status = sd_assemble_mesh(ctx, lm, c->Z->a, NULL)))
     goto done;
-  c_panels(dist(m, c0, i0), dist(m, c0, i0 + 1), ca, cb);
+  c_panels(dry_breakpoint(m, c0, i0), dry_breakpoint(m, c0, i0 + 1), ca, cb);
   prolongation(lm, 4, ca, cb, rule, c->P1, Q);
   if ((status = sd_lu_factor(c->Z)))
     goto done;
@@ -346,9 +348,9 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   }
   for (int j = 1; j < c->J; j++) {
     level_t *l = &c->lev[j];
-    double dm = dist(m, c0, i0 + j - 1), d = dist(m, c0, i0 + j),
-           dp = dist(m, c0, i0 + j + 1);
-    double la[6] = {-dp, -d, -dm, 0.0, dm, d}, lb[6] = {-d, -dm, 0.0, dm, d, dp};
+    double d_in = dry_breakpoint(m, c0, i0 + j - 1), d = dry_breakpoint(m, c0, i0 + j),
+           d_out = dry_breakpoint(m, c0, i0 + j + 1);
+    double la[6] = {-d_out, -d, -d_in, 0.0, d_in, d}, lb[6] = {-d, -d_in, 0.0, d_in, d, d_out};
     status = SD_ENOMEM;
     if (!lm)
       lm = panels_mesh(m, 6, la, lb, n);
@@ -368,7 +370,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
         !l->Pcb || !l->S)
       goto done;
     double *Sm = l->S->a;
-    if (H && dm == 0.5 * d && dp == 2.0 * d) {
+    if (H && d_in == 0.5 * d && d_out == 2.0 * d) {
       status = plane_level_rows(lm, ctx, d, !cached, H, Rn, A);
       cached = 1;
     } else {
@@ -458,7 +460,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
     }
     /* P_cb, Q_cb from C_{j+1} to the local mesh; reorder to C + B */
     double cA[4], cB[4];
-    c_panels(d, dp, cA, cB);
+    c_panels(d, d_out, cA, cB);
     double *Pl = T, *Ql = Q; /* local order (6n x 4n), (4n x 6n) */
     prolongation(lm, 4, cA, cB, rule, Pl, Ql);
     for (int r = 0; r < n6; r++) {
@@ -563,7 +565,7 @@ static int reconstruct(const sd_compress *c, const double *eJ, int t,
 }
 
 int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
-                      sd_system_workspace *sws, double *p, double *dp,
+                      sd_system_workspace *sws, double *p, double *p_corr,
                       double *alpha, double *rcond, sd_stats *stats)
 {
   const sd_mesh *m = c->mesh;
@@ -578,14 +580,14 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   double *ua = malloc(ncp * sizeof(double)), *ub = malloc(ncp * sizeof(double));
   int *ord = malloc(ncp * sizeof(int));
   sd_mesh *cm = NULL;
-  double *McC = NULL, *RM = NULL, *corr = NULL, *ps = NULL, *krow = NULL;
+  double *McC = NULL, *RM = NULL, *x_corr = NULL, *p_sing = NULL, *continuity = NULL;
   status = SD_ENOMEM;
   if (!ua || !ub || !ord)
     goto done;
   for (size_t j = 0; j < nwet; j++) {
     ua[j] = m->ua[j]; ub[j] = m->ub[j]; ord[j] = (int)m->prule[j]->order;
   }
-  c_panels(dist(m, c0, dJ - 1), dist(m, c0, dJ), ua + nwet, ub + nwet);
+  c_panels(dry_breakpoint(m, c0, dJ - 1), dry_breakpoint(m, c0, dJ), ua + nwet, ub + nwet);
   for (size_t j = 0; j < 4; j++)
     ord[nwet + j] = n;
   for (size_t j = 0; j < ndry; j++) {
@@ -604,13 +606,13 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   double *A = sws->Amat, *b = sws->b;
   McC = malloc((size_t)n4 * Nc * sizeof(double));
   RM = malloc((size_t)n4 * Nc * sizeof(double));
-  corr = malloc(Nc * sizeof(double));
+  x_corr = malloc(Nc * sizeof(double));
   if (nr > 1) {
-    ps = malloc(2 * N * sizeof(double)); /* the singular column's solution
-                                            and its correction */
-    krow = calloc(N, sizeof(double));    /* the continuity row */
+    /* the singular column's solution and its correction; the continuity row */
+    p_sing = malloc(2 * N * sizeof(double));
+    continuity = calloc(N, sizeof(double));
   }
-  if (!McC || !RM || !corr || (nr > 1 && (!ps || !krow)))
+  if (!McC || !RM || !x_corr || (nr > 1 && (!p_sing || !continuity)))
     goto done;
   if ((status = sd_assemble_mesh(ctx, cm, A, NULL)))
     goto done;
@@ -630,22 +632,22 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   /* one factorization; the singular column (bordered) is a second
    * right-hand side for it */
   for (int t = 0; t < nr; t++) {
-    double *pt = t ? ps : p, *dpt = t ? ps + N : dp;
+    double *pt = t ? p_sing : p, *pt_corr = t ? p_sing + N : p_corr;
     const double *bf = c->bf + (size_t)t * N;
     memcpy(b, bf, oc * sizeof(double));
     memcpy(b + oc + n4, bf + odry, (Nc - oc - n4) * sizeof(double));
     memcpy(b + oc, c->yJ + (size_t)t * n4, n4 * sizeof(double));
     sd_stats_begin(stats);
-    status = t ? sd_dense_resolve(A, b, (int)Nc, sws, corr)
-               : sd_dense_solve(A, b, (int)Nc, sws, rcond, corr);
+    status = t ? sd_dense_resolve(A, b, (int)Nc, sws, x_corr)
+               : sd_dense_solve(A, b, (int)Nc, sws, rcond, x_corr);
     sd_stats_end(stats, SD_STAT_FACTOR);
     if (status)
       goto done;
     /* the outside's field in zone J, then the zone's fine traction (and
      * the same map for the last refinement correction) */
     for (int pass = 0; pass < 2; pass++) {
-      const double *x = pass ? corr : b;
-      double *out = pass ? dpt : pt;
+      const double *x = pass ? x_corr : b;
+      double *out = pass ? pt_corr : pt;
       double e[4 * SD_MAX_ORDER];
       for (int r = 0; r < n4; r++) {
         double sum = 0.0;
@@ -660,34 +662,34 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
     }
   }
   if (nr > 1) {
-    /* M p + alpha s = b with the continuity row k.p = 0 (system.c): by
-     * linearity p = p_b - alpha p_s, alpha = k.p_b / k.p_s; the correction
+    /* M p + alpha s = b with the continuity row c.p = 0 (system.c): by
+     * linearity p = p_b - alpha p_s, alpha = c.p_b / c.p_s; the correction
      * of alpha follows to first order */
-    if ((status = sd_continuity_row(m, krow)))
+    if ((status = sd_continuity_row(m, continuity)))
       goto done;
-    double kb = 0.0, ks = 0.0, kdb = 0.0, kds = 0.0;
+    double c_pb = 0.0, c_ps = 0.0, c_dpb = 0.0, c_dps = 0.0;
     for (size_t i = 0; i < N; i++) {
-      kb += krow[i] * p[i];
-      ks += krow[i] * ps[i];
-      kdb += krow[i] * dp[i];
-      kds += krow[i] * ps[N + i];
+      c_pb += continuity[i] * p[i];
+      c_ps += continuity[i] * p_sing[i];
+      c_dpb += continuity[i] * p_corr[i];
+      c_dps += continuity[i] * p_sing[N + i];
     }
-    if (!(ks != 0.0)) {
+    if (!(c_ps != 0.0)) {
       status = SD_ESING;
       goto done;
     }
-    double a = kb / ks, da = (kdb - a * kds) / ks;
+    double a = c_pb / c_ps, da = (c_dpb - a * c_dps) / c_ps;
     for (size_t i = 0; i < N; i++) {
-      p[i] -= a * ps[i];
-      dp[i] -= a * ps[N + i] + da * ps[i];
+      p[i] -= a * p_sing[i];
+      p_corr[i] -= a * p_sing[N + i] + da * p_sing[i];
     }
-    dp[N] = da;
+    p_corr[N] = da;
     *alpha = a;
   }
   status = SD_SUCCESS;
 done:
   sd_mesh_free(cm);
-  free(ua); free(ub); free(ord); free(McC); free(RM); free(corr);
-  free(ps); free(krow);
+  free(ua); free(ub); free(ord); free(McC); free(RM); free(x_corr);
+  free(p_sing); free(continuity);
   return status;
 }

@@ -87,38 +87,38 @@ static void residual_extended(const double *A, size_t N, const double *b,
  * equilibration, the pivots and the equilibrated copy of A): refine with
  * the residual of the equilibrated system in long double, y += B~^-T r,
  * until a correction no longer changes y or the corrections stop halving;
- * the last correction goes to corr (may be NULL) */
+ * the last correction goes to last_corr (may be NULL) */
 int sd_dense_resolve(const double *Amat, double *b, int M,
-                     sd_system_workspace *sws, double *corr)
+                     sd_system_workspace *sws, double *last_corr)
 {
   int info = 0, one = 1;
-  double *rs = sws->rs, *cs = sws->cs, *d = sws->work, *bc = sws->bcopy;
-  double last = INFINITY;
+  double *rs = sws->rs, *cs = sws->cs, *correction = sws->work, *rhs = sws->bcopy;
+  double last_max = INFINITY;
   for (int i = 0; i < M; i++)
     b[i] *= cs[i];
-  memcpy(bc, b, (size_t)M * sizeof(double));
+  memcpy(rhs, b, (size_t)M * sizeof(double));
   dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, b, &M, &info, 1);
   if (info != 0)
     return SD_ESING; /* LAPACK refused the factors: the solve failed */
   for (int it = 0; it < 10; it++) {
-    residual_extended(sws->Acopy, (size_t)M, bc, b, d);
-    dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, d, &M, &info, 1);
+    residual_extended(sws->Acopy, (size_t)M, rhs, b, correction);
+    dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, correction, &M, &info, 1);
     if (info != 0)
       return SD_ESING;
-    double yn = 0.0, dn = 0.0;
+    double y_max = 0.0, corr_max = 0.0;
     for (int j = 0; j < M; j++) {
-      b[j] += d[j];
-      yn = fmax(yn, fabs(b[j]));
-      dn = fmax(dn, fabs(d[j]));
+      b[j] += correction[j];
+      y_max = fmax(y_max, fabs(b[j]));
+      corr_max = fmax(corr_max, fabs(correction[j]));
     }
-    if (!(dn > 1e-16 * yn) || !(dn < 0.5 * last))
+    if (!(corr_max > 1e-16 * y_max) || !(corr_max < 0.5 * last_max))
       break;
-    last = dn;
+    last_max = corr_max;
   }
   for (int j = 0; j < M; j++) {
     b[j] *= rs[j];
-    if (corr)
-      corr[j] = rs[j] * d[j];
+    if (last_corr)
+      last_corr[j] = rs[j] * correction[j];
   }
   return SD_SUCCESS;
 }
@@ -134,13 +134,13 @@ int sd_dense_resolve(const double *Amat, double *b, int M,
  * residual's rounding) instead of the cond * 2^-53 of one LU: one LU with
  * partial pivoting alone was measured 1e-9 relative off in h(1) at
  * S = 100, c = 0.01, where the refined answer agrees with the sparse path's
- * to 3e-14.  When corr is not NULL it receives the last correction in the
+ * to 3e-14.  When last_corr is not NULL it receives the last correction in the
  * unknowns of A (N entries): the caller reads from it what the rounding
  * costs its reported numbers (LAPACK's dgerfs bound, eps n / rcond in
  * effect, was 1e-5 for scenes accurate to 1e-12, so a bound cannot serve).
  * A is overwritten; sws gives the scratch. */
 int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
-                   double *rcond, double *corr)
+                   double *rcond, double *last_corr)
 {
   int info = 0;
   double *work = sws->work;
@@ -154,7 +154,7 @@ int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
   dgecon_("1", &M, Amat, &M, &anorm, rcond, work, sws->iwork, &info, 1);
   if (info != 0 || !(*rcond > 0.0))
     return SD_ESING; /* refused, or exactly singular in the estimate */
-  return sd_dense_resolve(Amat, b, M, sws, corr); /* dgecon is done with work */
+  return sd_dense_resolve(Amat, b, M, sws, last_corr); /* dgecon is done with work */
 }
 
 

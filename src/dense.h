@@ -19,10 +19,10 @@ void sd_system_workspace_free(sd_system_workspace *ws);
 
 /* dense equilibrated LU solve of a row-stored matrix (in place) */
 int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
-                   double *rcond, double *corr);
+                   double *rcond, double *last_corr);
 /* another right-hand side for the factors sd_dense_solve left (refined) */
 int sd_dense_resolve(const double *Amat, double *b, int M,
-                     sd_system_workspace *sws, double *corr);
+                     sd_system_workspace *sws, double *last_corr);
 /* equilibration in place (A~_ij = cs_i a_ij rs_j), for both paths */
 int sd_equilibrate(double *Amat, int M, double *rs, double *cs);
 

@@ -80,12 +80,12 @@ double sd_rounding_error(const sd_scene *scene, sd_solution *sol,
   double alpha = sol->sing.alpha;
   sd_result r0 = *res;
   for (size_t j = 0; j < N; j++)
-    sol->p[j] -= sol->dp[j];
-  sol->sing.alpha -= sol->dp[N]; /* zero unless alpha is an unknown */
+    sol->p[j] -= sol->last_correction[j];
+  sol->sing.alpha -= sol->last_correction[N]; /* zero unless alpha is an unknown */
   sd_solution_running_ends(sol);
   int status = read_outputs(scene, sol, &r0, ws);
   for (size_t j = 0; j < N; j++)
-    sol->p[j] += sol->dp[j];
+    sol->p[j] += sol->last_correction[j];
   sol->sing.alpha = alpha;
   sd_solution_running_ends(sol);
   sd_kernel_workspace_free(ws);

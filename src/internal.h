@@ -132,7 +132,7 @@ typedef struct {
   double *p;           /* smooth part of p1 at the nodes */
   double *P;           /* running integral of the smooth part at panel starts */
   double rcond;        /* reciprocal condition estimate after equilibration */
-  double *dp;          /* the last refinement correction of p and alpha
+  double *last_correction; /* the last refinement correction of p and alpha
                           (N + 1): what the rounding of the solve cost */
   double seconds_assembly, seconds_factor; /* where the time went: written
                           by the nonlinear solve only (the linear solve

@@ -16,8 +16,8 @@ sd_solution *sd_solution_alloc(const sd_mesh *mesh)
   s->unknowns = mesh->n;
   s->p = calloc(mesh->n, sizeof(double));
   s->P = calloc(mesh->npanels + 1, sizeof(double));
-  s->dp = calloc(mesh->n + 1, sizeof(double)); /* + 1: alpha, bordered */
-  if (!s->p || !s->P || !s->dp) {
+  s->last_correction = calloc(mesh->n + 1, sizeof(double)); /* + 1: alpha, bordered */
+  if (!s->p || !s->P || !s->last_correction) {
     sd_solution_free(s);
     return NULL;
   }
@@ -31,7 +31,7 @@ void sd_solution_free(sd_solution *s)
   sd_lens_free(&s->lens);
   free(s->p);
   free(s->P);
-  free(s->dp);
+  free(s->last_correction);
   free(s);
 }
 

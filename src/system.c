@@ -88,9 +88,9 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   sd_system_workspace *own = NULL;
   if (!sws || sws->nmax < need)
     sws = own = sd_system_workspace_alloc(need);
-  double *scol = bordered && !cz ? malloc(N * sizeof(double)) : NULL;
+  double *sing_col = bordered && !cz ? malloc(N * sizeof(double)) : NULL;
   int status = SD_SUCCESS;
-  if (!sws || (bordered && !cz && !scol)) {
+  if (!sws || (bordered && !cz && !sing_col)) {
     status = SD_ENOMEM;
     goto done;
   }
@@ -108,8 +108,8 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
                            1.5 * S * sol->G_dry, scene->width, &sol->sing, &sol->lens};
     double alpha = 0.0;
-    sol->dp[N] = 0.0;
-    status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->dp, &alpha, &sol->rcond,
+    sol->last_correction[N] = 0.0;
+    status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->last_correction, &alpha, &sol->rcond,
                                stats);
     if (status)
       goto done;
@@ -121,14 +121,14 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   double *Amat = sws->Amat, *b = sws->b;
   sd_stats_begin(stats);
   status = sd_assemble_rows(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
-                    &sol->sing, &sol->lens, Amat, NULL, b, scol, M);
+                    &sol->sing, &sol->lens, Amat, NULL, b, sing_col, M);
   if (!status && bordered) {
     for (size_t i = 0; i < N; i++)
-      Amat[Nb * i + N] = scol[i];
-    double *last = Amat + Nb * N;
+      Amat[Nb * i + N] = sing_col[i];
+    double *continuity = Amat + Nb * N;
     for (size_t j = 0; j < Nb; j++)
-      last[j] = 0.0;
-    status = sd_continuity_row(mesh, last);
+      continuity[j] = 0.0;
+    status = sd_continuity_row(mesh, continuity);
     b[N] = 0.0;
   }
   sd_stats_end(stats, SD_STAT_ASSEMBLY);
@@ -137,9 +137,9 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   sd_stats_begin(stats);
   if (!bordered && sd_assembly_choice(scene, N) == SD_ASSEMBLY_SPARSE) {
     status = sd_sparse_solve(Amat, b, M, scene->tol, sws, &sol->rcond,
-                             sol->dp, &sol->nonzeros, &sol->refinements);
+                             sol->last_correction, &sol->nonzeros, &sol->refinements);
   } else {
-    status = sd_dense_solve(Amat, b, M, sws, &sol->rcond, sol->dp);
+    status = sd_dense_solve(Amat, b, M, sws, &sol->rcond, sol->last_correction);
     sol->nonzeros = Nb * Nb;
   }
   sd_stats_end(stats, SD_STAT_FACTOR);
@@ -159,7 +159,7 @@ done:
   if (!status)
     sd_blas_mapped();
   sd_compress_free(cz);
-  free(scol);
+  free(sing_col);
   sd_system_workspace_free(own);
   return status;
 }
