@@ -252,9 +252,9 @@ dq=$(awk '$1 == "h1" { print $NF }' "$tmp/v")
 "$SOFTDROP" validate --grid 4096 --tol 1e-10 >"$tmp/v" 2>"$tmp/ve"; rc=$?
 [ $rc -eq 1 ] && ! grep -q agree "$tmp/v" && grep -q "did not reach --tol" "$tmp/ve" &&
   ok "validate: a missed --tol is exit 1 with a warning, not 'agree'" || bad "validate missed tol: rc=$rc $(cat "$tmp/ve")"
-# (a scene the real-space solve cannot yet bring to --tol: the nonlinear
-# model on a soft solid, k = 1.5e6, whose lens is not split off)
-"$SOFTDROP" validate --nonlinear --softness 1e3 --gamma-ratio 1e-3 --width 0 --tol 1e-6 --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
+# (a scene the real-space solve cannot yet bring to --tol: unequal
+# tensions with A > 0 on a soft solid, estimate 5.5e-7 at --tol 1e-8)
+"$SOFTDROP" validate --young 60 --gamma-ratio 0.5 --width 1e-4 --softness 1e4 --tol 1e-8 --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
 [ $rc -eq 1 ] && grep -q "did not reach --tol" "$tmp/ve" && ok "validate --against: a missed --tol is exit 1 with a warning" ||
   bad "validate --against missed tol: rc=$rc $(cat "$tmp/ve")"
 # the rigid solid against a file: compared with the flat profile
