@@ -117,7 +117,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   if (scene->nonlinear) {
     sd_newton_report rep;
     res->stage = "Newton iteration of the nonlinear model inside the theta iteration";
-    status = sd_solve_nonlinear(scene, sol, sws, &res->theta, &rep);
+    status = sd_solve_nonlinear(scene, sol, sws, &res->theta, &rep, &stats);
     if (status)
       goto done;
     res->newton_iterations = rep.iterations;
@@ -141,11 +141,8 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   res->nodes = mesh->n;
   res->rcond = sol->rcond;
   res->nonzeros = sol->nonzeros;
-  /* the nonlinear solve still times itself into the solution */
-  res->seconds_assembly = scene->nonlinear ? sol->seconds_assembly
-                                           : stats.seconds[SD_STAT_ASSEMBLY];
-  res->seconds_factor = scene->nonlinear ? sol->seconds_factor
-                                         : stats.seconds[SD_STAT_FACTOR];
+  res->seconds_assembly = stats.seconds[SD_STAT_ASSEMBLY];
+  res->seconds_factor = stats.seconds[SD_STAT_FACTOR];
   /* every reported number finite, or the solve failed (a Young's angle of
    * 1e-6 deg gave theta = 0 and F_gamma = 0/0, printed as -nan, exit 0) */
   int axi = scene->geometry == SD_GEOMETRY_AXI;

@@ -134,9 +134,6 @@ typedef struct {
   double rcond;        /* reciprocal condition estimate after equilibration */
   double *last_correction; /* the last refinement correction of p and alpha
                           (N + 1): what the rounding of the solve cost */
-  double seconds_assembly, seconds_factor; /* where the time went: written
-                          by the nonlinear solve only (the linear solve
-                          records into the caller's sd_stats) */
   size_t nonzeros;     /* entries kept in the factored matrix (dense: N^2) */
   int refinements;     /* sparse path: refinement steps against the full matrix */
   size_t unknowns;     /* of the solved system (compressed: fewer than the nodes) */
@@ -178,7 +175,7 @@ typedef struct {
 } sd_newton_report;
 int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
                        sd_system_workspace *ws, double *theta,
-                       sd_newton_report *report);
+                       sd_newton_report *report, sd_stats *stats);
 
 /* ---- angles: the horizontal Neumann condition for theta */
 int sd_theta_solve(double gamma_ratio, double m_wet, double m_dry,

@@ -183,7 +183,7 @@ static double theta_residual(double theta, void *vp)
 
 int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
                        sd_system_workspace *sws, double *theta,
-                       sd_newton_report *report)
+                       sd_newton_report *report, sd_stats *stats)
 {
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
@@ -227,11 +227,11 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   if (!w.R || !w.K || !w.F || !w.g || !w.p || !w.v || !w.res || !pgood || !w.F0 || !w.K0 ||
       (bordered && (!w.scol || !w.crow)))
     goto done;
-  double t0 = sd_clock();
+  sd_stats_begin(stats);
   status = sd_assemble_parts(scene, sol, w.R, w.K, w.F, w.scol);
   if (!status && bordered)
     status = sd_continuity_row(mesh, w.crow);
-  sol->seconds_assembly = sd_clock() - t0;
+  sd_stats_end(stats, SD_STAT_ASSEMBLY);
   if (status)
     goto done;
   int axi = sol->geometry == SD_GEOMETRY_AXI;
@@ -249,7 +249,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     w.F0[i] = w.F[i] + w.K0[i];
   }
   /* the linear solve: the start of Newton and of the theta iteration */
-  t0 = sd_clock();
+  sd_stats_begin(stats);
   for (size_t i = 0; i < N; i++) {
     for (size_t j = 0; j < N; j++)
       w.J[Nb * i + j] = w.R[N * i + j] + w.K[N * i + j];
@@ -326,10 +326,10 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     /* Brent's method (GSL) on the bracket, as for the linear theta */
     struct theta_fn tf = {&w, SD_SUCCESS};
     gsl_function Fn = {theta_residual, &tf};
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    gsl_error_handler_t *old = sd_gsl_quiet_begin();
     gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     if (!rs) {
-      gsl_set_error_handler(old);
+      sd_gsl_quiet_end(old);
       status = SD_ENOMEM;
       goto done;
     }
@@ -350,7 +350,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
       prev = root;
     }
     gsl_root_fsolver_free(rs);
-    gsl_set_error_handler(old);
+    sd_gsl_quiet_end(old);
     if (tf.status)
       status = tf.status;
   } else {
@@ -362,7 +362,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     if (sol->sin_theta != sin(root))
       status = residual(&w, root, &fb);
   }
-  sol->seconds_factor = sd_clock() - t0;
+  sd_stats_end(stats, SD_STAT_FACTOR);
   if (report) {
     report->iterations = w.iterations;
     report->total = w.total;

@@ -184,13 +184,13 @@ static double height_potential(const sd_solution *sol, double u,
     }
     if (sol->sing.alpha != 0.0) {
       double G = NAN;
-      gsl_error_handler_t *old = gsl_set_error_handler_off();
+      gsl_error_handler_t *old = sd_gsl_quiet_begin();
       gsl_integration_workspace *qw = gsl_integration_workspace_alloc(1000);
       /* a failed quadrature makes the height NaN (the callers' SD_ENAN) */
       if (qw && sd_singular_transforms_axi(&sol->sing, u, &G, NULL, qw) != SD_SUCCESS)
         G = NAN;
       gsl_integration_workspace_free(qw);
-      gsl_set_error_handler(old);
+      sd_gsl_quiet_end(old);
       s += sol->sing.alpha * G;
     }
     return sol->softness * s + sd_lens_height(&sol->lens, u);
@@ -322,7 +322,7 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
     *u_wet = *u_dry = 0.0;
     return isfinite(P1) ? SD_SUCCESS : SD_ENAN;
   }
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_error_handler_t *old = sd_gsl_quiet_begin();
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
   double *r = malloc(m->order * sizeof(double));
   int status = SD_ENOMEM;
@@ -333,6 +333,6 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
   }
   free(r);
   sd_kernel_workspace_free(ws);
-  gsl_set_error_handler(old);
+  sd_gsl_quiet_end(old);
   return status;
 }

@@ -77,7 +77,7 @@ static void newton_order(void)
   sd_solution *sol = sd_solution_alloc(m);
   sd_newton_report rep;
   double theta;
-  int st = sd_solve_nonlinear(&sc, sol, NULL, &theta, &rep);
+  int st = sd_solve_nonlinear(&sc, sol, NULL, &theta, &rep, NULL);
   check_true(st == SD_SUCCESS, "nonlinear solve on one mesh: status %d, %d Newton steps first, %d in all",
              st, rep.iterations, rep.total);
   /* while the residual is well above the rounding floor, each step squares
