@@ -232,6 +232,23 @@ int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
                   ctx->lens, NULL, NULL, b, scol, (int)mesh->n);
 }
 
+/* Between unequal tensions k jumps at the contact line, and so does
+ * Hilb[p] = (F - P)/k: the traction has a log singularity there, whose
+ * coefficient alpha joins the unknowns with the continuity of the smooth
+ * part as its row (a bordered system).  With A = 0 always (the Dirac line
+ * force's log is there too); with A > 0 on soft solids, k_wet >= 1, with s
+ * on the scale 8A (at S = 1e4, c = 0.5, A = 1e-4, tol 1e-8, graded only,
+ * the estimate was 5.5e-7, and h(1) moved by 5e-6 with the grading depth;
+ * bordered, 2.4e-11).  On stiff solids the log is weak, O(k), and the
+ * graded mesh does as well (bordered, estimates rose from 1e-11 to 1e-10
+ * at S = 1e-6). */
+int sd_border_alpha(const sd_scene *scene)
+{
+  double Gw, Gd;
+  sd_scene_tensions(scene, &Gw, &Gd);
+  return Gw != Gd && (scene->width == 0.0 || 1.5 * scene->softness * Gw >= 1.0);
+}
+
 #ifndef SD_AXI_LOG_B
 #define SD_AXI_LOG_B 8.0
 #endif
@@ -247,6 +264,8 @@ void sd_solution_set_scene(const sd_scene *scene, sd_solution *sol)
   sd_lens_set(&sol->lens, scene, 1.0 + sol->mesh->ub[sol->mesh->npanels - 1]);
   if (sol->lens.on)
     sol->sing.alpha = 0.0; /* the lens carries the contact line's log */
+  if (scene->width > 0.0 && sd_border_alpha(scene))
+    sol->sing.b = fmin(0.5, SD_AXI_LOG_B * scene->width);
   if (sol->lens.on && sol->lens.axi && scene->width > 0.0) {
     /* axisymmetric, A > 0: the lens is the Dirac one (lens.c), whose log at
      * the contact line the smoothed traction does not have: the split-off

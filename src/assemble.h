@@ -4,6 +4,9 @@
 #define SD_ASSEMBLE_H
 #include "internal.h"
 
+/* whether the log coefficient alpha at the contact line is an unknown
+ * (unequal tensions: A = 0, or A > 0 with k_wet >= 1) */
+int sd_border_alpha(const sd_scene *scene);
 /* the scene's part of a solution: tensions, the split-off singular part,
  * the lens */
 void sd_solution_set_scene(const sd_scene *scene, sd_solution *sol);

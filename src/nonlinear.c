@@ -189,7 +189,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   size_t N = mesh->n;
   /* A = 0: the log coefficient alpha of the split-off singularity depends on
    * the nonlinear jump, so it is an unknown (a bordered system) */
-  int bordered = scene->width == 0.0;
+  int bordered = scene->width == 0.0 || sd_border_alpha(scene);
   size_t Nb = N + (bordered ? 1 : 0);
   sd_system_workspace *own = NULL;
   if (!sws || sws->nmax < Nb)

@@ -48,9 +48,7 @@ int sd_assembly_choice(const sd_scene *scene, size_t N)
  * continuity of the smooth part as its equation (a bordered system) */
 static int is_bordered(const sd_scene *scene)
 {
-  double Gw, Gd;
-  sd_scene_tensions(scene, &Gw, &Gd);
-  return scene->width == 0.0 && Gw != Gd;
+  return sd_border_alpha(scene);
 }
 
 /* the compression of the graded levels (compress.c) for this scene and

@@ -155,5 +155,29 @@ int main(void)
     check_close(sd_result_distance(&rb, &rf), 0.0, 0.0, 1e-6,
                 "axi A = 0, theta_Y = 45: the tol 1e-6 answer within 1e-6 of the tol 1e-8 one");
   }
+  /* A soft solid between unequal tensions with A > 0 (k_wet >= 1: the log
+   * of the k jump at the contact line is solved for, assemble.c): --tol
+   * 1e-10 is reached, and the line forces of width A join the Dirac line
+   * (A = 0, its own closed-form singular route) linearly in A: h(1) at
+   * A = 1e-12 and 1e-11 extrapolated to A = 0 against the A = 0 solve.
+   * (Graded only, the estimate was 1e-8 .. 5e-7 here, and h(1) moved by
+   * 4e-8 relative between the gradings.) */
+  {
+    double Ss[2] = {1e2, 1e4}, cs[2] = {0.1, 0.5};
+    for (int i = 0; i < 2; i++) {
+      int s0, s1, s2;
+      sd_result r0 = solve(Ss[i], cs[i], 0.0, 60.0, 1e-10, &s0);
+      sd_result r1 = solve(Ss[i], cs[i], 1e-12, 60.0, 1e-10, &s1);
+      sd_result r2 = solve(Ss[i], cs[i], 1e-11, 60.0, 1e-10, &s2);
+      check_true(s0 == SD_SUCCESS && s1 == SD_SUCCESS && s2 == SD_SUCCESS,
+                 "S=%g c=%g theta_Y=60, A = 0, 1e-12, 1e-11 at tol 1e-10: status %d %d %d (estimates %.1e %.1e %.1e)",
+                 Ss[i], cs[i], s0, s1, s2, r0.error_estimate, r1.error_estimate, r2.error_estimate);
+      double h1 = r1.h1 - (r2.h1 - r1.h1) / 9.0, h0 = r1.h0 - (r2.h0 - r1.h0) / 9.0;
+      double th = r1.theta - (r2.theta - r1.theta) / 9.0;
+      check_close(h1, r0.h1, 2e-10, 0, "S=%g c=%g theta_Y=60: h(1) of A -> 0 (linear extrapolation) against A = 0", Ss[i], cs[i]);
+      check_close(h0, r0.h0, 2e-10, 0, "S=%g c=%g theta_Y=60: h(0) of A -> 0 against A = 0", Ss[i], cs[i]);
+      check_close(th, r0.theta, 0, 2e-10, "S=%g c=%g theta_Y=60: theta of A -> 0 against A = 0", Ss[i], cs[i]);
+    }
+  }
   return check_summary();
 }
