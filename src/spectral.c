@@ -87,6 +87,9 @@ double sd_memory_available(void)
   return 0.7 * (double)pages * (double)size;
 }
 
+static double point_value(double S, double k, double A, double x, int slope,
+                          int *status);
+
 /* grid spacing and half-period for tol (1/dx and L powers of 2) */
 void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L)
 {
@@ -98,10 +101,26 @@ void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L
   else /* images cost about (pi S / 12 h1) / L^2 relative: S over the drop scale */
     Lmin = sqrt(10.0 * big / tol);
   double dx;
-  if (A > 0.0)
+  if (A > 0.0) {
     dx = M_PI * A / sqrt(2.0 * log(1e4 / tol));
-  else
-    dx = 0.1 * tol; /* first order in dx at the slope jump */
+  } else {
+    /* first order in dx at the slope jump: the non-oscillating part
+     * (3S/2)/(q (1 + k q)) of F(q) cos q leaves h(1) short by its integral
+     * beyond q_N, (3S/2pi) ln(1 + dx/(pi k)), which the estimate counts
+     * about twice; dx keeps twice that below 0.8 tol relative to h(1) (one QAWF
+     * point value) */
+    double S = sc->softness, h1 = 0.0;
+    int pst = SD_SUCCESS;
+    if (S > 0.0) {
+      gsl_error_handler_t *old = gsl_set_error_handler_off();
+      h1 = fabs(point_value(S, k, 0.0, 1.0, 0, &pst));
+      gsl_set_error_handler(old);
+    }
+    if (!pst && isfinite(h1) && h1 > 0.0)
+      dx = M_PI * k * expm1(0.4 * tol * h1 * M_PI / (3.0 * S));
+    else
+      dx = 0.1 * tol;
+  }
   /* the Laplace-pressure step leaves a kink in h' at x = 1 whose spectrum
    * falls like q^-2: its truncation costs about c dx^2 in the slopes */
   if (dx > 0.3 * sqrt(tol)) dx = 0.3 * sqrt(tol);
@@ -468,12 +487,19 @@ static int grid_slopes(const sd_scene *sc, size_t n, double L,
  *    by 32 or 2, for a margin (measured 64 to 67 where L^-6 holds), or
  *    by the factor measured from the (n/4, L/4) grid's sum (weights
  *    4 [m = 0 mod 4] - 1) where that is smaller;
- *  - spacing: the (n/2, L) grid drops the band n/4 < m <= n/2.  Its
- *    Gaussian part (exp(-A^2 q^2/2) cos q) converges spectrally: the fine
- *    grid's truncation is about the band times exp(-3 (A q_N)^2/8), q_N =
- *    pi/dx; the rest (the Laplace pressure, the far-field model) converges
- *    algebraically, at least first order: the band (first order: as large
- *    as the rest of the series beyond q_N), doubled for a margin. */
+ *  - spacing: the fine grid's values are the transform's series cut at
+ *    q_N = pi/dx, and the (n/2, L) grid drops the band n/4 < m <= n/2.
+ *    The terms that decay slowest are first order: at x = 1 the products
+ *    cos^2 q and sin^2 q leave a non-oscillating part of F w of envelope
+ *    1/(q (1 + k q)), whose series beyond q_N is as large as the band
+ *    (k q_N >> 1) or larger, by the ratio tau of the envelope's two
+ *    integrals (tau = 1 + 1/(k q_N) + ..., 3.0 at k q_N = 0.2).  The
+ *    Gaussian part (exp(-A^2 q^2/2) cos q) takes the band times
+ *    rho = exp(-3 (A q_N)^2/8), the Gaussian's fall over the band, which
+ *    is 1 at A = 0, where that part is as algebraic as the rest (rho times
+ *    the band bounds a 1/q^2 envelope's tail for every A q_N); the rest
+ *    (the Laplace pressure, the far-field model) its band.  Both times
+ *    2 tau: the band alone equals a first-order error, with no margin. */
 struct est_sums { double img[4], img4[4], dg[4], dp[4]; };
 
 #define EST_BLOCK 256
@@ -608,6 +634,9 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
   estimate_sums(n, L, S, k, A, far_field, &fm, xs, &es, fft_threads());
   double pL = far_field ? 32.0 : 2.0, qN = M_PI * n / (2.0 * L);
   double rho = A > 0.0 ? fmin(1.0, exp(-0.375 * A * A * qN * qN)) : 1.0;
+  /* the algebraic tail's ratio to its band for the envelope 1/(q (1 + k q))
+   * of the first-order terms: int_qN^inf / int_qN/2^qN, z = k qN */
+  double z = k * qN, tau = log1p(1.0 / z) / log1p(1.0 / (z + 1.0));
   double e[4];
   for (int p = 0; p < 4; p++) {
     /* images: the factor R per halving of L from the (n/4, L/4) grid as
@@ -616,7 +645,7 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
      * convergence (R < 2) leaves the two differences themselves */
     double d1 = fabs(es.img[p]), d2 = fabs(es.img4[p]), R = d1 > 0.0 ? d2 / d1 - 1.0 : pL + 1.0;
     double ei = R >= 2.0 ? d1 / fmin(R - 1.0, pL) : d1 + d2;
-    e[p] = ei + rho * fabs(es.dg[p]) + 2.0 * fabs(es.dp[p]);
+    e[p] = ei + 2.0 * tau * (rho * fabs(es.dg[p]) + fabs(es.dp[p]));
   }
   /* the bounds through the Neumann condition: every sign of the slopes'
    * errors, the heights' away from zero */

@@ -93,14 +93,28 @@ int main(void)
   }
   /* the estimate against the true error: the automatic grid at S = 1e-3,
    * A = 1e-3 (its error: the images), a coarse period and spacing (L = 4,
-   * dx = A/2), and A = 0 (first order in dx at the slope jump) */
+   * dx = A/2), and A = 0 (first order in dx at the slope jump, where the
+   * band above N/4 alone equals the error): S = 1e-3 and 1e-2 over grids
+   * of 2^16 to 2^18 points and L = 8 to 64, S = 1 where L >= 2k (k = 15),
+   * S = 1e-6 with k q_N = 0.19 (the tail beyond q_N three times the band),
+   * and the automatic grid at --tol 1e-3 */
   {
     struct { double S, c, A, tol; size_t n; double L; } sc[] = {
       {1e-3, 0.1, 1e-3, 1e-8, 0, 0.0},
       {1e-2, 0.1, 1e-2, 1e-8, 2 * 4 * 256, 4.0},
       {1e-3, 0.1, 0.0, 1e-6, 2 * 8 * 16384, 8.0},
+      {1e-3, 0.1, 0.0, 1e-6, 1 << 16, 8.0},
+      {1e-3, 0.1, 0.0, 1e-6, 1 << 16, 64.0},
+      {1e-3, 0.1, 0.0, 1e-6, 1 << 18, 32.0},
+      {1e-2, 0.1, 0.0, 1e-6, 1 << 16, 8.0},
+      {1e-2, 0.1, 0.0, 1e-6, 1 << 16, 64.0},
+      {1e-2, 0.1, 0.0, 1e-6, 1 << 18, 16.0},
+      {1.0, 0.1, 0.0, 1e-6, 1 << 16, 64.0},
+      {1.0, 0.1, 0.0, 1e-6, 1 << 18, 32.0},
+      {1e-6, 0.1, 0.0, 1e-6, 1 << 16, 8.0},
+      {1e-3, 0.1, 0.0, 1e-3, 0, 0.0},
     };
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < (int)(sizeof sc / sizeof sc[0]); i++) {
       sd_scene s = scene(sc[i].S, sc[i].c, sc[i].A, sc[i].tol);
       size_t n = sc[i].n;
       double L = sc[i].L;
