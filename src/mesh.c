@@ -241,6 +241,13 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
     core = 8.0 * A;
     size_t ncore = 3;
     double step = par->step_panel;
+    /* on a stiff solid the tension smooths the pressure step's log in the
+     * slope over the elastocapillary length k only: theta_SL is the top of
+     * that spike at the contact line, so the grading follows k too, as
+     * for A = 0 (S = 1e-7, c = 1, A = 0.1: theta_SL 0.3 % apart between
+     * --tol 1e-10 and 1e-12, graded to sqrt(tol) only) */
+    if (par->inner * k < step)
+      step = par->inner * k;
     /* unequal tensions: k jumps at the contact line and p has a power-law
      * singularity there, graded like the Dirac case */
     if (scene->young_deg != 90.0) {
