@@ -30,7 +30,7 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
    * 0.11), so that loose tolerances exited 1 where 1e-6 passed */
   p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 1e-7 ? 18 : 16));
   p->ratio = 2.0;
-  p->far_ratio = getenv("FR") ? atof(getenv("FR")) : (t < 3e-9 ? 2.0 : 3.0);
+  p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
   /* A = 0: the first panel, over min(k, 1).  Measured over c in {0.01,
    * 0.1, 1} and S in {1e-10 .. 1e2} against the closed form: 1e-2 keeps
    * every true error below tol and exits 1 no more often than 1e-3 down to
@@ -55,12 +55,12 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
    * A = 1e-2; 4.5e-3 at S = 1, c = 1): 20/sqrt(tol) keeps it a thousand
    * times below tol.  The order-difference estimate does not see it, so
    * it is bounded here a priori */
-  p->extent = getenv("EX") ? atof(getenv("EX")) : 20.0 / sqrt(t);
+  p->extent = 20.0 / sqrt(t);
   /* the pressure step at the contact line leaves a u ln|u| term in p whose
    * error on a panel of size d is about 1e-4 d^2 (measured at A = 1e-2,
    * c = 1), and it does not fall with the order, so the estimate cannot see
    * it: grade the force core toward it down to sqrt(tol) */
-  p->step_panel = getenv("SP") ? atof(getenv("SP")) : sqrt(t);
+  p->step_panel = sqrt(t);
 }
 
 /* distances from the contact line, increasing, first = 0, last = dmax */

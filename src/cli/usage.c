@@ -129,10 +129,10 @@ void cli_usage(FILE *out, const char *command)
     "Very soft solids (k = 3 S / (2 C) >= 1): the floating lens is split off\n"
     "in closed form (axisymmetric with A > 0: from k = 300), and the heights'\n"
     "constant is fixed from the slopes and the drop's far field, so the tiny\n"
-    "h(1) keeps its digits (about 1e-12 relative up to S = 1e8).  Less\n"
-    "accurate there: --young with A > 0 from k ~ 10, and --nonlinear, which\n"
-    "does not split the lens off; such scenes exit 1 and the estimate says\n"
-    "how far off they are.\n");
+    "h(1) keeps its digits (about 1e-12 relative up to S = 1e8), with\n"
+    "--young and --nonlinear too.  Less accurate there: axisymmetric\n"
+    "--nonlinear with A > 0 from k = 300, which does not split the lens off;\n"
+    "such scenes exit 1 and the estimate says how far off they are.\n");
 }
 
 int cli_not_yet(const cli_options *o, char *err, size_t len)
