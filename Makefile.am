@@ -13,7 +13,7 @@ include_HEADERS = src/softdrop.h
 src_libsoftdrop_la_SOURCES =
 # only the names of softdrop.h are exported by the shared library
 src_libsoftdrop_la_LDFLAGS = -version-info $(SD_LT_VERSION) $(OPENMP_CFLAGS) \
-	-export-symbols-regex '^sd_(strerror|scene_set_default|scene_check|solve_scene|solve_profile|free|sweep|version)$$'
+	-export-symbols-regex '^sd_(strerror|scene_set_default|scene_check|solve_scene|solve_profile|free|sweep|set_threads|version)$$'
 src_libsoftdrop_la_LIBADD = src/libsdcore.la $(DEP_LIBS)
 noinst_LTLIBRARIES = src/libsdcore.la
 src_libsdcore_la_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
@@ -90,7 +90,7 @@ tests_fuzz_regress_LDADD = $(SD_LIBS)
 
 TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
 TESTS_ENVIRONMENT = top_builddir=$(top_builddir); PYTHON='$(PYTHON)'; PACKAGE_VERSION='$(PACKAGE_VERSION)'; export PYTHON PACKAGE_VERSION; top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
-EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_docs.sh python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/fftbase.c bench/speed.gp
+EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_docs.sh python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/fftbase.c bench/single.c bench/speed.gp
 
 # the Python module softdrop (ctypes over libsoftdrop.so): the installed
 # libdir written into it, so that it finds the library it came with
@@ -129,7 +129,11 @@ softdrop.1: src/softdrop$(EXEEXT) $(srcdir)/man/gen.sh
 	$(SHELL) $(srcdir)/man/gen.sh ./src/softdrop$(EXEEXT) $(PACKAGE_VERSION) > $@
 
 # speed against error (README): make bench writes bench/accuracy.tsv
-EXTRA_PROGRAMS = bench/accuracy bench/speed bench/sparsity bench/coverage bench/fftbase
+EXTRA_PROGRAMS = bench/accuracy bench/speed bench/sparsity bench/coverage bench/fftbase bench/single
+# one scene, whole process against whole process (README)
+bench_single_SOURCES = bench/single.c tests/reference.c tests/reference.h
+bench_single_CPPFLAGS = -I$(srcdir)/tests
+bench_single_LDADD = $(GSL_LIBS) -lm
 # the yardstick of the Fourier reference: FFTW directly, none of spectral.c
 bench_fftbase_SOURCES = bench/fftbase.c tests/reference.c tests/reference.h
 bench_fftbase_CPPFLAGS = -I$(srcdir)/tests

@@ -3,7 +3,7 @@
  * mesh: P + k Hilb[p] = F (2D) or Q - G r S D[p] = F (axisymmetric), the
  * split-off singular column, the continuity row of a bordered system, and
  * the scene's part of a solution (tensions, singular part, lens).  In
- * parallel over rows (OpenMP).  Below the linear and the nonlinear solves
+ * parallel over rows (OpenMP) for large systems (SD_PARALLEL_ROWS).  Below the linear and the nonlinear solves
  * and the compression, which call it; calls only the kernels and the
  * solution's evaluations.
  */
@@ -16,6 +16,9 @@
 #include "lapack.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 /* with Kmat, the kernel part of the row goes there and Amat keeps the
  * running integral alone (the nonlinear model needs the two apart) */
@@ -172,6 +175,21 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws)
   return SD_SUCCESS;
 }
 
+/* Rows in parallel from this many on: below, a second thread cost more
+ * than it saved (measured on 2 shared cores, in process: 12 against 9 ms
+ * at 845 rows, 70 against 71 ms at 2100; a row costs about 30 us there) */
+#define SD_PARALLEL_ROWS 2000
+
+/* the threads a parallel region of the calling thread would have */
+static int team_size(void)
+{
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
 /* scol (may be NULL): the row's part of the split-off singular traction per
  * unit alpha, for a system that has alpha as an unknown (bordered); with
  * Kmat its running-integral part in scol[0..N-1], its kernel part in
@@ -187,7 +205,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
   /* once, before the threads: failures come back as codes; the caller's
    * handler is back when the rows are done */
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
-#pragma omp parallel if (N > 400 && sd_threads_fit(2))
+#pragma omp parallel if (N >= SD_PARALLEL_ROWS && sd_threads_fit(team_size()))
   {
     sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
     gsl_integration_workspace *qw = need_q ? gsl_integration_workspace_alloc(1000) : NULL;

@@ -33,8 +33,16 @@
  * planner, which is not thread-safe, is entered by one thread at a time
  * (an OpenMP critical section named sd_fftw_planner), so a program that
  * makes FFTW plans of its own in other threads meanwhile wraps them in the
- * same.  The real-space solve runs its assembly with OpenMP threads: the
- * caller sets their number with OMP_NUM_THREADS or omp_set_num_threads().
+ * same.
+ *
+ * One threading layer, OpenMP: the library's own threads are OpenMP's (the
+ * rows of a large real-space system, the Fourier method's fill and
+ * transform), their number the calling thread's OpenMP count (OMP_NUM_THREADS,
+ * omp_set_num_threads, or sd_set_threads below).  Its linear systems, a few
+ * hundred to a few thousand unknowns, are factored best on one BLAS thread:
+ * sd_set_threads makes OpenBLAS's count one.  That count is OpenBLAS's
+ * and one for the whole process; the library changes it only in
+ * sd_set_threads, never by itself.
  */
 #ifndef SOFTDROP_H
 #define SOFTDROP_H
@@ -159,6 +167,19 @@ void sd_free(void *p);
  * scene that did not succeed. */
 int sd_sweep(const sd_scene *base, const char *name, size_t n,
              const double *values, sd_result *results, int *status);
+
+/* The threads the library's own parallel parts may use in the calls made
+ * from the calling thread: n in [1, SD_THREADS_MAX], or 0 to keep the
+ * OpenMP runtime's count (OMP_NUM_THREADS, else one per core).  It sets the
+ * calling thread's OpenMP count (omp_set_num_threads: other threads keep
+ * theirs) and OpenBLAS's thread count, for the whole process, to one (a
+ * no-op with another BLAS).  The real-space rows run in parallel only for
+ * systems of 2000 rows or more (below that the threads cost more than they
+ * save); the results do not depend on n.  SD_EINVAL for n out of range.
+ * Call it before the solves, while no other thread of the program is inside
+ * a BLAS call. */
+#define SD_THREADS_MAX 1024
+int sd_set_threads(int n);
 
 /* the library's version, "MAJOR.MINOR.PATCH" (the package's) */
 const char *sd_version(void);

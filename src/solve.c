@@ -2,7 +2,8 @@
  * scene (sd_scene_check, sd_scene_supported), sets every field of the
  * result, dispatches on the scene's method and fixed_volume, writes a
  * one-line message for anything but success, and runs with GSL's error
- * handler off, restoring the caller's on return. */
+ * handler off, restoring the caller's on return.  And the threading
+ * control, sd_set_threads. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,6 +11,28 @@
 #include <gsl/gsl_errno.h>
 #include "softdrop.h"
 #include "internal.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+/* OpenBLAS's thread count (one for the process): a weak reference, NULL
+ * when the BLAS linked is another */
+extern void openblas_set_num_threads(int n) __attribute__((weak));
+
+/* the one threading layer (softdrop.h): OpenMP's count for the calling
+ * thread, BLAS on one thread */
+int sd_set_threads(int n)
+{
+  if (n < 0 || n > SD_THREADS_MAX)
+    return SD_EINVAL;
+#ifdef _OPENMP
+  if (n > 0)
+    omp_set_num_threads(n);
+#endif
+  if (openblas_set_num_threads)
+    openblas_set_num_threads(1);
+  return SD_SUCCESS;
+}
 
 /* --method fft on the automatic grid, far field subtracted */
 static int solve_fft_auto(const sd_scene *scene, sd_result *r)

@@ -521,5 +521,23 @@ printf 'softness = 5\n' >"$tmp/sv.scene"
 "$SOFTDROP" sweep --scene "$tmp/sv.scene" --tol 1e-4 --width 0 --from 1e-3 --points 1 >"$tmp/s1" 2>/dev/null; rc=$?
 [ $rc -eq 0 ] && [ "$(cut -f2 "$tmp/s1" | tail -n 1)" = 0.001 ] && ok "sweep --vary softness over a scene file's softness" ||
   bad "sweep over a scene file's softness: rc=$rc"
+# --threads: the numbers do not depend on it (a 2100-row system, whose
+# rows run in parallel, and a compressed one), JSON apart from seconds*
+nosec() { tr ',' '\n' <"$1" | grep -v '"seconds'; }
+for sc in "--softness 1 --width 1e-12 --tol 1e-10 --compression off" "--softness 1e-3 --width 1e-5"; do
+  "$SOFTDROP" solve $sc --format json --threads 1 >"$tmp/t1" 2>/dev/null; rc=$?
+  "$SOFTDROP" solve $sc --format json --threads 2 >"$tmp/t2" 2>/dev/null; rc2=$?
+  [ $rc -eq 0 ] && [ $rc2 -eq 0 ] && [ -s "$tmp/t1" ] && [ "$(nosec "$tmp/t1")" = "$(nosec "$tmp/t2")" ] &&
+    ok "--threads 1 and 2 give the same JSON apart from seconds ($sc)" ||
+    bad "--threads 1 and 2 differ ($sc): rc=$rc/$rc2"
+done
+for v in 0 -1 1.5 1025 two; do
+  expect_bad "--threads must be a whole number in \[1, 1024\]" solve --threads "$v" $P
+done
+expect_bad "--threads needs a value" solve --threads
+expect_bad "--threads has an empty value" solve --threads=
+expect_bad "--threads must be a whole number" sweep --threads 0 --from 1e-3 --points 1
+printf 'threads = 2\n' >"$tmp/th.scene"
+expect_bad "threads is not a scene key" solve --scene "$tmp/th.scene"
 echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]

@@ -23,6 +23,7 @@ typedef struct {
   int ff_given; /* --fft-far-field was given */
   long grid;
   double period;
+  int threads; /* --threads: 0 when not given */
   /* keys last set by a scene file, and where (FILE:LINE), so that a range
    * error names the line */
   struct { char key[24]; char where[232]; } from_file[24];

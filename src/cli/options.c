@@ -120,7 +120,7 @@ int cli_read_line(FILE *f, char *buf, size_t cap)
 static const char *const known_keys[] = {
   "softness", "gamma-ratio", "width", "tol", "young", "period", "grid", "geometry",
   "method", "assembly", "compression", "fft-far-field", "format", "profile",
-  "nonlinear", "fixed-volume", "scene", NULL};
+  "nonlinear", "fixed-volume", "scene", "threads", NULL};
 /* its index in known_keys + 1, or 0 */
 static int known_key(const char *k)
 {
@@ -168,7 +168,7 @@ static const char *allowed(const char *k)
     {"method", "bie or fft"}, {"assembly", "dense, sparse or auto"},
     {"compression", "auto or off"}, {"fft-far-field", "subtract or none"},
     {"format", "text or json"}, {"nonlinear", "true or false"},
-    {"fixed-volume", "true or false"}};
+    {"fixed-volume", "true or false"}, {"threads", "a whole number in [1, 1024]"}};
   for (size_t i = 0; i < sizeof tab / sizeof tab[0]; i++)
     if (!strcmp(k, tab[i][0]))
       return tab[i][1];
@@ -280,6 +280,14 @@ static int apply(cli_options *o, const char *key, const char *value,
     if (!strcmp(value, "text")) o->format = FORMAT_TEXT;
     else if (!strcmp(value, "json")) o->format = FORMAT_JSON;
     else BAD("%s%s--format must be text or json, got '%s'", w, sep, value);
+    return 0;
+  }
+  if (!strcmp(key, "threads")) {
+    if (where)
+      BAD("%s%sthreads is not a scene key (give --threads on the command line)", w, sep);
+    if (parse_number(value, &v) || v < 1 || v > SD_THREADS_MAX || v != floor(v))
+      BAD("--threads must be a whole number in [1, %d], got '%s'", SD_THREADS_MAX, value);
+    o->threads = (int)v;
     return 0;
   }
   if (!strcmp(key, "profile")) {
@@ -460,6 +468,9 @@ int cli_setup(int argc, char **argv, int first, const char *command,
     *done = 1;
     return EXIT_INPUT;
   }
+  /* the one threading layer: OpenMP's count (--threads, else OpenMP's
+   * default), the BLAS on one thread */
+  sd_set_threads(o->threads);
   return 0;
 }
 
