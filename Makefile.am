@@ -152,8 +152,9 @@ bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_accuracy_LDADD = $(SD_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS) softdrop.1 $(CLEANFILES_PY)
 
-bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/sparsity$(EXEEXT) bench/coverage$(EXEEXT) bench/fftbase$(EXEEXT)
+bench: bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/sparsity$(EXEEXT) bench/coverage$(EXEEXT) bench/fftbase$(EXEEXT) bench/single$(EXEEXT) src/softdrop$(EXEEXT)
 	@mkdir -p bench
+	./bench/single$(EXEEXT) ./src/softdrop$(EXEEXT) ./bench/fftbase$(EXEEXT) | tee bench/single.tsv
 	./bench/coverage$(EXEEXT) | tee bench/coverage.tsv
 	./bench/accuracy$(EXEEXT) | tee bench/accuracy.tsv
 	./bench/speed$(EXEEXT) | tee bench/speed.tsv
