@@ -75,6 +75,16 @@ int main(void)
     if (*c == '.') dots++; else if (*c < '0' || *c > '9') digits = 0;
   check_true(dots == 2 && digits, "sd_version is MAJOR.MINOR.PATCH: '%s'", v);
 
+  /* the threading control: its range, and numbers that do not depend on it */
+  check_true(sd_set_threads(-1) == SD_EINVAL && sd_set_threads(SD_THREADS_MAX + 1) == SD_EINVAL,
+             "sd_set_threads refuses -1 and SD_THREADS_MAX + 1");
+  check_true(sd_set_threads(1) == SD_SUCCESS, "sd_set_threads(1) succeeds");
+  sd_solve_scene(&s, &r);
+  check_true(sd_set_threads(2) == SD_SUCCESS && sd_set_threads(0) == SD_SUCCESS,
+             "sd_set_threads(2) and (0) succeed");
+  sd_solve_scene(&s, &r1);
+  check_true(r.h1 == r1.h1 && r.theta == r1.theta, "one thread or two: the same h(1) and theta");
+
   /* the profile: the scene's numbers, and arrays that belong to the caller */
   size_t n;
   double *x, *h, *hp, *H;
