@@ -12,7 +12,7 @@ LT_PREREQ([2.4])
 LT_INIT
 dnl the shared library's interface version (libtool's current:revision:age;
 dnl change it by libtool's rules on every release that changes the API)
-AC_SUBST([SD_LT_VERSION], [0:0:0])
+AC_SUBST([SD_LT_VERSION], [1:0:0])
 PKG_PROG_PKG_CONFIG
 
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],

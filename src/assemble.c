@@ -298,9 +298,9 @@ void sd_solution_set_scene(const sd_scene *scene, sd_solution *sol)
 }
 
 /* The two parts of the rows apart (R: running integral, K: kernel) and the
- * forcing F, so that the linear system is (R + K) p1 = F; with A = 0 also
- * the two parts of the split-off singular column in scol (2N, may be NULL:
- * then A > 0 is assumed) */
+ * forcing F, so that the linear system is (R + K) p1 = F; for a bordered
+ * system also the two parts of the split-off singular column in scol (2N;
+ * NULL when alpha is not an unknown) */
 int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
                       double *K, double *F, double *scol)
 {

@@ -141,6 +141,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
   res->nodes = mesh->n;
   res->rcond = sol->rcond;
   res->nonzeros = sol->nonzeros;
+  res->assembly = sol->assembly;
   res->seconds_assembly = stats.seconds[SD_STAT_ASSEMBLY];
   res->seconds_factor = stats.seconds[SD_STAT_FACTOR];
   /* every reported number finite, or the solve failed (a Young's angle of
@@ -254,12 +255,14 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
   if (scene->width == 0.0)
     res->error_estimate *= 2.0;
   /* the truncation of the line and the grading toward the pressure step
-   * do not fall with the order: mesh.c bounds them a priori to about a
-   * thousandth of tol, and that bound is part of the estimate (at order 16
-   * the order difference alone fell below them: axi S = 1, A = 0, tol 1e-6:
-   * 3e-12 against a true 9e-11) */
-  if (res->error_estimate < 1e-3 * scene->tol)
-    res->error_estimate = 1e-3 * scene->tol;
+   * do not fall with the order: mesh.c bounds them a priori, and that bound
+   * is part of the estimate (at order 16 the order difference alone fell
+   * below them: axi S = 1, A = 0, tol 1e-6: 3e-12 against a true 9e-11).
+   * A hundredth of tol: with a thousandth, 34 of the 630 2D scenes of
+   * bench/coverage at tol 1e-10 had true errors up to 1.1e-12 above their
+   * estimate of 1e-13 */
+  if (res->error_estimate < 1e-2 * scene->tol)
+    res->error_estimate = 1e-2 * scene->tol;
   if (scene->young_deg != 90.0) {
     /* unequal tensions: the grading depth, not the order, sets the error
      * (it falls like depth^0.6): a solve 1000 times shallower bounds it, its

@@ -138,6 +138,7 @@ typedef struct {
   int refinements;     /* sparse path: refinement steps against the full matrix */
   size_t unknowns;     /* of the solved system (compressed: fewer than the nodes) */
   int nonlinear;       /* --nonlinear: p depends on theta; p1 = p / sin_theta */
+  sd_assembly assembly; /* of the solved system: dense or sparse */
   double sin_theta;    /* the sin(theta) of that solve */
 } sd_solution;
 
@@ -329,7 +330,7 @@ void sd_lens_free(sd_lens *lens);
 double sd_lens_far_height(const sd_lens *lens, double u, double dphi0, double dphi1,
                           const void *tab);
 /* solution.c: fix the heights' free constant from the far field (lens on,
- * or --nonlinear, from k = 300) */
+ * from k = 300) */
 void sd_solution_far_offset(sd_solution *sol);
 /* the same, matched to the far field at x_match instead of 1e4 (tests) */
 void sd_solution_far_offset_at(sd_solution *sol, double x_match);

@@ -26,7 +26,8 @@
  * read from the small part (the far field fixes their constant with the
  * moments of G (phi(h') - h'), solution.c).  Not axisymmetric A > 0, whose
  * lens carries a fixed log (assemble.c).
- * With A = 0 the log coefficient of the split-off singularity (singular.c)
+ * With A = 0 (and between unequal tensions with A > 0 on soft solids,
+ * sd_border_alpha) the log coefficient of the split-off singularity (singular.c)
  * is not the linear one, so it joins the unknowns with the continuity of
  * the smooth part at the contact line as its row (as in system.c for
  * unequal tensions).
@@ -44,12 +45,12 @@ typedef struct {
   const sd_scene *scene;
   sd_solution *sol;
   sd_system_workspace *sws;
-  size_t N, Nb;   /* nodes; unknowns (N + 1 with alpha, A = 0) */
+  size_t N, Nb;   /* nodes; unknowns (N + 1 with alpha, bordered) */
   double *R, *K, *F, *g, *p, *v, *res, *J;
   double *F0, *K0; /* lens on: F less the lens's running part, and its
                     * kernel part, per unit sin(theta) (else F and 0) */
-  double *scol;   /* A = 0: the singular column, running part then kernel part */
-  double *crow;   /* A = 0: the continuity row */
+  double *scol;   /* bordered: the singular column, running part then kernel part */
+  double *crow;   /* bordered: the continuity row */
   int iterations;                   /* Newton steps of the first solve */
   int total;                        /* over the theta iteration */
   int solves;                       /* Newton solves so far */
@@ -58,8 +59,8 @@ typedef struct {
   double sin_wet, sin_dry;          /* sin(theta_SL), sin(theta_SV) */
 } nl_work;
 
-/* Newton's method for N(p) = 0 at s = sin(theta), p warm on entry; with
- * A = 0 the unknowns are (p_r, alpha), p = alpha s(x-1) + p_r, and the last
+/* Newton's method for N(p) = 0 at s = sin(theta), p warm on entry;
+ * bordered, the unknowns are (p_r, alpha), p = alpha s(x-1) + p_r, and the last
  * row is the continuity of p_r at the contact line */
 static int newton(nl_work *w, double s)
 {
@@ -188,7 +189,9 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
   /* A = 0: the log coefficient alpha of the split-off singularity depends on
-   * the nonlinear jump, so it is an unknown (a bordered system) */
+   * the nonlinear jump, so it is an unknown (a bordered system); between
+   * unequal tensions with A > 0 on soft solids the jump of k puts a log there
+   * too (sd_border_alpha) */
   int bordered = scene->width == 0.0 || sd_border_alpha(scene);
   size_t Nb = N + (bordered ? 1 : 0);
   sd_system_workspace *own = NULL;
@@ -272,6 +275,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     sol->sing.alpha = w.p[N];
   sol->sin_theta = 1.0;
   sol->nonzeros = Nb * Nb; /* Newton's Jacobian is dense (--assembly is not used) */
+  sol->assembly = SD_ASSEMBLY_DENSE;
   sd_solution_running_ends(sol);
   double mw, md, uw, ud, th0;
   sol->nonlinear = 0; /* the slopes of the linear solve */

@@ -34,6 +34,8 @@ int sd_scene_validate(const sd_scene *scene, sd_result *r)
  * texts, without its "softdrop: " and "warning: ") */
 void sd_result_describe(const sd_scene *scene, int status, sd_result *r)
 {
+  if (r->assembly == SD_ASSEMBLY_AUTO)
+    r->assembly = scene->assembly; /* no system assembled */
   if (status == SD_SUCCESS || r->message[0])
     return;
   if (status == SD_ETOL && r->ferr > scene->tol)

@@ -131,6 +131,12 @@ typedef struct {
    * as the command line prints it; a failed solve: the error and its
    * stage; SD_ETOL: the estimate against tol); empty on success */
   char message[SD_MESSAGE_MAX];
+  /* the assembly of the reported solve's system, SD_ASSEMBLY_DENSE or
+   * SD_ASSEMBLY_SPARSE (the Newton Jacobian and the bordered systems of
+   * unequal tensions are dense whatever was asked); where no system is
+   * assembled (S = 0, the Fourier method) or none was reached, the
+   * scene's --assembly as given */
+  sd_assembly assembly;
 } sd_result;
 
 /* Every entry point that fills an sd_result sets all of its fields: the
@@ -170,12 +176,14 @@ int sd_sweep(const sd_scene *base, const char *name, size_t n,
 
 /* The threads the library's own parallel parts may use in the calls made
  * from the calling thread: n in [1, SD_THREADS_MAX], or 0 to keep the
- * OpenMP runtime's count (OMP_NUM_THREADS, else one per core).  It sets the
+ * calling thread's current OpenMP count.  It sets the
  * calling thread's OpenMP count (omp_set_num_threads: other threads keep
  * theirs) and OpenBLAS's thread count, for the whole process, to one (a
  * no-op with another BLAS).  The real-space rows run in parallel only for
  * systems of 2000 rows or more (below that the threads cost more than they
- * save); the results do not depend on n.  SD_EINVAL for n out of range.
+ * save); the real-space results do not depend on n (the Fourier method's
+ * energy sums and FFTW's threaded plans may move in the last bits).
+ * SD_EINVAL for n out of range.
  * Call it before the solves, while no other thread of the program is inside
  * a BLAS call. */
 #define SD_THREADS_MAX 1024

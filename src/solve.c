@@ -26,11 +26,15 @@ int sd_set_threads(int n)
   if (n < 0 || n > SD_THREADS_MAX)
     return SD_EINVAL;
 #ifdef _OPENMP
-  if (n > 0)
-    omp_set_num_threads(n);
+  /* an OpenMP build of OpenBLAS sets the caller's OpenMP count in
+   * openblas_set_num_threads: BLAS first, then the caller's count */
+  int keep = omp_get_max_threads();
 #endif
   if (openblas_set_num_threads)
     openblas_set_num_threads(1);
+#ifdef _OPENMP
+  omp_set_num_threads(n > 0 ? n : keep);
+#endif
   return SD_SUCCESS;
 }
 

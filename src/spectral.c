@@ -107,7 +107,7 @@ void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L
     /* first order in dx at the slope jump: the non-oscillating part
      * (3S/2)/(q (1 + k q)) of F(q) cos q leaves h(1) short by its integral
      * beyond q_N, (3S/2pi) ln(1 + dx/(pi k)), which the estimate counts
-     * about twice; dx keeps twice that below 0.8 tol relative to h(1) (one QAWF
+     * about twice; dx keeps twice that below 0.4 tol relative to h(1) (one QAWF
      * point value) */
     double S = sc->softness, h1 = 0.0;
     int pst = SD_SUCCESS;

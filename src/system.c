@@ -13,9 +13,10 @@
  * P(inf) = 0 needs no border: far out the equation reads P = -k Hilb[p] =
  * O(x^-3), which pins it (a bordered system with a multiplier gave the
  * same numbers to 1e-13, with an equilibrated rcond 1e4 times smaller).
- * Axisymmetric rows read Q(r) - G r S Int dG/dr p ds = F(r) (ring.c).  With
- * A = 0 between unequal tensions alpha itself is an unknown, bordered by the
- * continuity of the smooth part.  Dense LU (LAPACK) after row and column
+ * Axisymmetric rows read Q(r) - G r S Int dG/dr p ds = F(r) (ring.c).
+ * Between unequal tensions (A = 0, or A > 0 with k_wet >= 1:
+ * sd_border_alpha) alpha itself is an unknown, bordered by the continuity
+ * of the smooth part.  Dense LU (LAPACK) after row and column
  * equilibration, with a reciprocal condition estimate, or the sparse path
  * (sparse.c).  This file is the linear solve's dispatch: the scene's
  * solution, bordered or not, compressed (compress.c) or not, dense
@@ -42,10 +43,11 @@ int sd_assembly_choice(const sd_scene *scene, size_t N)
   return scene->assembly == SD_ASSEMBLY_SPARSE ? SD_ASSEMBLY_SPARSE : SD_ASSEMBLY_DENSE;
 }
 
-/* A Dirac contact line between unequal tensions: the log coefficient alpha
- * depends on the running force at the contact line (the jump of k Hilb[p]
- * is 1 there, k jumping too), so it joins the unknowns, with the
- * continuity of the smooth part as its equation (a bordered system) */
+/* Between unequal tensions the log coefficient alpha depends on the
+ * running force at the contact line (k jumps there, and with A = 0 the
+ * jump of k Hilb[p] is 1), so it joins the unknowns, with the continuity
+ * of the smooth part as its equation (a bordered system; assemble.c,
+ * sd_border_alpha, says when) */
 static int is_bordered(const sd_scene *scene)
 {
   return sd_border_alpha(scene);
@@ -114,6 +116,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     if (bordered)
       sol->sing.alpha = alpha;
     sol->nonzeros = need * need;
+    sol->assembly = SD_ASSEMBLY_DENSE;
     goto finish;
   }
   double *Amat = sws->Amat, *b = sws->b;
@@ -133,7 +136,9 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   if (status)
     goto done;
   sd_stats_begin(stats);
+  sol->assembly = SD_ASSEMBLY_DENSE;
   if (!bordered && sd_assembly_choice(scene, N) == SD_ASSEMBLY_SPARSE) {
+    sol->assembly = SD_ASSEMBLY_SPARSE;
     status = sd_sparse_solve(Amat, b, M, scene->tol, sws, &sol->rcond,
                              sol->last_correction, &sol->nonzeros, &sol->refinements);
   } else {

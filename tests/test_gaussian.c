@@ -41,13 +41,13 @@ static void against_reference(double S, double c, double A, double tol,
 
 int main(void)
 {
-  against_reference(1.0, 0.1, 1e-5, 1e-10, 1e-10, 1e-12, 1e-8);
+  against_reference(1.0, 0.1, 1e-5, 1e-10, 1e-10, 0.0, 1e-8);
   against_reference(1e-3, 0.1, 1e-5, 1e-10, 1e-10, 0.0, 1e-8);
-  against_reference(1e2, 0.1, 1e-5, 1e-10, 1e-10, 1e-12, 1e-8);
-  against_reference(1e-3, 1.0, 1e-2, 1e-10, 1e-10, 1e-12, 1e-8);
+  against_reference(1e2, 0.1, 1e-5, 1e-10, 1e-10, 0.0, 1e-8);
+  against_reference(1e-3, 1.0, 1e-2, 1e-10, 1e-10, 0.0, 1e-8);
   against_reference(1e-6, 0.01, 1e-9, 1e-10, 1e-10, 0.0, 1e-8);
-  against_reference(1.0, 0.3, 1e-12, 1e-10, 1e-10, 1e-12, 1e-8);
-  against_reference(1.0, 0.1, 1e-5, 1e-8, 1e-8, 1e-10, 1e-6);
+  against_reference(1.0, 0.3, 1e-12, 1e-10, 1e-10, 0.0, 1e-8);
+  against_reference(1.0, 0.1, 1e-5, 1e-8, 1e-8, 0.0, 1e-6);
   /* k = 1.5e-7 << A: theta_SL is the top of the slope's spike over the
    * elastocapillary length at the pressure step (it was 1.4e-7 deg off
    * with the grading stopped at sqrt(tol)) */

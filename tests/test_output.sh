@@ -47,11 +47,16 @@ for g in 2d axi; do
        [ -n "$nl" ] && want="$want newton_iterations newton_total"
        [ -n "$fv" ] && want="$want R_over_R0 dF_el dF_S dF_gamma dF_total"
        if { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" json "$tmp/j" $want); then
-         # the echo names what was used; the Fourier method assembles
-         # none and echoes --assembly as given (doc/interface.md's set)
+         # the echo names what was used, as the factored matrix shows it
+         # (dense: nonzeros = unknowns^2; the Newton Jacobian and the
+         # bordered systems are dense whatever --assembly says); the
+         # Fourier method assembles none and echoes --assembly as given
+         # (doc/interface.md's set)
+         nz=$(sed -n 's/.*"nonzeros": \([0-9]*\).*/\1/p' "$tmp/j")
+         nu=$(sed -n 's/.*"unknowns": \([0-9]*\).*/\1/p' "$tmp/j")
          used=dense
          if [ $m = fft ]; then used=$a
-         elif [ $a = sparse ] && [ -z "$nl" ]; then used=sparse; fi
+         elif [ -n "$nz" ] && [ -n "$nu" ] && [ "$nz" -lt $((nu * nu)) ]; then used=sparse; fi
          if grep -q "\"assembly\": \"$used\"" "$tmp/j"; then ok "$args: $r"
          else bad "$args: assembly echo $(grep -o '"assembly": "[a-z]*"' "$tmp/j"), used $used"; fi
        else

@@ -15,6 +15,10 @@ import warnings
 import numpy as np
 import softdrop
 
+# the threads as the command line sets them (OpenBLAS on one), so that the
+# numbers compared with the CLI's below are the same to the last bit
+softdrop.set_threads(0)
+
 CLI = os.environ.get("SOFTDROP", "./src/softdrop")
 passed = failed = skipped = 0
 
@@ -207,6 +211,12 @@ else:
           % py["error_estimate"])
     same_numbers(py, cli_json(out), "missed tol: solve(%s)" % hard)
 check(issubclass(softdrop.ToleranceWarning, Warning), "ToleranceWarning is a Warning")
+for bad_n in (-1, 1025):
+    try:
+        softdrop.set_threads(bad_n)
+        check(False, "set_threads(%d) refused" % bad_n)
+    except ValueError as e:
+        check("[0, 1024]" in str(e), "set_threads(%d) raises ValueError naming the range" % bad_n)
 
 print("%d passed, %d failed, %d skipped" % (passed, failed, skipped))
 sys.exit(1 if failed else 0)

@@ -338,10 +338,11 @@ int main(void)
            * G_d - G_w cos(theta_SL) = cos(theta), by bisection here */
           double Gw, Gd;
           sd_scene_tensions(&sc, &Gw, &Gd);
-          check_close(Gw * sin(r.theta_sl) + Gd * sin(r.theta_sv), sin(r.theta), 1e-13, 0,
-                      "nonlinear S=1e6: vertical Neumann balance of three tensions");
-          check_close(Gd * cos(r.theta_sv) - Gw * cos(r.theta_sl), cos(r.theta), 1e-13, 0,
-                      "nonlinear S=1e6: horizontal Neumann balance of three tensions");
+          /* both balances are what the nonlinear solve imposes: sanity */
+          check_sanity(fabs(Gw * sin(r.theta_sl) + Gd * sin(r.theta_sv) - sin(r.theta)) < 1e-13,
+                       "nonlinear S=1e6: vertical Neumann balance of three tensions");
+          check_sanity(fabs(Gd * cos(r.theta_sv) - Gw * cos(r.theta_sl) - cos(r.theta)) < 1e-13,
+                       "nonlinear S=1e6: horizontal Neumann balance of three tensions");
           double a = 0.01, b = 3.1;
           for (int it = 0; it < 200; it++) {
             double t = 0.5 * (a + b), ft = Gd - sqrt(Gw * Gw - sin(t) * sin(t)) - cos(t);
@@ -350,10 +351,10 @@ int main(void)
             else
               a = t;
           }
-          /* theta_SV = O(1/S) moves theta by about as much */
-          check_close(r.theta, 0.5 * (a + b), 0.0, 10.0 * fabs(r.theta_sv),
-                      "nonlinear S=1e6: theta against the lens limit of the Neumann triangle (within 10 theta_SV = %.1e)",
-                      10.0 * fabs(r.theta_sv));
+          /* theta_SV = O(1/S) moves theta by about as much (measured
+           * 1.8e-9 rad at S = 1e6) */
+          check_close(r.theta, 0.5 * (a + b), 0.0, 1e-2 / Sy[i],
+                      "nonlinear S=1e6: theta against the lens limit of the Neumann triangle (within 1e-2/S)");
         }
         if (sol) {
           sd_solution_free(sol);

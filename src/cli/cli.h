@@ -48,7 +48,7 @@ void cli_print_header(FILE *out, const cli_options *o, int table);
 void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int table,
                    const char *status);
 /* the assembly that was used, as echoed */
-const char *cli_assembly_used(const sd_scene *s);
+const char *cli_assembly_used(const sd_scene *s, const sd_result *r);
 /* output files (output.c): a target is refused unless it is absent or a
  * regular file; the data go to a temporary file in its directory */
 typedef struct { const char *opt, *path; char *tmp; int fd; } cli_outfile;

@@ -45,19 +45,13 @@ static void add_text(struct fields *f, const char *k, const char *v) { add(f, k,
 static void add_num(struct fields *f, const char *k, const char *fmt, double v) { add(f, k, 0, fmt, v, NULL); }
 
 /* the assembly echoed, one of doc/interface.md's dense, sparse, auto: the one
- * that was used (the Newton Jacobian (--nonlinear) and the bordered A = 0
- * system between unequal tensions are dense whatever --assembly says;
- * auto resolves to dense, sd_assembly_choice); the Fourier method and the
- * rigid solid assemble no system, and echo --assembly as given */
+ * the library reports it used (sd_result's assembly); the Fourier method
+ * and the rigid solid assemble no system, and echo --assembly as given */
 static int assembles(const sd_scene *s) { return s->method != SD_METHOD_FFT && s->softness != 0.0; }
-const char *cli_assembly_used(const sd_scene *s)
+const char *cli_assembly_used(const sd_scene *s, const sd_result *r)
 {
-  if (!assembles(s))
-    return s->assembly == SD_ASSEMBLY_DENSE ? "dense" : s->assembly == SD_ASSEMBLY_SPARSE ? "sparse" : "auto";
-  if (s->assembly != SD_ASSEMBLY_SPARSE || s->nonlinear ||
-      (s->width == 0.0 && s->young_deg != 90.0))
-    return "dense";
-  return "sparse";
+  sd_assembly a = r && r->assembly != SD_ASSEMBLY_AUTO ? r->assembly : s->assembly;
+  return a == SD_ASSEMBLY_DENSE ? "dense" : a == SD_ASSEMBLY_SPARSE ? "sparse" : "auto";
 }
 
 /* status NULL: no status key (solve) */
@@ -65,7 +59,7 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
                     struct fields *f)
 {
   const sd_scene *s = &o->scene;
-  const char *asm_used = cli_assembly_used(s);
+  const char *asm_used = cli_assembly_used(s, r);
   const char *g = "%.17g", *e = "%.3g";
   f->n = 0;
   add_text(f, "geometry", geometry_name(s->geometry));
@@ -156,7 +150,7 @@ void cli_print_row(FILE *out, const cli_options *o, const sd_result *r, int tabl
 void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
 {
   const sd_scene *s = &o->scene;
-  const char *asm_used = cli_assembly_used(s);
+  const char *asm_used = cli_assembly_used(s, r);
   if (o->format == FORMAT_JSON) {
     cli_print_row(out, o, r, TABLE_JSONL, NULL);
     return;
