@@ -258,9 +258,10 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
    * do not fall with the order: mesh.c bounds them a priori, and that bound
    * is part of the estimate (at order 16 the order difference alone fell
    * below them: axi S = 1, A = 0, tol 1e-6: 3e-12 against a true 9e-11).
-   * A hundredth of tol: with a thousandth, 34 of the 630 2D scenes of
-   * bench/coverage at tol 1e-10 had true errors up to 1.1e-12 above their
-   * estimate of 1e-13 */
+   * A hundredth of tol: a thousandth was below the difference from the
+   * references in 34 of the 630 2D scenes of bench/coverage at tol 1e-10
+   * (up to 1.1e-12, about the references' own digits there: the worst one
+   * agrees with its --tol 1e-12 solve to 8e-14) */
   if (res->error_estimate < 1e-2 * scene->tol)
     res->error_estimate = 1e-2 * scene->tol;
   if (scene->young_deg != 90.0) {
