@@ -78,12 +78,23 @@ int main(void)
   /* the threading control: its range, and numbers that do not depend on it */
   check_true(sd_set_threads(-1) == SD_EINVAL && sd_set_threads(SD_THREADS_MAX + 1) == SD_EINVAL,
              "sd_set_threads refuses -1 and SD_THREADS_MAX + 1");
+  /* a system of 2352 rows, above the 2000 from which the rows run in
+   * parallel: the same numbers to the last bit on one thread or two */
+  sd_scene big = s;
+  big.softness = 1e8;
+  big.width = 1e-5;
+  big.tol = 1e-12;
+  big.compression = SD_COMPRESSION_OFF;
   check_true(sd_set_threads(1) == SD_SUCCESS, "sd_set_threads(1) succeeds");
-  sd_solve_scene(&s, &r);
+  int stb = sd_solve_scene(&big, &r);
   check_true(sd_set_threads(2) == SD_SUCCESS && sd_set_threads(0) == SD_SUCCESS,
              "sd_set_threads(2) and (0) succeed");
-  sd_solve_scene(&s, &r1);
-  check_true(r.h1 == r1.h1 && r.theta == r1.theta, "one thread or two: the same h(1) and theta");
+  int stb1 = sd_solve_scene(&big, &r1);
+  check_true(stb == stb1 && r.unknowns >= 2000 && r.h0 == r1.h0 && r.h1 == r1.h1 &&
+                 r.theta == r1.theta && r.theta_sl == r1.theta_sl && r.theta_sv == r1.theta_sv,
+             "one thread or two (%zu rows, status %d): the same h(0), h(1) and angles to the last bit",
+             r.unknowns, stb);
+  sd_set_threads(1);
 
   /* the profile: the scene's numbers, and arrays that belong to the caller */
   size_t n;

@@ -376,6 +376,36 @@ int main(void)
     }
   }
 
+  /* 3f. the axisymmetric far field's moments (M2/2, -M4/16): h(1) of
+   * --young 60 does not move with the matching point, at A = 0 and at
+   * A > 0 (the Dirac lens's fixed log then joins the solved alpha) */
+  {
+    double Az[2] = {0.0, 1e-3};
+    for (int i = 0; i < 2; i++) {
+      sd_scene sc = test_scene(SD_GEOMETRY_AXI, 1e6, 0.1, Az[i], 1e-8);
+      sc.young_deg = 60.0;
+      sd_result r;
+      sd_solution *sol = NULL;
+      sd_mesh *m = NULL;
+      int st = sd_solve_scene_keep(&sc, &r, &sol, &m);
+      check_true(st == SD_SUCCESS && sol, "axi --young 60 S=1e6 A=%g: status %d, estimate %.2e", Az[i], st,
+                 r.error_estimate);
+      if (!sol)
+        continue;
+      sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
+      double s = sin(r.theta);
+      for (int j = 0; j < 2; j++) {
+        sd_solution_far_offset_at(sol, j ? 3e4 : 1e3);
+        check_close(s * sd_solution_height(sol, 0.0, ws), r.h1, sc.tol, 0,
+                    "axi --young 60 S=1e6 A=%g: h(1) with the far field matched at x = %g", Az[i],
+                    j ? 3e4 : 1e3);
+      }
+      sd_kernel_workspace_free(ws);
+      sd_solution_free(sol);
+      sd_mesh_free(m);
+    }
+  }
+
   /* 4. loose tolerances are met too (the default scene, and S = 100) */
   double tols[] = {1e-2, 1e-3, 1e-4, 1e-5};
   for (int i = 0; i < 4; i++) {
