@@ -205,10 +205,22 @@ static int panel_order(const sd_mesh_params *par, double d0, double d1,
                        double near, double far)
 {
   double w = 1.0;
+  int lo = par->min_order;
   if (d1 < near)
     w = d1 / near;
   else if (d0 > far)
     w = (far / d0) * (far / d0);
+  else if (far > 300.0 && d0 >= 30.0) {
+    /* a soft solid between the drop and the elastocapillary length: the
+     * lens is split off (lens.c), and what the solve looks for there
+     * weighs like (30/x)^2 in the heights; down to half the order (A =
+     * 1e-5: S = 1e8 in 960 unknowns instead of 1180 at --tol 1e-10, 728
+     * instead of 932 at 1e-8, h(1) unchanged to 15 digits; from x = 10
+     * on, S = 100 lost digits (estimate 4e-11 at 1e-10); a third power, or
+     * a quarter of the order, cost 2e-11 .. 2e-8 at S = 1e4) */
+    w = (30.0 / d0) * (30.0 / d0);
+    lo = par->order / 2;
+  }
   double rho2 = 3.0 + sqrt(8.0), rho = rho2;
   if (d0 >= far && d1 > 2.0 * d0) {
     double b = (d1 + d0) / (d1 - d0);
@@ -218,7 +230,7 @@ static int panel_order(const sd_mesh_params *par, double d0, double d1,
   int o = (int)ceil(n - 1e-9);
   if (o > par->order + par->order / 2)
     o = par->order + par->order / 2;
-  return o < par->min_order ? par->min_order : o;
+  return o < lo ? lo : o;
 }
 
 sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
