@@ -13,6 +13,17 @@
 #include <string.h>
 #include "cli.h"
 
+#ifndef FUZZ_REGRESSION_MAIN
+/* the libFuzzer build links the readers, the writers and scene.c alone:
+ * the thread setting cli_setup makes belongs to the library (solve.c) and
+ * is a no-op here */
+int sd_set_threads(int n)
+{
+  (void)n;
+  return 0;
+}
+#endif
+
 static void defaults(cli_options *o)
 {
   memset(o, 0, sizeof *o);
