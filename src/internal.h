@@ -321,14 +321,14 @@ double sd_lens_tail_hilbert(const sd_lens *lens, double u);
 double sd_lens_running(const sd_lens *lens, double u);
 double sd_lens_height(const sd_lens *lens, double u);
 double sd_lens_forcing(const sd_lens *lens, double u, double k);
+/* its kernel part alone, k Hilb[p0] (the nonlinear rows keep it inside phi) */
+double sd_lens_kernel(const sd_lens *lens, double u, double k);
 /* p0 itself (curvature: the slope extrema for A > 0) */
 double sd_lens_traction(const sd_lens *lens, double u);
 void sd_lens_free(sd_lens *lens);
 /* the far field of the whole solution (x >> 1), per unit sin theta, its two
- * multipoles shifted by dphi0, dphi1 (solution.c); tab: the 20-point rule
- * (axisymmetric) */
-double sd_lens_far_height(const sd_lens *lens, double u, double dphi0, double dphi1,
-                          const void *tab);
+ * multipoles shifted by dphi0, dphi1 (solution.c); lens on */
+double sd_lens_far_height(const sd_lens *lens, double u, double dphi0, double dphi1);
 /* solution.c: fix the heights' free constant from the far field (lens on,
  * from k = 300) */
 void sd_solution_far_offset(sd_solution *sol);

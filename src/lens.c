@@ -371,16 +371,25 @@ double sd_lens_tail_hilbert(const sd_lens *lens, double u)
   return -4.0 * lens->coef * lens->tail / (3.0 * M_PI * L * L) * g;
 }
 
+/* the kernel part of a row with k acting on the lens, k Hilb[p0] =
+ * (k / k_w) F, F the running line force (uncut: the 2D cut tail is
+ * sd_lens_tail_hilbert) */
+double sd_lens_kernel(const sd_lens *lens, double u, double k)
+{
+  if (!lens->on)
+    return 0.0;
+  return k * M_PI * lens->coef *
+         (lens->axi ? sd_line_force_cumulative_axi(u, 0.0)
+                    : sd_line_force_cumulative(u, lens->width));
+}
+
 /* what the lens takes off the right-hand side of a row with k:
- * P0 + k Hilb[p0] = P0 + (k / k_w) F, F the running line force */
+ * P0 + k Hilb[p0] = P0 + (k / k_w) F */
 double sd_lens_forcing(const sd_lens *lens, double u, double k)
 {
   if (!lens->on)
     return 0.0;
-  return sd_lens_running(lens, u) +
-         k * M_PI * lens->coef *
-             (lens->axi ? sd_line_force_cumulative_axi(u, 0.0)
-                        : sd_line_force_cumulative(u, lens->width));
+  return sd_lens_running(lens, u) + sd_lens_kernel(lens, u, k);
 }
 
 /* The far field of the whole solution, per unit sin theta, for x >> 1 (the
@@ -446,12 +455,11 @@ static double struve_far(double z, const gsl_integration_glfixed_table *tab)
   return sum / z;
 }
 
-double sd_lens_far_height(const sd_lens *lens, double u, double dphi0, double dphi1,
-                          const void *tab)
+double sd_lens_far_height(const sd_lens *lens, double u, double dphi0, double dphi1)
 {
   if (lens->axi) {
     double r = 1.0 + u, k = 1.5 * lens->S / lens->c_dry, z = r / k;
-    double I = struve_far(z, tab) / (k * k), a = 0.5 * lens->width * lens->width;
+    double I = struve_far(z, lens->gl) / (k * k), a = 0.5 * lens->width * lens->width;
     double phi0 = -(a + 0.125) + dphi0, phi1 = 0.5 * a * a + 0.25 * a + 1.0 / 96.0 + dphi1;
     return lens->c_dry * (-phi0 * I + phi1 * (1.0 / (k * r * r * r) - I / (k * k)));
   }

@@ -246,8 +246,7 @@ int sd_solve_nonlinear(const sd_scene *scene, sd_solution *sol,
     w.K0[i] = 0.0;
     if (sol->lens.on) {
       double k = 1.5 * scene->softness * (u < 0.0 ? sol->G_wet : sol->G_dry);
-      w.K0[i] = sd_lens_forcing(&sol->lens, u, k) - sd_lens_running(&sol->lens, u) -
-                k * sd_lens_tail_hilbert(&sol->lens, u);
+      w.K0[i] = sd_lens_kernel(&sol->lens, u, k) - k * sd_lens_tail_hilbert(&sol->lens, u);
     }
     w.F0[i] = w.F[i] + w.K0[i];
   }

@@ -117,14 +117,7 @@ void sd_solution_far_offset_at(sd_solution *sol, double x_match)
     return;
   int axi = sol->geometry == SD_GEOMETRY_AXI;
   sd_kernel_workspace *ws = sd_kernel_workspace_alloc(sol->mesh->order);
-  gsl_integration_glfixed_table *own = NULL;
-  const void *tab = sol->lens.gl;
-  if (axi && !tab)
-    tab = own = gsl_integration_glfixed_table_alloc(20);
-  if (!ws || (axi && !tab)) {
-    sd_kernel_workspace_free(ws);
-    if (own)
-      gsl_integration_glfixed_table_free(own);
+  if (!ws) {
     sol->height_offset = NAN; /* the heights come out NaN: SD_ENAN */
     return;
   }
@@ -159,10 +152,8 @@ void sd_solution_far_offset_at(sd_solution *sol, double x_match)
   }
   double dphi0 = axi ? 0.5 * mlo : 2.0 * mlo, dphi1 = axi ? -mhi / 16.0 : -mhi / 3.0;
   sol->height_offset = height_potential(sol, 0.0, ws) -
-                       (sd_lens_far_height(&sol->lens, um, dphi0, dphi1, tab) - integral);
+                       (sd_lens_far_height(&sol->lens, um, dphi0, dphi1) - integral);
   sd_kernel_workspace_free(ws);
-  if (own)
-    gsl_integration_glfixed_table_free(own);
 }
 
 void sd_solution_far_offset(sd_solution *sol)

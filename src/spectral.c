@@ -177,36 +177,69 @@ static double *grid_buffer(size_t n, size_t *bytes)
  * about B eps) */
 #define FILL_BLOCK 64
 
+/* The samples q = m dq walked by recurrences (a rotation for cos q and
+ * sin q, ratios for exp(-a q^2) and exp(-b1 q)), re-seeded from libm at
+ * the start of every block of the grid's loops (grid_fill and
+ * estimate_sums below) */
+struct q_steps { double dq, a, b1, cd, sd, w, e1d; };
+struct q_walk { double cq, sq, g, r, e1; };
+
+static void q_steps_set(struct q_steps *st, double L, double A, double b1)
+{
+  st->dq = M_PI / L;
+  st->a = 0.5 * A * A;
+  st->b1 = b1;
+  st->cd = cos(st->dq);
+  st->sd = sin(st->dq);
+  st->w = exp(-2.0 * st->a * st->dq * st->dq);
+  st->e1d = exp(-b1 * st->dq);
+}
+
+static void q_walk_seed(struct q_walk *qw, const struct q_steps *st, size_t m0)
+{
+  double q0 = m0 * st->dq;
+  qw->cq = cos(q0);
+  qw->sq = sin(q0);
+  qw->g = exp(-st->a * q0 * q0);
+  qw->r = exp(-st->a * st->dq * st->dq * (2.0 * m0 + 1.0));
+  qw->e1 = exp(-st->b1 * q0);
+}
+
+static inline void q_walk_step(struct q_walk *qw, const struct q_steps *st)
+{
+  double ct = qw->cq * st->cd - qw->sq * st->sd;
+  qw->sq = qw->sq * st->cd + qw->cq * st->sd;
+  qw->cq = ct;
+  qw->g *= qw->r;
+  qw->r *= st->w;
+  qw->e1 *= st->e1d;
+}
+
 /* the transform's input: F - far model (and q times it) for m <= n/2 */
 static void grid_fill(fftw_complex *in, size_t n, double L, double S, double k,
                       double A, int far_field, const struct far_model *fm, int threads)
 {
   size_t half = n / 2, nb = (half + FILL_BLOCK) / FILL_BLOCK;
-  double dq = M_PI / L, a = 0.5 * A * A, a2 = A * A + 2.0 / 3.0;
-  double cd = cos(dq), sd = sin(dq), w = exp(-2.0 * a * dq * dq), e1d = exp(-fm->b1 * dq);
+  struct q_steps st;
+  q_steps_set(&st, L, A, fm->b1);
+  double dq = st.dq, a2 = A * A + 2.0 / 3.0;
   double f1 = far_field ? M_PI * fm->c1 / fm->b1 : 0.0, f2 = far_field ? M_PI * fm->c2 / fm->b2 : 0.0;
   double pref = 3.0 * S;
   (void)threads;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (size_t ib = 0; ib < nb; ib++) {
     size_t m0 = ib * FILL_BLOCK, m1 = m0 + FILL_BLOCK > half + 1 ? half + 1 : m0 + FILL_BLOCK;
-    double q0 = m0 * dq;
-    double cq = cos(q0), sq = sin(q0), g = exp(-a * q0 * q0);
-    double r = exp(-a * dq * dq * (2.0 * m0 + 1.0)), e1 = exp(-fm->b1 * q0);
+    struct q_walk qw;
+    q_walk_seed(&qw, &st, m0);
     for (size_t m = m0; m < m1; m++) {
       double q = m * dq, F;
       /* below 1e-4 the series fhat/2 = -(A^2 + 2/3) q^2/2, which keeps its digits */
-      double fh = q < 1e-4 ? -0.5 * a2 * q * q : g * cq - sq / q;
+      double fh = q < 1e-4 ? -0.5 * a2 * q * q : qw.g * qw.cq - qw.sq / q;
       F = m == 0 ? 0.0 : pref * fh / (q * (1.0 + k * q));
-      F -= f1 * e1 + f2 * e1 * e1;
+      F -= f1 * qw.e1 + f2 * qw.e1 * qw.e1;
       in[m][0] = F;
       in[m][1] = q * F;
-      double ct = cq * cd - sq * sd;
-      sq = sq * cd + cq * sd;
-      cq = ct;
-      g *= r;
-      r *= w;
-      e1 *= e1d;
+      q_walk_step(&qw, &st);
     }
   }
   in[half][1] = 0.0;
@@ -509,8 +542,9 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
                           const double *xs, struct est_sums *es, int threads)
 {
   size_t half = n / 2, nb = (half + EST_BLOCK) / EST_BLOCK, quarter = n / 4;
-  double dq = M_PI / L, a = 0.5 * A * A, a2 = A * A + 2.0 / 3.0;
-  double cd = cos(dq), sd = sin(dq), w = exp(-2.0 * a * dq * dq), e1d = exp(-fm->b1 * dq);
+  struct q_steps st;
+  q_steps_set(&st, L, A, fm->b1);
+  double dq = st.dq, a2 = A * A + 2.0 / 3.0;
   double f1 = far_field ? M_PI * fm->c1 / fm->b1 : 0.0, f2 = far_field ? M_PI * fm->c2 / fm->b2 : 0.0;
   double pref = 3.0 * S, cx[4], sx[4];
   for (int p = 0; p < 4; p++) {
@@ -528,8 +562,8 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
   for (size_t ib = 0; ib < nb; ib++) {
     size_t m0 = ib * EST_BLOCK, m1 = m0 + EST_BLOCK > half + 1 ? half + 1 : m0 + EST_BLOCK;
     double q0 = m0 * dq;
-    double cq = cos(q0), sq = sin(q0), g = exp(-a * q0 * q0);
-    double r = exp(-a * dq * dq * (2.0 * m0 + 1.0)), e1 = exp(-fm->b1 * q0);
+    struct q_walk qw;
+    q_walk_seed(&qw, &st, m0);
     double cp[4], sp[4], acc[16] = {0};
     for (int p = 0; p < 4; p++) {
       cp[p] = cos(q0 * xs[p]);
@@ -542,11 +576,11 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
         if (q < 1e-4)
           FP = -0.5 * pref * a2 * q * q * den;
         else {
-          FG = pref * g * cq * den;
-          FP = -pref * sq / q * den;
+          FG = pref * qw.g * qw.cq * den;
+          FP = -pref * qw.sq / q * den;
         }
       }
-      FP -= f1 * e1 + f2 * e1 * e1;
+      FP -= f1 * qw.e1 + f2 * qw.e1 * qw.e1;
       double wt = (m == 0 || m == half) ? 1.0 : 2.0, wb = (m == quarter || m == half) ? 1.0 : 2.0;
       double sg = (m & 1) ? -wt : wt, s4 = (m & 3) ? -wt : 3.0 * wt;
       int band = m >= quarter;
@@ -562,12 +596,7 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
         sp[p] = sp[p] * cx[p] + cp[p] * sx[p];
         cp[p] = ct;
       }
-      double ct = cq * cd - sq * sd;
-      sq = sq * cd + cq * sd;
-      cq = ct;
-      g *= r;
-      r *= w;
-      e1 *= e1d;
+      q_walk_step(&qw, &st);
     }
     memcpy(part + 16 * ib, acc, sizeof acc);
   }

@@ -43,16 +43,6 @@ int sd_assembly_choice(const sd_scene *scene, size_t N)
   return scene->assembly == SD_ASSEMBLY_SPARSE ? SD_ASSEMBLY_SPARSE : SD_ASSEMBLY_DENSE;
 }
 
-/* Between unequal tensions the log coefficient alpha depends on the
- * running force at the contact line (k jumps there, and with A = 0 the
- * jump of k Hilb[p] is 1), so it joins the unknowns, with the continuity
- * of the smooth part as its equation (a bordered system; assemble.c,
- * sd_border_alpha, says when) */
-static int is_bordered(const sd_scene *scene)
-{
-  return sd_border_alpha(scene);
-}
-
 /* the compression of the graded levels (compress.c) for this scene and
  * mesh, or NULL: the fine system is solved */
 static sd_compress *compression_for(const sd_scene *scene, const sd_mesh *mesh)
@@ -60,7 +50,7 @@ static sd_compress *compression_for(const sd_scene *scene, const sd_mesh *mesh)
   if (scene->nonlinear || scene->compression != SD_COMPRESSION_AUTO ||
       sd_assembly_choice(scene, mesh->n) != SD_ASSEMBLY_DENSE)
     return NULL;
-  return sd_compress_alloc(mesh, is_bordered(scene));
+  return sd_compress_alloc(mesh, sd_border_alpha(scene));
 }
 
 size_t sd_system_size(const sd_scene *scene, const sd_mesh *mesh)
@@ -80,7 +70,7 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   sd_solution_set_scene(scene, sol);
   if (sol->lens.failed)
     return SD_ENOMEM;
-  int bordered = is_bordered(scene);
+  int bordered = sd_border_alpha(scene);
   size_t Nb = N + (bordered ? 1 : 0);
   int M = (int)Nb;
   sd_compress *cz = compression_for(scene, mesh);
