@@ -13,7 +13,10 @@
  * the Gaussian convolution (A > 0) of tests/reference.c.  A true error
  * above the estimate is an optimistic estimate; "x10" counts estimates more
  * than ten times above a true error that is above 1e-13 (the references'
- * floor), each true error taken beyond the reference's own rounding bound.
+ * floor) and, separately, above 1e-12 (the heights' own rounding floor on
+ * stiff solids: S = 1e-8, c = 0.1, A = 1e-3 scatters by 4e-12 in h(0)
+ * between orders 18 and 26, with no trend), each true error taken beyond
+ * the reference's own rounding bound.
  * --quick: c = 0.1 and A in {0, 1e-6} only; --2d: the 2D runs only.
  */
 #include <math.h>
@@ -27,6 +30,7 @@
 
 #define NS 21
 #define FLOOR 1e-13
+#define ROUNDING 1e-12
 
 struct tally { int ok, tol, fail; };
 
@@ -95,7 +99,7 @@ int main(int argc, char **argv)
   struct tally t[3][NS];
   memset(t, 0, sizeof t);
   double wall[3] = {0, 0, 0};
-  int optimistic = 0, loose = 0, compared = 0;
+  int optimistic = 0, loose = 0, loose_rounding = 0, compared = 0;
   double worst_ratio = 0.0; /* true / estimate */
   printf("# scene\tgeometry\ttol\tS\tc\tA\tstatus\testimate\ttrue_error\tunknowns\tseconds\n");
   for (int run = 0; run < 3; run++) {
@@ -127,6 +131,7 @@ int main(int argc, char **argv)
               if (e / r.error_estimate > worst_ratio) worst_ratio = e / r.error_estimate;
             }
             if (e > FLOOR && r.error_estimate > 10.0 * e) loose++;
+            if (e > ROUNDING && r.error_estimate > 10.0 * e) loose_rounding++;
           }
           printf("scene\t%s\t%g\t%g\t%g\t%g\t%s\t%.3g\t%.3g\t%zu\t%.3f\n",
                  run == 1 ? "axi" : "2d", sc.tol, sc.softness, sc.gamma_ratio, sc.width,
@@ -151,7 +156,8 @@ int main(int argc, char **argv)
     printf("\t%d / %d / %d", sum[run].ok, sum[run].tol, sum[run].fail);
   printf("\nwall [s]\t%.0f\t%.0f\t%.0f\n", wall[0], wall[1], wall[2]);
   printf("\n# 2D estimates against the true error (%d scenes compared): below it %d "
-         "(worst true/estimate %.2g), more than 10 times above a true error > %.0e: %d\n",
-         compared, optimistic, worst_ratio, FLOOR, loose);
+         "(worst true/estimate %.2g), more than 10 times above a true error > %.0e: %d, "
+         "> %.0e: %d\n",
+         compared, optimistic, worst_ratio, FLOOR, loose, ROUNDING, loose_rounding);
   return 0;
 }

@@ -197,16 +197,41 @@ double sd_result_distance(const sd_result *a, const sd_result *b)
   return e;
 }
 
-/* Error of a solve of order n: its difference from the solve of order n-2
- * on the same breakpoints, an estimate of the error of order n-2 and so a
- * bound for order n.  Geometric extrapolation from a third order was tried
- * and found optimistic: at low orders the convergence is erratic (S = 1e-3,
- * A = 1e-2: errors 1.8e-5, 7.9e-8, 4.8e-8, 5e-11 at orders 8 to 14). */
-static double order_difference(const sd_result *coarse, const sd_result *fine)
+/* Error of a solve of order n: its difference from the solve of order
+ * n + 2 on the same breakpoints, the solve that is reported being the
+ * lower one.  Against the references (bench/coverage) the errors fall by
+ * erratic factors of 6 to 90 per two orders (S = 0.1, c = 0.1, A = 1e-6:
+ * 2.7e-8, 3e-9, 3.3e-11, 2.4e-12, 4.2e-13 at orders 12 to 20), so the
+ * difference bounds the lower order closely and the higher one only
+ * loosely (10 to 1000 times): reporting the higher order with this
+ * estimate left it more than ten times above the true error in 146 of the
+ * 217 scenes with a true error above 1e-13 at tol 1e-8.  Geometric
+ * extrapolation from a third order was optimistic in 81 of them. */
+static double order_difference(const sd_result *reported, const sd_result *check)
 {
   /* rounding: a few ulps of the O(1) running force, amplified by ln L */
-  return fmax(sd_result_distance(coarse, fine), 1e-15);
+  return fmax(sd_result_distance(reported, check), 1e-15);
 }
+
+/* The estimate of the reported solve from its order difference d (and the
+ * truncation and pressure-step bounds that the order does not change).
+ * Over the 1260 2D scenes of bench/coverage the true error of the
+ * reported order was 0.69 to 30 times below d with A > 0 (median 0.9),
+ * so 1.5 d.  With A = 0 the grading at the contact line, which the order
+ * does not change, sets part of the error: down to 0.33 d at tol 1e-10,
+ * so 3 d.  Below, a ten-thousandth of tol: what mesh.c leaves a priori
+ * to the truncation of the line (L = 60/sqrt(tol) max(1, k)) and to the
+ * grading toward the pressure step (down to sqrt(tol)/2). */
+static double order_estimate(const sd_scene *scene, const sd_result *reported,
+                             const sd_result *check)
+{
+  double e = order_difference(reported, check) * (scene->width == 0.0 ? 3.0 : 1.5);
+  return fmax(e, 1e-4 * scene->tol);
+}
+
+/* how many times the orders may move up by two when the check says the
+ * reported order misses tol */
+#define ORDER_RETRIES 2
 
 /* the real-space method at fixed R on a scene already checked
  * (solve.c: sd_solve_scene_keep) */
@@ -221,49 +246,62 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
     res->seconds = sd_clock() - t0;
     return SD_SUCCESS;
   }
+  /* the reported solve and its check, two orders apart on the same
+   * breakpoints; while the check says the reported order misses tol, the
+   * check becomes the reported solve and the next order its check (the
+   * order the tolerance sets is measured, mesh.c, but scenes whose
+   * numbers are small against the terms they come from need more: axi
+   * S = 1e5, c = 0.5, A = 1e-6, where h(1) is 1.5e-7 of h(0)) */
   sd_mesh *mesh[2] = {NULL, NULL};
   sd_result r[2];
-  sd_solution *sol = NULL;
+  sd_solution *sols[2] = {NULL, NULL}, *sol = NULL;
   sd_system_workspace *sws = NULL;
   int status = SD_ENOMEM;
-  for (int i = 0; i < 2; i++) {
-    sd_mesh_params par;
-    sd_mesh_params_for_tol(scene->tol, &par);
-    par.order -= 2 * (1 - i);
-    par.min_order -= 2 * (1 - i);
-    mesh[i] = sd_mesh_alloc(scene, &par);
-    if (!mesh[i])
-      goto done;
-  }
-  sws = sd_system_workspace_alloc(sd_system_size(scene, mesh[1]));
-  if (!sws)
-    goto done;
-  for (int i = 0; i < 2; i++) {
-    r[i].stage = NULL;
-    status = sd_solve_on_mesh(scene, mesh[i], &r[i], i == 1 ? &sol : NULL, sws);
-    if (status) {
-      res->stage = r[i].stage;
-      goto done;
+  sd_mesh_params par;
+  sd_mesh_params_for_tol(scene->tol, &par);
+  par.order -= 2;
+  par.min_order -= 2;
+  for (int i = 0, step = 0;; step++) {
+    /* i: the slot to fill (both at the start, then the check's) */
+    for (int j = i; j < 2; j++) {
+      sd_mesh_params pj = par;
+      pj.order += 2 * (j + step);
+      pj.min_order += 2 * (j + step);
+      if (!(mesh[j] = sd_mesh_alloc(scene, &pj)))
+        goto done;
     }
+    /* one workspace, for the larger system (its pages faulted in once) */
+    size_t need = sd_system_size(scene, mesh[1]);
+    if (!sws || sws->nmax < need) {
+      sd_system_workspace_free(sws);
+      if (!(sws = sd_system_workspace_alloc(need)))
+        goto done;
+    }
+    for (; i < 2; i++) {
+      r[i].stage = NULL;
+      status = sd_solve_on_mesh(scene, mesh[i], &r[i], &sols[i], sws);
+      if (status) {
+        res->stage = r[i].stage;
+        goto done;
+      }
+    }
+    if (order_estimate(scene, &r[0], &r[1]) <= scene->tol || step == ORDER_RETRIES ||
+        par.order + 2 * (step + 2) > SD_MAX_ORDER)
+      break;
+    /* the check becomes the reported solve */
+    sd_solution_free(sols[0]);
+    sd_mesh_free(mesh[0]);
+    sols[0] = sols[1];
+    mesh[0] = mesh[1];
+    r[0] = r[1];
+    sols[1] = NULL;
+    mesh[1] = NULL;
+    i = 1;
   }
-  *res = r[1];
-  res->error_estimate = order_difference(&r[0], &r[1]);
-  /* A = 0: the grading at the contact line, which the order does not
-   * change, sets part of the error: the order difference was up to 1.45
-   * times below the true error of h(0) (S <= 1e-4, c = 0.1, tol 1e-8 and
-   * 1e-10, against the closed form; bench/coverage), so it counts twice */
-  if (scene->width == 0.0)
-    res->error_estimate *= 2.0;
-  /* the truncation of the line and the grading toward the pressure step
-   * do not fall with the order: mesh.c bounds them a priori, and that bound
-   * is part of the estimate (at order 16 the order difference alone fell
-   * below them: axi S = 1, A = 0, tol 1e-6: 3e-12 against a true 9e-11).
-   * A hundredth of tol: a thousandth was below the difference from the
-   * references in 34 of the 630 2D scenes of bench/coverage at tol 1e-10
-   * (up to 1.1e-12, about the references' own digits there: the worst one
-   * agrees with its --tol 1e-12 solve to 8e-14) */
-  if (res->error_estimate < 1e-2 * scene->tol)
-    res->error_estimate = 1e-2 * scene->tol;
+  sol = sols[0];
+  sols[0] = NULL;
+  *res = r[0];
+  res->error_estimate = order_estimate(scene, &r[0], &r[1]);
   if (scene->young_deg != 90.0) {
     /* unequal tensions: the grading depth, not the order, sets the error
      * (it falls like depth^0.6): a solve 1000 times shallower bounds it, its
@@ -278,7 +316,7 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
     sd_mesh_free(ms);
     if (status)
       goto done;
-    double e = 0.1 * sd_result_distance(&r[1], &rs);
+    double e = 0.1 * sd_result_distance(&r[0], &rs);
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
@@ -292,12 +330,14 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
     status = SD_ETOL;
 done:
   sd_system_workspace_free(sws);
-  sd_mesh_free(mesh[0]);
+  sd_solution_free(sols[0]);
+  sd_solution_free(sols[1]);
+  sd_mesh_free(mesh[1]);
   if (sol) {
     *sol_out = sol;
-    *mesh_out = mesh[1];
+    *mesh_out = mesh[0];
   } else {
-    sd_mesh_free(mesh[1]);
+    sd_mesh_free(mesh[0]);
   }
   res->seconds = sd_clock() - t0;
   return status;

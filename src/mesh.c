@@ -52,15 +52,17 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   p->min_order = p->order;
   /* truncation of the line: the error falls like (max(1,k)/L)^2, up to
    * 0.35 (max(1,k)/L)^2 relative in h (measured: S = 1e-3, c = 0.1,
-   * A = 1e-2; 4.5e-3 at S = 1, c = 1): 20/sqrt(tol) keeps it a thousand
-   * times below tol.  The order-difference estimate does not see it, so
-   * it is bounded here a priori */
-  p->extent = 20.0 / sqrt(t);
+   * A = 1e-2; 4.5e-3 at S = 1, c = 1): 60/sqrt(tol) keeps it ten
+   * thousand times below tol.  The order-difference estimate does not see
+   * it, so it is bounded here a priori, and the estimate's floor
+   * (driver.c) is that bound */
+  p->extent = 60.0 / sqrt(t);
   /* the pressure step at the contact line leaves a u ln|u| term in p whose
    * error on a panel of size d is about 1e-4 d^2 (measured at A = 1e-2,
    * c = 1), and it does not fall with the order, so the estimate cannot see
-   * it: grade the force core toward it down to sqrt(tol) */
-  p->step_panel = sqrt(t);
+   * it: grade the force core toward it down to sqrt(tol)/2 (4e4 times
+   * below tol, under the estimate's floor) */
+  p->step_panel = 0.5 * sqrt(t);
 }
 
 /* distances from the contact line, increasing, first = 0, last = dmax */

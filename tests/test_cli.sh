@@ -252,9 +252,11 @@ dq=$(awk '$1 == "h1" { print $NF }' "$tmp/v")
 "$SOFTDROP" validate --grid 4096 --tol 1e-10 >"$tmp/v" 2>"$tmp/ve"; rc=$?
 [ $rc -eq 1 ] && ! grep -q agree "$tmp/v" && grep -q "did not reach --tol" "$tmp/ve" &&
   ok "validate: a missed --tol is exit 1 with a warning, not 'agree'" || bad "validate missed tol: rc=$rc $(cat "$tmp/ve")"
-# (a scene the real-space solve cannot yet bring to --tol: axisymmetric
-# --nonlinear with A > 0 on a soft solid, estimate 2.7e-8 at --tol 1e-8)
-"$SOFTDROP" validate --geometry axi --nonlinear --softness 1e4 --width 1e-3 --tol 1e-8 --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
+# (a scene the real-space solve cannot bring to --tol: unequal tensions
+# at --tol 1e-12, where the grading depth at the jump of the solid
+# tension leaves 7e-12)
+missed="--young 60 --softness 1e-2 --width 1e-3 --tol 1e-12"
+"$SOFTDROP" validate $missed --against "$tmp/mine.prof" >/dev/null 2>"$tmp/ve"; rc=$?
 [ $rc -eq 1 ] && grep -q "did not reach --tol" "$tmp/ve" && ok "validate --against: a missed --tol is exit 1 with a warning" ||
   bad "validate --against missed tol: rc=$rc $(cat "$tmp/ve")"
 # the rigid solid against a file: compared with the flat profile
@@ -266,10 +268,10 @@ done
 "$SOFTDROP" validate --young 60 --softness 100 --tol 1e-5 >/dev/null 2>"$tmp/ve"; rc=$?
 [ $rc -eq 0 ] && [ ! -s "$tmp/ve" ] && ok "validate --young: the limits beside a solve that meets --tol, exit 0" ||
   bad "validate --young: rc=$rc stderr '$(cat "$tmp/ve")'"
-# (axisymmetric --nonlinear with A > 0 on a soft solid: estimate 2.7e-8)
-"$SOFTDROP" validate --geometry axi --nonlinear --softness 1e4 --width 1e-3 --tol 1e-8 >/dev/null 2>"$tmp/ve"; rc=$?
-[ $rc -eq 1 ] && [ "$(wc -l <"$tmp/ve")" -eq 1 ] && ok "validate --nonlinear, missed --tol: exit 1 says why ($(cat "$tmp/ve"))" ||
-  bad "validate --nonlinear missed tol: rc=$rc stderr '$(cat "$tmp/ve")'"
+# (the path of --young and --nonlinear, beside their limits)
+"$SOFTDROP" validate $missed >/dev/null 2>"$tmp/ve"; rc=$?
+[ $rc -eq 1 ] && [ "$(wc -l <"$tmp/ve")" -eq 1 ] && ok "validate --young, missed --tol: exit 1 says why ($(cat "$tmp/ve"))" ||
+  bad "validate --young missed tol: rc=$rc stderr '$(cat "$tmp/ve")'"
 
 # a grid whose estimate grids miss the contact line is refused before the
 # solve (it read past the grid, and GSL's minimizer aborted the process)

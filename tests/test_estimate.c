@@ -15,16 +15,22 @@
  *    scene solved at a tol four orders of magnitude finer than the
  *    reported solve is the reference (asserted: its own estimate is at
  *    least 100 times below the estimate checked; the self-convergence of
- *    the method, the one route inside their range). */
+ *    the method, the one route inside their range).
+ * "Not absurdly above" is at most RATIO times the true error, or the
+ * rounding floor of the heights on stiff solids (ROUNDING), or the
+ * reference's own floor, whichever is largest. */
 #include <stdlib.h>
 #include "softdrop.h"
 #include "internal.h"
 #include "reference.h"
 #include "check.h"
 
-/* the estimate may be conservative: it compares orders n-2 and n and
- * reports the order-n numbers, so a factor of this much is fine */
-#define RATIO 1e4
+/* the estimate compares the reported order n with n + 2 (driver.c) and
+ * must stay within ten times the true error */
+#define RATIO 10.0
+/* the scatter of the heights between converged orders on stiff solids
+ * (S = 1e-8, c = 0.1, A = 1e-3: 4e-12 in h(0) between orders 18 and 26) */
+#define ROUNDING 1e-12
 
 static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(a), fabs(b)); }
 
@@ -36,9 +42,9 @@ static void judge(const char *what, int st, const sd_result *r, double err, doub
   check_true(st == SD_SUCCESS || st == SD_ETOL, "%s: status %d", what, st);
   check_true(err <= e + floor_, "%s: true error %.2e within the estimate %.2e (+ the reference's %.0e)",
              what, err, e, floor_);
-  check_true(e <= RATIO * fmax(err, floor_),
-             "%s: the estimate %.2e not absurdly above the true error %.2e (x%g, reference floor %.0e)",
-             what, e, err, RATIO, floor_);
+  check_true(e <= RATIO * fmax(err, fmax(floor_, ROUNDING)),
+             "%s: the estimate %.2e within %g times the true error %.2e (floors: the reference's %.0e, "
+             "rounding %.0e)", what, e, RATIO, err, floor_, ROUNDING);
 }
 
 static void gauss_2d(double S, double c, double A, double tol)

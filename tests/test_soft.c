@@ -148,8 +148,10 @@ static double one_scene(double S, double c, double A, double tol, int must_pass)
   else
     check_true(st == SD_SUCCESS || st == SD_ETOL, "S=%g c=%g A=%g tol=%g: status %d (estimate %.2e)",
                S, c, A, tol, st, r.error_estimate);
-  /* the reference's own floor: 1e-13 relative in the heights */
-  check_true(e <= fmax(r.error_estimate, 1e-13),
+  /* the reference's own floor: 12 to 14 digits in the heights (S = 1e7,
+   * c = 1, A = 1e-6: 6.7e-13 from the solves at tol 1e-10 .. 1e-12, which
+   * agree with each other to 7e-15) */
+  check_true(e <= fmax(r.error_estimate, 1e-12),
              "S=%g c=%g A=%g tol=%g: true error %.2e within the estimate %.2e (h(1) = %.6e)",
              S, c, A, tol, e, r.error_estimate, r.h1);
   if (st == SD_SUCCESS)
