@@ -115,6 +115,11 @@ typedef struct {
   double x_trunc; /* where the mesh ends: the traction is cut there */
   double tail;    /* 1 + 3 A^2 / 2: the far traction's factor */
   double pole_1;  /* A > 0: a constant of the Gaussian's part */
+  /* A > 0 (2D): the Gaussian's part's integrals between the integers,
+   * summed once (lens.c): far[n] = Int_n^20 (F - 1/(2v)) + the tail beyond,
+   * mom[n] = Int_0^n (v F - 1/2) for n <= 5 and Int_n^20 (v F - 1/2) + the
+   * tail for n >= 5 (F Dawson's integral) */
+  double far[21], mom[21];
   void *gl;       /* A > 0: the Gauss-Legendre table (sd_lens_free) */
   int failed;     /* allocation failed */
 } sd_lens;

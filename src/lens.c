@@ -98,18 +98,6 @@ static double dawson_fn(double v, void *p)
   return gsl_sf_dawson(v);
 }
 
-static double pieces(double (*f)(double, void *), double a, double b,
-                     const gsl_integration_glfixed_table *tab)
-{
-  gsl_function F = {f, NULL};
-  int n = (int)ceil(b - a);
-  if (n < 1) n = 1;
-  double h = (b - a) / n, s = 0.0;
-  for (int i = 0; i < n; i++)
-    s += gsl_integration_glfixed(&F, a + i * h, a + (i + 1) * h, tab);
-  return s;
-}
-
 /* Int_t^inf (F - 1/(2v)) and Int_t^inf (v F - 1/2) for t >= 20 */
 static void dawson_tails(double t, double *pole, double *moment)
 {
@@ -117,14 +105,27 @@ static void dawson_tails(double t, double *pole, double *moment)
   for (int n = 1; n < 30; n++) {
     term *= (2.0 * n - 1.0) / 2.0; /* (2n-1)!! / 2^n */
     pw *= t2;
-    sp += 0.5 * term / (2.0 * n * pw);
+    double dp = 0.5 * term / (2.0 * n * pw);
+    sp += dp;
     sm += 0.5 * term * t / ((2.0 * n - 1.0) * pw);
+    if (dp < 1e-17 * sp) /* the terms fall, so the moment's too, by t */
+      break;
   }
   *pole = sp;
   *moment = sm;
 }
 
-/* R(t) = E(t) - (2/pi) ln t and E(t), t > 0 (R is finite at 0) */
+/* Int_a^b f by one 20-point rule, nothing when a = b */
+static double piece(double (*f)(double, void *), double a, double b,
+                    const gsl_integration_glfixed_table *tab)
+{
+  gsl_function F = {f, NULL};
+  return b > a ? gsl_integration_glfixed(&F, a, b, tab) : 0.0;
+}
+
+/* R(t) = E(t) - (2/pi) ln t and E(t), t > 0 (R is finite at 0); between
+ * t = 1 and 20 the unit pieces from ceil(t) on are lens->far's, so one rule
+ * on [t, ceil t] is all a point costs */
 static void hat_E(const sd_lens *lens, double t, double *R, double *E)
 {
   double pole, mom;
@@ -133,11 +134,11 @@ static void hat_E(const sd_lens *lens, double t, double *R, double *E)
     *E = 4.0 / M_PI * pole;
     *R = *E - 2.0 / M_PI * log(t);
   } else if (t >= 1.0) {
-    dawson_tails(LENS_FAR_T, &pole, &mom);
-    *E = 4.0 / M_PI * (pieces(dawson_less_pole, t, LENS_FAR_T, lens->gl) + pole);
+    double c = ceil(t);
+    *E = 4.0 / M_PI * (piece(dawson_less_pole, t, c, lens->gl) + lens->far[(int)c]);
     *R = *E - 2.0 / M_PI * log(t);
   } else { /* Int_t^1 (F - 1/(2v)) = Int_t^1 F + (ln t)/2 */
-    *R = 4.0 / M_PI * (pieces(dawson_fn, t, 1.0, lens->gl) + lens->pole_1);
+    *R = 4.0 / M_PI * (piece(dawson_fn, t, 1.0, lens->gl) + lens->pole_1);
     *E = t > 0.0 ? *R + 2.0 / M_PI * log(t) : -INFINITY;
   }
 }
@@ -149,16 +150,40 @@ static double hat_H(const sd_lens *lens, double t)
     return 0.0;
   double a = fabs(t), R, E, pole, mom, h;
   hat_E(lens, a, &R, &E);
-  if (a <= 5.0) {
-    h = -a * E - 4.0 / M_PI * pieces(dawson_moment, 0.0, a, lens->gl);
+  if (a < 5.0) {
+    double f = floor(a);
+    h = -a * E - 4.0 / M_PI * (lens->mom[(int)f] + piece(dawson_moment, f, a, lens->gl));
   } else if (a < LENS_FAR_T) {
-    dawson_tails(LENS_FAR_T, &pole, &mom);
-    h = -a * E + 4.0 / M_PI * (pieces(dawson_moment, a, LENS_FAR_T, lens->gl) + mom);
+    double c = ceil(a);
+    h = -a * E + 4.0 / M_PI * (piece(dawson_moment, a, c, lens->gl) + lens->mom[(int)c]);
   } else {
     dawson_tails(a, &pole, &mom);
     h = -a * E + 4.0 / M_PI * mom;
   }
   return t < 0.0 ? -h : h;
+}
+
+/* lens->far, lens->mom and pole_1 (internal.h's sd_lens): the unit pieces
+ * summed once per lens */
+static void lens_tables(sd_lens *lens)
+{
+  double pole, mom;
+  const gsl_integration_glfixed_table *tab = lens->gl;
+  dawson_tails(LENS_FAR_T, &pole, &mom);
+  int nf = (int)LENS_FAR_T;
+  lens->far[nf] = pole;
+  lens->mom[nf] = mom;
+  for (int n = nf - 1; n >= 0; n--) {
+    lens->far[n] = lens->far[n + 1] + (n >= 1 ? piece(dawson_less_pole, n, n + 1.0, tab) : 0.0);
+    if (n >= 5)
+      lens->mom[n] = lens->mom[n + 1] + piece(dawson_moment, n, n + 1.0, tab);
+  }
+  lens->mom[0] = 0.0;
+  for (int n = 1; n < 5; n++)
+    lens->mom[n] = lens->mom[n - 1] + piece(dawson_moment, n - 1.0, n, tab);
+  lens->far[0] = 0.0; /* unused: below t = 1, pole_1 */
+  /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
+  lens->pole_1 = lens->far[1];
 }
 
 void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
@@ -196,12 +221,8 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
       return;
     }
   }
-  if (lens->on && scene->width > 0.0 && !lens->axi) {
-    /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
-    double pole, mom;
-    dawson_tails(LENS_FAR_T, &pole, &mom);
-    lens->pole_1 = pieces(dawson_less_pole, 1.0, LENS_FAR_T, lens->gl) + pole;
-  }
+  if (lens->on && scene->width > 0.0 && !lens->axi)
+    lens_tables(lens);
 }
 
 void sd_lens_free(sd_lens *lens)
