@@ -54,7 +54,9 @@ sd_rule *sd_rule_alloc(size_t order)
       r->proj[k * order + m] = 0.5 * (2.0 * k + 1.0) * r->w[m] * P[k];
   }
   /* near-field tables: Lagrange basis at the Gauss nodes of each dyadic
-   * interval, computed through the Legendre series (exact for degree < n) */
+   * interval, by the barycentric formula (O(order) a node; the Legendre
+   * series it replaced, O(order^2) a node, made the rule the larger part of
+   * a mesh's cost) */
   size_t ni = 2 * SD_NEAR_LEVELS;
   r->near_node = malloc(ni * order * sizeof(double));
   r->near_lag = malloc(ni * order * order * sizeof(double));
@@ -78,13 +80,20 @@ sd_rule *sd_rule_alloc(size_t order)
     for (size_t q = 0; q < order; q++) {
       double tau = cm + hm * r->t[q];
       r->near_node[I * order + q] = tau;
-      sd_legendre_values(order - 1, tau, P);
+      double *L = r->near_lag + (I * order + q) * order, den = 0.0;
+      int on_node = 0;
       for (size_t m = 0; m < order; m++) {
-        double s = 0.0;
-        for (size_t k = 0; k < order; k++)
-          s += r->proj[k * order + m] * P[k];
-        r->near_lag[(I * order + q) * order + m] = hm * r->w[q] * s;
+        on_node |= tau == r->t[m];
+        L[m] = r->bary[m] / (tau - r->t[m]);
+        den += L[m];
       }
+      double f = hm * r->w[q] / den;
+      if (on_node) { /* the basis is a unit vector there */
+        sd_rule_lagrange(r, tau, L);
+        f = hm * r->w[q];
+      }
+      for (size_t m = 0; m < order; m++)
+        L[m] *= f;
     }
   }
   free(P);
