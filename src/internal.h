@@ -115,11 +115,15 @@ typedef struct {
   double x_trunc; /* where the mesh ends: the traction is cut there */
   double tail;    /* 1 + 3 A^2 / 2: the far traction's factor */
   double pole_1;  /* A > 0: a constant of the Gaussian's part */
-  /* A > 0 (2D): the Gaussian's part's integrals between the integers,
-   * summed once (lens.c): far[n] = Int_n^20 (F - 1/(2v)) + the tail beyond,
-   * mom[n] = Int_0^n (v F - 1/2) for n <= 5 and Int_n^20 (v F - 1/2) + the
-   * tail for n >= 5 (F Dawson's integral) */
+  /* A > 0 (2D): the Gaussian's part's integrals (lens.c; F Dawson's
+   * integral): on each unit interval [n, n+1] of v < 20 the Chebyshev
+   * series of Int_n^v of F - 1/(2v) (ipole, n >= 1), v F - 1/2 (imom) and F
+   * (ifn, n = 0); and their sums between the integers, far[n] = Int_n^20
+   * (F - 1/(2v)) + the tail beyond, mom[n] = Int_0^n (v F - 1/2) for n < 5
+   * and Int_n^20 (v F - 1/2) + the tail for n > 5 */
+#define SD_LENS_CHEB 24
   double far[21], mom[21];
+  double ipole[20][SD_LENS_CHEB + 1], imom[20][SD_LENS_CHEB + 1], ifn[SD_LENS_CHEB + 1];
   void *gl;       /* A > 0: the Gauss-Legendre table (sd_lens_free) */
   int failed;     /* allocation failed */
 } sd_lens;

@@ -75,10 +75,13 @@ static void lens_parts(double u, double *a, double *b)
 
 #define LENS_FAR_T 20.0
 
-/* ---- the Gaussian's part (A > 0): E and H of the header, by 20-point
- * Gauss-Legendre on unit pieces up to v = 20 and the asymptotic series of
- * Dawson's integral, F(v) = sum (2n-1)!! / (2^(n+1) v^(2n+1)), n >= 0,
- * beyond (its terms fall below 1e-17 before they turn) */
+/* ---- the Gaussian's part (A > 0): E and H of the header, from the
+ * integrals of Dawson's integral F on unit pieces up to v = 20, each the
+ * integral of a 24-point Chebyshev interpolant (the nearest singularity, the
+ * pole 1/(2v) at 0, lies beyond the Bernstein ellipse of radius 5.8 of
+ * [1, 2]: its error is below 1e-18 of the piece), and the asymptotic series
+ * of F, sum (2n-1)!! / (2^(n+1) v^(2n+1)), n >= 0, beyond (its terms fall
+ * below 1e-17 before they turn) */
 
 static double dawson_less_pole(double v, void *p)
 {
@@ -115,17 +118,27 @@ static void dawson_tails(double t, double *pole, double *moment)
   *moment = sm;
 }
 
-/* Int_a^b f by one 20-point rule, nothing when a = b */
-static double piece(double (*f)(double, void *), double a, double b,
-                    const gsl_integration_glfixed_table *tab)
+/* Int_n^v f = A(x)/2, x = 2 (v - n) - 1, from the Chebyshev series b of A
+ * (Clenshaw) */
+static double cheb_integral(const double *b, double x)
 {
-  gsl_function F = {f, NULL};
-  return b > a ? gsl_integration_glfixed(&F, a, b, tab) : 0.0;
+  double b1 = 0.0, b2 = 0.0;
+  for (int j = SD_LENS_CHEB; j >= 1; j--) {
+    double t = 2.0 * x * b1 - b2 + b[j];
+    b2 = b1;
+    b1 = t;
+  }
+  return 0.5 * (x * b1 - b2 + b[0]);
 }
 
-/* R(t) = E(t) - (2/pi) ln t and E(t), t > 0 (R is finite at 0); between
- * t = 1 and 20 the unit pieces from ceil(t) on are lens->far's, so one rule
- * on [t, ceil t] is all a point costs */
+/* Int_v^(n+1) and Int_n^v of a piece's series */
+static double cheb_upper(const double *b, double v, int n)
+{
+  return cheb_integral(b, 1.0) - cheb_integral(b, 2.0 * (v - n) - 1.0);
+}
+
+/* R(t) = E(t) - (2/pi) ln t and E(t), t > 0 (R is finite at 0); below t =
+ * 20 from the unit pieces' series and their sums beyond */
 static void hat_E(const sd_lens *lens, double t, double *R, double *E)
 {
   double pole, mom;
@@ -134,11 +147,11 @@ static void hat_E(const sd_lens *lens, double t, double *R, double *E)
     *E = 4.0 / M_PI * pole;
     *R = *E - 2.0 / M_PI * log(t);
   } else if (t >= 1.0) {
-    double c = ceil(t);
-    *E = 4.0 / M_PI * (piece(dawson_less_pole, t, c, lens->gl) + lens->far[(int)c]);
+    int n = (int)t;
+    *E = 4.0 / M_PI * (cheb_upper(lens->ipole[n], t, n) + lens->far[n + 1]);
     *R = *E - 2.0 / M_PI * log(t);
   } else { /* Int_t^1 (F - 1/(2v)) = Int_t^1 F + (ln t)/2 */
-    *R = 4.0 / M_PI * (piece(dawson_fn, t, 1.0, lens->gl) + lens->pole_1);
+    *R = 4.0 / M_PI * (cheb_upper(lens->ifn, t, 0) + lens->pole_1);
     *E = t > 0.0 ? *R + 2.0 / M_PI * log(t) : -INFINITY;
   }
 }
@@ -151,11 +164,11 @@ static double hat_H(const sd_lens *lens, double t)
   double a = fabs(t), R, E, pole, mom, h;
   hat_E(lens, a, &R, &E);
   if (a < 5.0) {
-    double f = floor(a);
-    h = -a * E - 4.0 / M_PI * (lens->mom[(int)f] + piece(dawson_moment, f, a, lens->gl));
+    int n = (int)a;
+    h = -a * E - 4.0 / M_PI * (lens->mom[n] + cheb_integral(lens->imom[n], 2.0 * (a - n) - 1.0));
   } else if (a < LENS_FAR_T) {
-    double c = ceil(a);
-    h = -a * E + 4.0 / M_PI * (piece(dawson_moment, a, c, lens->gl) + lens->mom[(int)c]);
+    int n = (int)a;
+    h = -a * E + 4.0 / M_PI * (cheb_upper(lens->imom[n], a, n) + lens->mom[n + 1]);
   } else {
     dawson_tails(a, &pole, &mom);
     h = -a * E + 4.0 / M_PI * mom;
@@ -163,24 +176,57 @@ static double hat_H(const sd_lens *lens, double t)
   return t < 0.0 ? -h : h;
 }
 
-/* lens->far, lens->mom and pole_1 (internal.h's sd_lens): the unit pieces
- * summed once per lens */
+/* the series b of A(x) = 2 Int_n^v f, x = 2 (v - n) - 1, A(-1) = 0, from f
+ * at the SD_LENS_CHEB Chebyshev points (cs: their cosines) */
+static void cheb_piece(double (*f)(double, void *), int n, const double *cs, double *b)
+{
+  enum { M = SD_LENS_CHEB };
+  double fx[M], c[M + 2];
+  for (int k = 0; k < M; k++)
+    fx[k] = f(n + 0.5 * (1.0 + cs[k * M + 1]), NULL); /* T_1(x_k) = x_k */
+  for (int j = 0; j < M; j++) {
+    double s = 0.0;
+    for (int k = 0; k < M; k++)
+      s += fx[k] * cs[k * M + j];
+    c[j] = 2.0 / M * s; /* f = c_0/2 + sum c_j T_j */
+  }
+  c[M] = c[M + 1] = 0.0;
+  double b0 = 0.0;
+  for (int j = 1; j <= M; j++) {
+    b[j] = (c[j - 1] - c[j + 1]) / (2.0 * j);
+    b0 -= (j & 1) ? -b[j] : b[j]; /* T_j(-1) = (-1)^j */
+  }
+  b[0] = b0;
+}
+
+/* the series and sums of internal.h's sd_lens, once per lens */
 static void lens_tables(sd_lens *lens)
 {
-  double pole, mom;
-  const gsl_integration_glfixed_table *tab = lens->gl;
+  enum { M = SD_LENS_CHEB };
+  double cs[M * M], pole, mom;
+  for (int k = 0; k < M; k++)
+    for (int j = 0; j < M; j++)
+      cs[k * M + j] = cos(M_PI * j * (k + 0.5) / M);
+  cheb_piece(dawson_fn, 0, cs, lens->ifn);
+  for (int n = 0; n < 20; n++) {
+    if (n >= 1)
+      cheb_piece(dawson_less_pole, n, cs, lens->ipole[n]);
+    else
+      for (int j = 0; j <= M; j++)
+        lens->ipole[0][j] = 0.0; /* unused: below t = 1, ifn */
+    cheb_piece(dawson_moment, n, cs, lens->imom[n]);
+  }
   dawson_tails(LENS_FAR_T, &pole, &mom);
   int nf = (int)LENS_FAR_T;
   lens->far[nf] = pole;
   lens->mom[nf] = mom;
-  for (int n = nf - 1; n >= 0; n--) {
-    lens->far[n] = lens->far[n + 1] + (n >= 1 ? piece(dawson_less_pole, n, n + 1.0, tab) : 0.0);
-    if (n >= 5)
-      lens->mom[n] = lens->mom[n + 1] + piece(dawson_moment, n, n + 1.0, tab);
-  }
+  for (int n = nf - 1; n >= 1; n--)
+    lens->far[n] = lens->far[n + 1] + cheb_integral(lens->ipole[n], 1.0);
+  for (int n = nf - 1; n >= 5; n--)
+    lens->mom[n] = lens->mom[n + 1] + cheb_integral(lens->imom[n], 1.0);
   lens->mom[0] = 0.0;
   for (int n = 1; n < 5; n++)
-    lens->mom[n] = lens->mom[n - 1] + piece(dawson_moment, n - 1.0, n, tab);
+    lens->mom[n] = lens->mom[n - 1] + cheb_integral(lens->imom[n - 1], 1.0);
   lens->far[0] = 0.0; /* unused: below t = 1, pole_1 */
   /* Int_1^inf (F - 1/(2v)), the constant of E below t = 1 */
   lens->pole_1 = lens->far[1];
@@ -211,9 +257,8 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
   lens->tail = 1.0 + 1.5 * scene->width * scene->width;
   lens->gl = NULL;
   lens->pole_1 = 0.0;
-  if (lens->on && (lens->axi || scene->width > 0.0)) {
-    /* the 20-point rule of the Gaussian's part (2D) and of the far field's
-     * Struve function (axisymmetric) */
+  if (lens->on && lens->axi) {
+    /* the 20-point rule of the far field's Struve function */
     lens->gl = gsl_integration_glfixed_table_alloc(20);
     if (!lens->gl) {
       lens->on = 0; /* the solve reports SD_ENOMEM */

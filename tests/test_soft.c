@@ -22,6 +22,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_bessel.h>
+#include <gsl/gsl_sf_dawson.h>
 #include "softdrop.h"
 #include "internal.h"
 #include "reference.h"
@@ -158,6 +159,68 @@ static double one_scene(double S, double c, double A, double tol, int must_pass)
   return e;
 }
 
+/* ---- the lens's Gaussian part (lens.c, A > 0) by plain adaptive
+ * quadrature of GSL's Dawson integral F, none of lens.c's tables:
+ * E(t) = (4/pi) Int_t^inf (F - 1/(2v)) dv,
+ * H(t) = -t E(t) - (4/pi) Int_0^t (v F - 1/2) dv */
+static double dawson_pole_fn(double v, void *p)
+{
+  (void)p;
+  return gsl_sf_dawson(v) - 0.5 / v;
+}
+
+static double dawson_mom_fn(double v, void *p)
+{
+  (void)p;
+  return v * gsl_sf_dawson(v) - 0.5;
+}
+
+static double quad_E(double t, gsl_integration_workspace *w)
+{
+  gsl_function F = {dawson_pole_fn, NULL};
+  double r, e;
+  gsl_integration_qagiu(&F, t, 1e-16, 1e-13, 1000, w, &r, &e);
+  return 4.0 / M_PI * r;
+}
+
+static double quad_H(double t, gsl_integration_workspace *w)
+{
+  gsl_function F = {dawson_mom_fn, NULL};
+  double r, e;
+  gsl_integration_qag(&F, 0.0, t, 1e-16, 1e-13, 1000, GSL_INTEG_GAUSS41, w, &r, &e);
+  return -t * quad_E(t, w) - 4.0 / M_PI * r;
+}
+
+/* p0 and P0 of the Gaussian lens (2D) against the quadratures above, on
+ * both sides of the contact line, relative to their own scale coef */
+static void lens_gaussian_part(double A)
+{
+  sd_scene sc;
+  sd_scene_set_default(&sc);
+  sc.softness = 1.0;
+  sc.width = A;
+  sd_lens lens = {0};
+  sd_lens_set(&lens, &sc, 1e4);
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+  gsl_error_handler_t *old = gsl_set_error_handler_off(); /* their last digits */
+  double s = M_SQRT2 * A, worst_p = 0.0, worst_P = 0.0;
+  for (int i = -60; i <= 60; i++) {
+    double u = 0.9 * i / 60.0 + 1e-3; /* |u| <= 0.9, never 0 */
+    double x = 1.0 + u, lam = log((2.0 + u) / fabs(u)), t1 = fabs(u) / s, t2 = (2.0 + u) / s;
+    double p0 = lens.coef * (x * lam - 2.0 + 0.5 * M_PI * (quad_E(t1, w) + quad_E(t2, w)));
+    double h1 = quad_H(t1, w) * (u < 0.0 ? -1.0 : 1.0), h2 = quad_H(t2, w);
+    double P0 = 0.5 * lens.coef * ((x * x - 1.0) * lam - 2.0 * x) -
+                lens.coef * 0.5 * M_PI * s * (h1 + h2);
+    worst_p = fmax(worst_p, fabs(sd_lens_traction(&lens, u) - p0) / lens.coef);
+    worst_P = fmax(worst_P, fabs(sd_lens_running(&lens, u) - P0) / lens.coef);
+  }
+  check_true(lens.on && worst_p < 1e-14, "lens, A = %g: Gaussian part of p0 against QAGIU of Dawson's integral, %.2g of coef", A, worst_p);
+  check_true(lens.on && worst_P < 1e-14, "lens, A = %g: Gaussian part of P0 against QAG of Dawson's integral, %.2g of coef", A, worst_P);
+  gsl_set_error_handler(old);
+  gsl_integration_workspace_free(w);
+  sd_lens_free(&lens);
+}
+
 int main(void)
 {
   /* 1. the two soft references agree where both hold digits */
@@ -174,6 +237,11 @@ int main(void)
       check_close(m1, ref_quad_slope(S, c, 1.0, -1), 1e-12, 0, "references S=%g c=%g: h1'(1-)", S, c);
       check_close(m2, ref_quad_slope(S, c, 1.0, 1), 1e-12, 0, "references S=%g c=%g: h1'(1+)", S, c);
     }
+
+  /* 1b. the lens's Gaussian part (its Chebyshev tables) against plain
+   * quadrature: t = |x -+ 1|/(sqrt 2 A) from 0 to 14 (A = 0.1) and to 140 */
+  lens_gaussian_part(0.1);
+  lens_gaussian_part(0.01);
 
   /* 2. the solver against them */
   one_scene(1e2, 0.1, 0.0, 1e-10, 1);
