@@ -33,9 +33,19 @@ typedef struct {
    * B_l = [1 - 2^(1-l), 1 - 2^-l] and T_l = [1 - 2^-l, 1], l < SD_NEAR_LEVELS;
    * for interval I and its Gauss node q: node[I][q] and
    * lag[(I*order + q)*order + m] = (Gauss weight) L_m(node), L_m the
-   * Lagrange basis of the panel nodes (I = l for B_l, SD_NEAR_LEVELS + l for T_l) */
+   * Lagrange basis of the panel nodes (I = l for B_l, SD_NEAR_LEVELS + l for T_l);
+   * each interval's tables are filled on first use (sd_rule_near: most
+   * meshes reach a dozen levels of the 56, and an unused table is neither
+   * computed nor faulted in), near_ready[I] set once they are */
   double *near_node, *near_lag;
+  int near_ready[2 * SD_NEAR_LEVELS];
 } sd_rule;
+
+/* the near-field tables of interval I (above) of a rule, filled on first
+ * use under a lock (the parallel assembly shares the rules): the tables
+ * are a cache, so the rule stays const to its readers */
+void sd_rule_near(const sd_rule *rule, size_t interval, const double **node,
+                  const double **lag);
 
 sd_rule *sd_rule_alloc(size_t order);
 void sd_rule_free(sd_rule *rule);

@@ -110,8 +110,8 @@ static void near_weights(const sd_rule *rule, double t0, double *c, double *l,
     C[m] = G[m] = 0.0;
   for (int pass = 0; pass <= L + 1; pass++) {
     size_t I = pass <= L ? (size_t)pass : (size_t)(SD_NEAR_LEVELS + L);
-    const double *node = rule->near_node + I * n;
-    const double *lag = rule->near_lag + I * n * n;
+    const double *node, *lag;
+    sd_rule_near(rule, I, &node, &lag);
     for (size_t q = 0; q < n; q++) {
       double d = tp - node[q];
       double kc = 1.0 / d, kl = l ? log(d) : 0.0;
