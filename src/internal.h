@@ -134,7 +134,7 @@ typedef struct {
 #define SD_LENS_CHEB 24
   double far[21], mom[21];
   double ipole[20][SD_LENS_CHEB + 1], imom[20][SD_LENS_CHEB + 1], ifn[SD_LENS_CHEB + 1];
-  void *gl;       /* A > 0: the Gauss-Legendre table (sd_lens_free) */
+  void *gl;       /* axisymmetric: the Gauss-Legendre table of the far field (sd_lens_free) */
   int failed;     /* allocation failed */
 } sd_lens;
 
