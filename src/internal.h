@@ -33,9 +33,19 @@ typedef struct {
    * B_l = [1 - 2^(1-l), 1 - 2^-l] and T_l = [1 - 2^-l, 1], l < SD_NEAR_LEVELS;
    * for interval I and its Gauss node q: node[I][q] and
    * lag[(I*order + q)*order + m] = (Gauss weight) L_m(node), L_m the
-   * Lagrange basis of the panel nodes (I = l for B_l, SD_NEAR_LEVELS + l for T_l) */
+   * Lagrange basis of the panel nodes (I = l for B_l, SD_NEAR_LEVELS + l for T_l);
+   * each interval's tables are filled on first use (sd_rule_near: most
+   * meshes reach a dozen levels of the 56, and an unused table is neither
+   * computed nor faulted in), near_ready[I] set once they are */
   double *near_node, *near_lag;
+  int near_ready[2 * SD_NEAR_LEVELS];
 } sd_rule;
+
+/* the near-field tables of interval I (above) of a rule, filled on first
+ * use under a lock (the parallel assembly shares the rules): the tables
+ * are a cache, so the rule stays const to its readers */
+void sd_rule_near(const sd_rule *rule, size_t interval, const double **node,
+                  const double **lag);
 
 sd_rule *sd_rule_alloc(size_t order);
 void sd_rule_free(sd_rule *rule);
@@ -115,7 +125,16 @@ typedef struct {
   double x_trunc; /* where the mesh ends: the traction is cut there */
   double tail;    /* 1 + 3 A^2 / 2: the far traction's factor */
   double pole_1;  /* A > 0: a constant of the Gaussian's part */
-  void *gl;       /* A > 0: the Gauss-Legendre table (sd_lens_free) */
+  /* A > 0 (2D): the Gaussian's part's integrals (lens.c; F Dawson's
+   * integral): on each unit interval [n, n+1] of v < 20 the Chebyshev
+   * series of Int_n^v of F - 1/(2v) (ipole, n >= 1), v F - 1/2 (imom) and F
+   * (ifn, n = 0); and their sums between the integers, far[n] = Int_n^20
+   * (F - 1/(2v)) + the tail beyond, mom[n] = Int_0^n (v F - 1/2) for n < 5
+   * and Int_n^20 (v F - 1/2) + the tail for n > 5 */
+#define SD_LENS_CHEB 24
+  double far[21], mom[21];
+  double ipole[20][SD_LENS_CHEB + 1], imom[20][SD_LENS_CHEB + 1], ifn[SD_LENS_CHEB + 1];
+  void *gl;       /* axisymmetric: the Gauss-Legendre table of the far field (sd_lens_free) */
   int failed;     /* allocation failed */
 } sd_lens;
 
