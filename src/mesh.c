@@ -65,10 +65,16 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   p->step_panel = 0.5 * sqrt(t);
 }
 
+/* a soft solid's panels between x = 30 and 10 k, where what the solve
+ * looks for weighs like (30/x)^2 (panel_order): ratio 3 (S = 1e8, A =
+ * 1e-5: 585 unknowns instead of 657 at --tol 1e-8, 813 instead of 915 at
+ * 1e-10, h(1) unchanged to 16 digits; S = 1e4: within 1.4e-11 of its
+ * --tol 1e-11 value, estimate 2.2e-11) */
+#define SOFT_RATIO 3.0
 /* distances from the contact line, increasing, first = 0, last = dmax */
 static size_t graded_distances(double core, size_t ncore, double step_panel,
                                double first,
-                               double ratio, double dmid, double far_ratio,
+                               double ratio, double dsoft, double dmid, double far_ratio,
                                double dmax, double *d)
 {
   size_t nb = 0;
@@ -94,7 +100,7 @@ static size_t graded_distances(double core, size_t ncore, double step_panel,
     d[nb++] = cur;
   }
   while (cur < dmax && nb < MAX_BREAKS - 1) {
-    double r = cur < dmid ? ratio : far_ratio;
+    double r = cur < dmid ? (cur >= dsoft ? SOFT_RATIO : ratio) : far_ratio;
     double next = cur * r;
     if (next * (1.0 + 0.5 * (r - 1.0)) >= dmax)
       next = dmax; /* do not leave a sliver */
@@ -224,7 +230,7 @@ static int panel_order(const sd_mesh_params *par, double d0, double d1,
     lo = par->order / 2;
   }
   double rho2 = 3.0 + sqrt(8.0), rho = rho2;
-  if (d0 >= far && d1 > 2.0 * d0) {
+  if ((d0 >= far || (far > 300.0 && d0 >= 30.0)) && d1 > 2.0 * d0 * (1.0 + 1e-12)) {
     double b = (d1 + d0) / (d1 - d0);
     rho = b + sqrt(b * b - 1.0);
   }
@@ -251,6 +257,7 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
     goto done;
   size_t nl, nr;
   double core = 0.0;
+  double dsoft = 10.0 * big > 300.0 ? 30.0 : INFINITY;
   if (A > 0.0) {
     core = 8.0 * A;
     size_t ncore = 3;
@@ -269,9 +276,9 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
       if (deep < step)
         step = deep;
     }
-    nl = graded_distances(core, ncore, step, 0, par->ratio, 2.0,
+    nl = graded_distances(core, ncore, step, 0, par->ratio, INFINITY, 2.0,
                           par->ratio, 1.0, dl);
-    nr = graded_distances(core, ncore, step, 0, par->ratio,
+    nr = graded_distances(core, ncore, step, 0, par->ratio, dsoft,
                           10.0 * big, par->far_ratio, dmax, dr);
   } else {
     double inner = k < 1.0 ? k : 1.0;
@@ -283,8 +290,8 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
      * for unequal tensions with A > 0 */
     if ((scene->young_deg != 90.0 || scene->nonlinear) && par->young_inner * inner < first)
       first = par->young_inner * inner;
-    nl = graded_distances(0, 0, 0, first, par->ratio, 2.0, par->ratio, 1.0, dl);
-    nr = graded_distances(0, 0, 0, first, par->ratio, 10.0 * big,
+    nl = graded_distances(0, 0, 0, first, par->ratio, INFINITY, 2.0, par->ratio, 1.0, dl);
+    nr = graded_distances(0, 0, 0, first, par->ratio, dsoft, 10.0 * big,
                           par->far_ratio, dmax, dr);
   }
   double near = k < 1.0 ? k : 1.0, far = 10.0 * big;

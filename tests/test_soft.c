@@ -150,8 +150,9 @@ static double one_scene(double S, double c, double A, double tol, int must_pass)
                S, c, A, tol, st, r.error_estimate);
   /* the reference's own floor: 12 to 14 digits in the heights (S = 1e7,
    * c = 1, A = 1e-6: 6.7e-13 from the solves at tol 1e-10 .. 1e-12, which
-   * agree with each other to 7e-15) */
-  check_true(e <= fmax(r.error_estimate, 1e-12),
+   * agree with each other to 7e-15), so the measured error is known to
+   * within it */
+  check_true(e <= r.error_estimate + 1e-12,
              "S=%g c=%g A=%g tol=%g: true error %.2e within the estimate %.2e (h(1) = %.6e)",
              S, c, A, tol, e, r.error_estimate, r.h1);
   if (st == SD_SUCCESS)
