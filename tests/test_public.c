@@ -78,11 +78,11 @@ int main(void)
   /* the threading control: its range, and numbers that do not depend on it */
   check_true(sd_set_threads(-1) == SD_EINVAL && sd_set_threads(SD_THREADS_MAX + 1) == SD_EINVAL,
              "sd_set_threads refuses -1 and SD_THREADS_MAX + 1");
-  /* a system of 2352 rows, above the 2000 from which the rows run in
+  /* a system of 2068 rows, above the 2000 from which the rows run in
    * parallel: the same numbers to the last bit on one thread or two */
   sd_scene big = s;
   big.softness = 1e8;
-  big.width = 1e-5;
+  big.width = 1e-8;
   big.tol = 1e-12;
   big.compression = SD_COMPRESSION_OFF;
   check_true(sd_set_threads(1) == SD_SUCCESS, "sd_set_threads(1) succeeds");
