@@ -230,6 +230,14 @@ sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
                              double h1_value);
 void sd_profile_free(sd_profile *prof);
 
+/* ---- layer: a finite incompressible layer of thickness T bonded to a
+ * rigid base, shear-free at its top (layer.c, doc/model.md): the
+ * half-space symbol 3/(2|q|) times R(|q| T), R(u) = (sinh 2u - 2u) /
+ * (cosh 2u + 2u^2 + 1); R(0) = 0, R(inf) = 1, NaN for u < 0 */
+double sd_layer_symbol(double u);
+/* R(|q| T), 1 for the half-space (T infinite) */
+double sd_layer_factor(double q, double thickness);
+
 /* ---- spectral: the Fourier reference (spectral.c) */
 /* bytes the FFT of n points needs */
 double sd_fft_memory(size_t n);
