@@ -12,7 +12,9 @@ LT_PREREQ([2.4])
 LT_INIT
 dnl the shared library's interface version (libtool's current:revision:age;
 dnl change it by libtool's rules on every release that changes the API)
-AC_SUBST([SD_LT_VERSION], [1:0:0])
+dnl (2:0:0: sd_scene grew by thickness, a struct the caller allocates, so
+dnl old binaries are not compatible: current + 1, age 0)
+AC_SUBST([SD_LT_VERSION], [2:0:0])
 PKG_PROG_PKG_CONFIG
 
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],

@@ -33,6 +33,7 @@ void sd_scene_set_default(sd_scene *s)
   s->young_deg = 90.0;
   s->nonlinear = 0;
   s->fixed_volume = 0;
+  s->thickness = INFINITY; /* the half-space */
 }
 
 #define FAIL(...)                                 \
@@ -64,6 +65,9 @@ int sd_scene_check(const sd_scene *s, char *msg, size_t msglen)
     FAIL("--tol must be in [1e-12, 1e-2], got %.17g", s->tol);
   if (!isfinite(s->young_deg) || s->young_deg <= 0.0 || s->young_deg >= 180.0)
     FAIL("--young must be in (0, 180) degrees, got %.17g", s->young_deg);
+  if (!(isinf(s->thickness) && s->thickness > 0.0) &&
+      !(s->thickness >= 1e-4 && s->thickness <= 1e3))
+    FAIL("--thickness must be in [1e-4, 1e3] (a layer on a rigid base; omitted: the half-space), got %.17g", s->thickness);
   double gw, gd;
   sd_scene_tensions(s, &gw, &gd);
   if (!(gw > 0.0) || !(gd > 0.0))
@@ -75,6 +79,16 @@ int sd_scene_check(const sd_scene *s, char *msg, size_t msglen)
 int sd_scene_supported(const sd_scene *s, char *msg, size_t msglen)
 {
   const char *what = NULL;
+  if (isfinite(s->thickness) && s->geometry == SD_GEOMETRY_AXI) {
+    if (msg)
+      snprintf(msg, msglen, "--thickness with --geometry axi is not available in this version of softdrop (the finite layer is provided for the 2D drop with --method fft)");
+    return SD_ENOTIMPL;
+  }
+  if (isfinite(s->thickness) && s->method != SD_METHOD_FFT) {
+    if (msg)
+      snprintf(msg, msglen, "--thickness currently needs --method fft (the real-space method does not take a finite layer yet)");
+    return SD_ENOTIMPL;
+  }
   if (s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT)
     what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";
   else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)

@@ -13,7 +13,9 @@
  *
  * Compatibility: the names below are kept; sd_scene and sd_result only
  * ever grow at their end (set a scene with sd_scene_set_default before
- * setting its fields, so that new fields get their defaults).
+ * setting its fields, so that new fields get their defaults).  Growing
+ * sd_scene changes the size a caller allocates: the shared library's
+ * soname moves with it (libsoftdrop.so.2 since thickness was added).
  *
  * Threads: the library keeps no global state between calls (only a note
  * per thread that OpenBLAS has its buffer for it), so
@@ -96,6 +98,10 @@ typedef struct {
   double young_deg;   /* --young: Young's angle in degrees, (0, 180) */
   int nonlinear;      /* --nonlinear: exact solid-tension terms (0 or 1) */
   int fixed_volume;   /* --fixed-volume: hold the volume, not R (0 or 1) */
+  double thickness;   /* --thickness: T = layer thickness / R of a film bonded
+                         to a rigid base, in [1e-4, 1e3]; INFINITY (the
+                         default): the half-space.  A finite T needs the
+                         2D drop and SD_METHOD_FFT in this version */
 } sd_scene;
 
 /* the defaults of the command line (doc/interface.md) */
@@ -166,7 +172,7 @@ void sd_free(void *p);
 
 /* Solves the scene base with one field set to each of values[0..n) in
  * turn: name is the command line's option without its dashes (softness,
- * gamma-ratio, width, tol, young; gamma_ratio is taken too).  results[i]
+ * gamma-ratio, width, tol, young, thickness; gamma_ratio is taken too).  results[i]
  * and, unless NULL, status[i] receive the outcome of scene i, in order.
  * Returns SD_SUCCESS when every scene succeeded, SD_EINVAL (every result's
  * message saying so) for an unknown name, else the first status of a

@@ -158,6 +158,7 @@ static double *sweep_field(sd_scene *s, const char *name)
   if (!strcmp(name, "width")) return &s->width;
   if (!strcmp(name, "tol")) return &s->tol;
   if (!strcmp(name, "young")) return &s->young_deg;
+  if (!strcmp(name, "thickness")) return &s->thickness;
   return NULL;
 }
 
@@ -172,7 +173,7 @@ int sd_sweep(const sd_scene *base, const char *name, size_t n,
     if (!field) {
       sd_result_reset(&results[i]);
       snprintf(results[i].message, sizeof results[i].message,
-               "--vary must be one of softness, gamma-ratio, width, tol, young; got '%s'",
+               "--vary must be one of softness, gamma-ratio, width, tol, young, thickness; got '%s'",
                name ? name : "(null)");
       st = SD_EINVAL;
     } else {

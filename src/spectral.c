@@ -21,6 +21,25 @@
  * the mean of the two sides, and the exact jump gives each side.
  * A > 0: slope extrema by Brent's method on a degree-15 interpolant of the
  * grid values of h' round the grid extremum.
+ *
+ * A layer of thickness T on a rigid base (scene thickness finite,
+ * doc/model.md): the symbol 3/(2|q|) times R(|q| T) (layer.c), so
+ *     F(q) = (3 S / 2) fhat(q) R / (|q| (1 + k |q| R)),  R = R(|q| T).
+ * F is then even and analytic at q = 0 (R ~ (2/3) (qT)^3), h decays
+ * exponentially, and two cases:
+ *  - the layer on the grid: F with R sampled, no far field to subtract
+ *    (far_field off whatever the caller asks), the period from the decay
+ *    length l = max(1, T, (2 k T^3/3)^(1/4)) (layer_length);
+ *  - a thick layer split off the grid (T >= 10 and a period shorter than
+ *    the layer's decay needs, layer_period): the grid is the half-space's, far
+ *    field and all, and what the layer changes, D = IFT[F - F_half],
+ *    confined to q T < 40, is added at the points read by quadrature
+ *    (layer_shift): h(0), h(1) and the slopes before the Neumann condition
+ *    (at the half-space's extrema: D'' = O(D/T^2) moves them to second
+ *    order only).  The energies are the grid's (D' is O(D/T^2)).
+ * For large q, R -> 1 exponentially: the contact line's structure, the
+ * spacing's error and its estimate are the half-space's once q_N T is
+ * large (dx <= T/4 keeps q_N T >= 4 pi).
  */
 #include <math.h>
 #include <stddef.h>
@@ -40,13 +59,52 @@
 #include "softdrop.h"
 #include "internal.h"
 
-/* F(q) per unit sin(theta), q > 0 */
-static double transform(double q, double S, double k, double A)
+/* F(q) per unit sin(theta), q > 0; T the layer's thickness (INFINITY:
+ * the half-space, R = 1) */
+static double fh_over_q2(double q, double A);
+static double transform(double q, double S, double k, double A, double T)
 {
-  /* below 1e-4 the series fhat = -(A^2 + 2/3) q^2 + O(q^4), which keeps its digits */
-  double fh = q < 1e-4 ? -(A * A + 2.0 / 3.0) * q * q
+  /* below 1e-4 the series fhat = -(A^2 + 2/3) q^2 + O(q^4), which keeps its
+   * digits; a layer (whose integrand QAG met rounding in, S = 100, T =
+   * 0.01) takes the power series of fh/q^2 below q = 1/2 */
+  double fh = isfinite(T) ? q * q * fh_over_q2(q, A)
+            : q < 1e-4 ? -(A * A + 2.0 / 3.0) * q * q
                        : 2.0 * (exp(-0.5 * A * A * q * q) * cos(q) - sin(q) / q);
-  return 1.5 * S * fh / (q * (1.0 + k * q));
+  double R = sd_layer_factor(q, T);
+  return 1.5 * S * fh * R / (q * (1.0 + k * q * R));
+}
+
+/* the length over which the heights decay on a layer: the larger of T
+ * (below it a thick layer keeps the half-space's 1/x^2 tail) and the
+ * film's elastocapillary length (2 k T^3 / 3)^(1/4) (where k |q| R = 1 in
+ * the thin-film limit), at least the drop's 1.  Measured: the images fall
+ * like exp(-L / (0.7 l)) (T = 1, 100 at S = 1, c = 0.1) */
+static double layer_length(double k, double T)
+{
+  return fmax(1.0, fmax(T, pow(2.0 * k * T * T * T / 3.0, 0.25)));
+}
+
+/* the period that holds a layer's decay for tol: the images fall like
+ * exp(-L / (0.7 l)), and the (L/2, L/4) grids of the estimate must see
+ * the decay too */
+static double layer_period(double k, double T, double tol)
+{
+  return ldexp(1.0, (int)ceil(log2(1.0 + layer_length(k, T) * (log(1.0 / tol) + 4.0))));
+}
+
+/* a thick layer split off the grid: T >= 10 and a period shorter than
+ * the one its decay needs */
+static int layer_below_grid(const sd_scene *sc, double L)
+{
+  double T = sc->thickness, k = 1.5 * sc->softness / sc->gamma_ratio;
+  return isfinite(T) && T >= 10.0 && L < layer_period(k, T, sc->tol);
+}
+
+/* the thickness the grid's samples see: INFINITY (the half-space) when the
+ * layer is split off the grid */
+static double grid_thickness(const sd_scene *sc, double L)
+{
+  return layer_below_grid(sc, L) ? INFINITY : sc->thickness;
 }
 
 /* the two Lorentzians carrying the |q| and |q|^3 terms */
@@ -87,19 +145,25 @@ double sd_memory_available(void)
   return 0.7 * (double)pages * (double)size;
 }
 
-static double point_value(double S, double k, double A, double x, int slope,
-                          int *status);
+static double point_value(double S, double k, double A, double T, double x,
+                          int slope, int *status);
 
 /* grid spacing and half-period for tol (1/dx and L powers of 2) */
 void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L)
 {
   double tol = sc->tol, k = 1.5 * sc->softness / sc->gamma_ratio, A = sc->width;
-  double big = k > 1.0 ? k : 1.0;
+  double T = sc->thickness, big = k > 1.0 ? k : 1.0;
   double Lmin;
   if (far_field)
     Lmin = 16.0 * big * pow(1e-8 / tol, 1.0 / 6.0); /* images ~ (k/L)^6 */
   else /* images cost about (pi S / 12 h1) / L^2 relative: S over the drop scale */
     Lmin = sqrt(10.0 * big / tol);
+  if (isfinite(T)) {
+    /* the layer on the grid, or, when its period is the longer, the
+     * half-space's grid with a thick layer split off */
+    double Ll = layer_period(k, T, tol), Lh = ldexp(1.0, (int)ceil(log2(Lmin)));
+    Lmin = far_field && layer_below_grid(sc, Lh) ? Lh : Ll;
+  }
   double dx;
   if (A > 0.0) {
     dx = M_PI * A / sqrt(2.0 * log(1e4 / tol));
@@ -113,7 +177,7 @@ void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L
     int pst = SD_SUCCESS;
     if (S > 0.0) {
       gsl_error_handler_t *old = gsl_set_error_handler_off();
-      h1 = fabs(point_value(S, k, 0.0, 1.0, 0, &pst));
+      h1 = fabs(point_value(S, k, 0.0, T, 1.0, 0, &pst));
       gsl_set_error_handler(old);
     }
     if (!pst && isfinite(h1) && h1 > 0.0)
@@ -125,6 +189,8 @@ void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L
    * falls like q^-2: its truncation costs about c dx^2 in the slopes */
   if (dx > 0.3 * sqrt(tol)) dx = 0.3 * sqrt(tol);
   if (dx > 0.05) dx = 0.05;
+  /* a layer: q_N T >= 4 pi, where R(q_N T) = 1 to 1e-8 */
+  if (isfinite(T) && dx > 0.25 * T) dx = 0.25 * T;
   double inv = ldexp(1.0, (int)ceil(log2(1.0 / dx)));
   double Lp = ldexp(1.0, (int)ceil(log2(Lmin)));
   *L = Lp;
@@ -217,7 +283,8 @@ static inline void q_walk_step(struct q_walk *qw, const struct q_steps *st)
 
 /* the transform's input: F - far model (and q times it) for m <= n/2 */
 static void grid_fill(fftw_complex *in, size_t n, double L, double S, double k,
-                      double A, int far_field, const struct far_model *fm, int threads)
+                      double A, double T, int far_field, const struct far_model *fm,
+                      int threads)
 {
   size_t half = n / 2, nb = (half + FILL_BLOCK) / FILL_BLOCK;
   struct q_steps st;
@@ -225,6 +292,7 @@ static void grid_fill(fftw_complex *in, size_t n, double L, double S, double k,
   double dq = st.dq, a2 = A * A + 2.0 / 3.0;
   double f1 = far_field ? M_PI * fm->c1 / fm->b1 : 0.0, f2 = far_field ? M_PI * fm->c2 / fm->b2 : 0.0;
   double pref = 3.0 * S;
+  int layer = isfinite(T);
   (void)threads;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (size_t ib = 0; ib < nb; ib++) {
@@ -235,7 +303,8 @@ static void grid_fill(fftw_complex *in, size_t n, double L, double S, double k,
       double q = m * dq, F;
       /* below 1e-4 the series fhat/2 = -(A^2 + 2/3) q^2/2, which keeps its digits */
       double fh = q < 1e-4 ? -0.5 * a2 * q * q : qw.g * qw.cq - qw.sq / q;
-      F = m == 0 ? 0.0 : pref * fh / (q * (1.0 + k * q));
+      double R = layer ? sd_layer_symbol(q * T) : 1.0;
+      F = m == 0 ? 0.0 : pref * fh * R / (q * (1.0 + k * q * R));
       F -= f1 * qw.e1 + f2 * qw.e1 * qw.e1;
       in[m][0] = F;
       in[m][1] = q * F;
@@ -282,7 +351,7 @@ static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
   }
   struct far_model fm;
   far_model_set(&fm, S, k, A);
-  grid_fill(in, n, L, S, k, A, far_field, &fm, threads);
+  grid_fill(in, n, L, S, k, A, grid_thickness(sc, L), far_field, &fm, threads);
   fftw_execute(plan);
 #pragma omp critical (sd_fftw_planner)
   fftw_destroy_plan(plan);
@@ -418,11 +487,16 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
   gsl_error_handler_t *old = gsl_set_error_handler_off();
   sd_result_reset(r);
   int st = grid_ok(n, L, r);
+  /* a layer on the grid has no algebraic far field */
+  far_field = far_field && isinf(grid_thickness(sc, L));
   if (!st)
     st = grid_slopes(sc, n, L, far_field, grid_extrema, r, NULL);
   gsl_set_error_handler(old);
   return st;
 }
+
+static double layer_shift(double S, double k, double A, double T, double x,
+                          int slope, int *status);
 
 static int grid_slopes(const sd_scene *sc, size_t n, double L,
                        int far_field, int grid_extrema, sd_result *r,
@@ -466,6 +540,18 @@ static int grid_slopes(const sd_scene *sc, size_t n, double L,
     if (!st)
       st = refine_extremum(&g, jd, -1.0, &md, &xd);
   }
+  double dh0 = 0.0, dh1 = 0.0;
+  if (!st && layer_below_grid(sc, L)) {
+    /* what the layer changes below the grid's first mode, by quadrature */
+    double S = sc->softness, k = 1.5 * S / c, A = sc->width, T = sc->thickness;
+    r->stage = "quadrature of the layer below the grid's first mode";
+    mw += layer_shift(S, k, A, T, xw, 1, &st);
+    md += layer_shift(S, k, A, T, xd, 1, &st);
+    dh0 = layer_shift(S, k, A, T, 0.0, 0, &st);
+    dh1 = layer_shift(S, k, A, T, 1.0, 0, &st);
+    if (!st)
+      r->stage = "Neumann condition for theta";
+  }
   if (!st)
     st = sd_theta_solve(c, mw, md, &r->theta);
   if (!st) {
@@ -474,10 +560,10 @@ static int grid_slopes(const sd_scene *sc, size_t n, double L,
     r->theta_sv = -atan(s * md);
     r->theta_s = M_PI - r->theta_sl - r->theta_sv;
     r->epsilon = 0.5 * (r->theta_sl - r->theta_sv);
-    r->h0 = s * grid_h(&g, 0);
-    r->h1 = s * grid_h(&g, i1);
+    r->h0 = s * (grid_h(&g, 0) + dh0);
+    r->h1 = s * (grid_h(&g, i1) + dh1);
     if (rd) {
-      struct grid_read v = {mw, md, xw, xd, grid_h(&g, 0), grid_h(&g, i1)};
+      struct grid_read v = {mw, md, xw, xd, grid_h(&g, 0) + dh0, grid_h(&g, i1) + dh1};
       *rd = v;
     }
     /* energies on the grid: F_el = -2 Int_0^L P h', P = h'/c + F */
@@ -538,7 +624,7 @@ struct est_sums { double img[4], img4[4], dg[4], dp[4]; };
 #define EST_BLOCK 256
 
 static void estimate_sums(size_t n, double L, double S, double k, double A,
-                          int far_field, const struct far_model *fm,
+                          double T, int far_field, const struct far_model *fm,
                           const double *xs, struct est_sums *es, int threads)
 {
   size_t half = n / 2, nb = (half + EST_BLOCK) / EST_BLOCK, quarter = n / 4;
@@ -547,6 +633,7 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
   double dq = st.dq, a2 = A * A + 2.0 / 3.0;
   double f1 = far_field ? M_PI * fm->c1 / fm->b1 : 0.0, f2 = far_field ? M_PI * fm->c2 / fm->b2 : 0.0;
   double pref = 3.0 * S, cx[4], sx[4];
+  int layer = isfinite(T);
   for (int p = 0; p < 4; p++) {
     cx[p] = cos(dq * xs[p]);
     sx[p] = sin(dq * xs[p]);
@@ -572,7 +659,8 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
     for (size_t m = m0; m < m1; m++) {
       double q = m * dq, FG = 0.0, FP = 0.0;
       if (m > 0) {
-        double den = 1.0 / (q * (1.0 + k * q));
+        double R = layer ? sd_layer_symbol(q * T) : 1.0;
+        double den = R / (q * (1.0 + k * q * R));
         if (q < 1e-4)
           FP = -0.5 * pref * a2 * q * q * den;
         else {
@@ -627,6 +715,8 @@ int sd_fft_solve_scene(const sd_scene *sc, int far_field, size_t n, double L,
   int st = sd_scene_validate(&s, r);
   if (!st)
     st = grid_ok(n, L, r);
+  /* a layer on the grid has no algebraic far field */
+  far_field = far_field && isinf(grid_thickness(sc, L));
   if (!st)
     st = fft_scene(sc, far_field, n, L, r);
   sd_result_describe(sc, st, r);
@@ -660,8 +750,11 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
   far_model_set(&fm, S, k, A);
   double xs[4] = {0.0, 1.0, rd.xw, rd.xd};
   struct est_sums es;
-  estimate_sums(n, L, S, k, A, far_field, &fm, xs, &es, fft_threads());
-  double pL = far_field ? 32.0 : 2.0, qN = M_PI * n / (2.0 * L);
+  double Tg = grid_thickness(sc, L);
+  estimate_sums(n, L, S, k, A, Tg, far_field, &fm, xs, &es, fft_threads());
+  /* a layer's images fall exponentially in L: the cap of the subtracted
+   * far field's L^-6 serves as a bound */
+  double pL = far_field || isfinite(Tg) ? 32.0 : 2.0, qN = M_PI * n / (2.0 * L);
   double rho = A > 0.0 ? fmin(1.0, exp(-0.375 * A * A * qN * qN)) : 1.0;
   /* the algebraic tail's ratio to its band for the envelope 1/(q (1 + k q))
    * of the first-order terms: int_qN^inf / int_qN/2^qN, z = k qN */
@@ -679,6 +772,7 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
   /* the bounds through the Neumann condition: every sign of the slopes'
    * errors, the heights' away from zero */
   double est = 0.0;
+  int layer = isfinite(sc->thickness);
   for (int sw = -1; sw <= 1; sw += 2)
     for (int sdr = -1; sdr <= 1; sdr += 2) {
       sd_result q = *r;
@@ -691,13 +785,19 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
       q.theta_sl = atan(s * mw);
       q.theta_sv = -atan(s * md);
       q.epsilon = 0.5 * (q.theta_sl - q.theta_sv);
-      q.h0 = s * (rd.h0 + copysign(e[0], rd.h0));
+      q.h0 = layer ? r->h0 : s * (rd.h0 + copysign(e[0], rd.h0));
       q.h1 = s * (rd.h1 + copysign(e[1], rd.h1));
       est = fmax(est, sd_result_distance(r, &q));
     }
-  /* a period not well above k = 3S/(2c) samples nothing of the solid's
-   * softness scale: the images are then of the size of h itself */
-  if (L < 2.0 * fmax(1.0, k))
+  /* a layer: h(0) -> 0 as T -> 0 (a thin film does not answer the uniform
+   * pressure), so its error counts relative to the larger height */
+  if (layer)
+    est = fmax(est, e[0] / fmax(fabs(rd.h0), fabs(rd.h1)));
+  /* a period not well above k = 3S/(2c) (a layer: its decay length)
+   * samples nothing of the solid's softness scale: the images are then of
+   * the size of h itself */
+  double scale = isfinite(Tg) ? layer_length(k, Tg) : fmax(1.0, k);
+  if (L < 2.0 * scale)
     est = fmax(est, 1.0);
   r->error_estimate = isfinite(est) ? fmax(est, 1e-15) : INFINITY;
   r->seconds = sd_clock() - t0;
@@ -709,8 +809,15 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
  * solver are (lens.c): F = c fh/q^2 - c eps fh/(q^2 (q + eps)), eps = 1/k,
  * the floating lens in closed form and only its elastic correction, O(eps),
  * integrated; whole, the integrand's terms O(S) cancel down to h(1) ~ c eps
- * ln k and QAWF lost the point values from k ~ 1e4 on. */
-struct pv { double S, k, A, x; int slope, soft; };
+ * ln k and QAWF lost the point values from k ~ 1e4 on.
+ *
+ * A layer (T finite): the same split, F = c fh/q^2 - c fh/(q^2 (1 + k q R)),
+ * exact for every R (R = 1 is the half-space's form above); taken where
+ * the film is soft at the drop's scale, k R(T) >= 1 (else the correction
+ * would cancel the lens down to the film's small heights).  hs, the
+ * heights' scale S min(1, R(T)), sets the quadratures' absolute
+ * tolerances (a thin film's heights are about S T^3). */
+struct pv { double S, k, A, T, hs, x; int slope, soft; };
 
 /* fh(q)/q^2 = 2 (exp(-a q^2) cos q - sin(q)/q)/q^2, a = A^2/2, by its
  * power series below q = 1/2 (the difference cancels q^2 there) */
@@ -741,17 +848,52 @@ static double fh_over_q2(double q, double A)
   return 2.0 * sum;
 }
 
+/* what a layer changes, D = (1/pi) Int (F - F_half) cos(qx) dq (or the
+ * slope's -q sin(qx)), F - F_half = (3S/2) fh (R - 1) / (q (1 + k q R)
+ * (1 + k q)) = (3S/2) q (fh/q^2) (R - 1) / (...), no cancellation; R - 1
+ * below 1e-30 beyond q T = 40.  Pieces at q T = 1, 5, 10, 20. */
+static void quad_status(int st, double e, double S, int *status);
+struct shift { double S, k, A, T, x; int slope; };
+static double shift_f(double q, void *vp)
+{
+  struct shift *p = vp;
+  double R = sd_layer_symbol(q * p->T);
+  double G = 1.5 * p->S * q * fh_over_q2(q, p->A) * (R - 1.0) /
+             ((1.0 + p->k * q * R) * (1.0 + p->k * q));
+  return p->slope ? -q * G * sin(q * p->x) : G * cos(q * p->x);
+}
+
+static double layer_shift(double S, double k, double A, double T, double x,
+                          int slope, int *status)
+{
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(500);
+  if (!w) {
+    if (!*status) *status = SD_ENOMEM;
+    return NAN;
+  }
+  struct shift p = {S, k, A, T, x, slope};
+  gsl_function F = {shift_f, &p};
+  double pts[6] = {0.0, 1.0 / T, 5.0 / T, 10.0 / T, 20.0 / T, 40.0 / T}, r = 0.0, e = INFINITY;
+  int st = gsl_integration_qagp(&F, pts, 6, 1e-17 * S, 1e-13, 500, w, &r, &e);
+  quad_status(st, e, S, status);
+  gsl_integration_workspace_free(w);
+  return r / M_PI;
+}
+
 /* the whole integrand on [0, q0]: F(q) cos(qx) or -q F(q) sin(qx); for a
  * soft solid the correction's -c eps fh/(q^2 (q + eps)) */
 static double pv_full(double q, void *vp)
 {
   struct pv *p = vp;
   double F;
-  if (p->soft) {
+  if (p->soft && isfinite(p->T)) {
+    double c = 1.5 * p->S / p->k;
+    F = -c * fh_over_q2(q, p->A) / (1.0 + p->k * q * sd_layer_symbol(q * p->T));
+  } else if (p->soft) {
     double eps = 1.0 / p->k, c = 1.5 * p->S / p->k;
     F = -c * eps * fh_over_q2(q, p->A) / (q + eps);
   } else {
-    F = transform(q, p->S, p->k, p->A);
+    F = transform(q, p->S, p->k, p->A, p->T);
   }
   return p->slope ? -q * F * sin(q * p->x) : F * cos(q * p->x);
 }
@@ -781,13 +923,21 @@ static double pv_lens(double c, double A, double x, int slope)
  * trigonometric weight: F(q) cos(qx) = amp_g [cos(q(1+x)) + cos(q(1-x))]/2
  *   - amp_s [sin(q(1+x)) + sin(q(1-x))]/2,  amp_g = (3S/2) 2 e^{-A^2q^2/2}/(q(1+kq)),
  * amp_s = (3S/2) 2/(q^2 (1+kq)); with q sin(qx) for the slope */
-struct amp { double S, k, A; int which, slope, soft; };
+struct amp { double S, k, A, T, hs, cs; int which, slope, soft; };
 static double amp_f(double q, void *vp)
 {
   struct amp *a = vp;
-  /* soft: the correction, -c eps 2 (...)/(q^2 (q + eps)), c eps = 3S/(2k^2) */
-  double base = a->soft ? -3.0 * a->S / (a->k * a->k * q * q * (q + 1.0 / a->k))
-                        : 3.0 * a->S / (q * (1.0 + a->k * q));
+  /* soft: the correction, -c eps 2 (...)/(q^2 (q + eps)), c eps = 3S/(2k^2);
+   * on a layer -c 2 (...)/(q^2 (1 + k q R)) */
+  double base;
+  if (isfinite(a->T)) {
+    double R = sd_layer_symbol(q * a->T);
+    base = a->soft ? -3.0 * a->S / (a->k * q * q * (1.0 + a->k * q * R))
+                   : 3.0 * a->S * R / (q * (1.0 + a->k * q * R));
+  } else {
+    base = a->soft ? -3.0 * a->S / (a->k * a->k * q * q * (q + 1.0 / a->k))
+                   : 3.0 * a->S / (q * (1.0 + a->k * q));
+  }
   double v = a->which == 0 ? base * exp(-0.5 * a->A * a->A * q * q) : base / q;
   return a->slope ? q * v : v;
 }
@@ -822,11 +972,11 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
       if (np == 1)
         pts[np++] = 40.0 / a->A + q0;
       quad_status(gsl_integration_qagp(&F, pts, np, 0.0, 1e-13, 2000, w, &r, &e), e,
-                  a->soft ? 1.5 * a->S / (a->k * a->k) : a->S, status);
+                  a->soft ? a->cs : a->hs, status);
       return r;
     }
     quad_status(gsl_integration_qagiu(&F, q0, 0.0, 1e-13, 2000, w, &r, &e), e,
-                a->soft ? 1.5 * a->S / (a->k * a->k) : a->S, status);
+                a->soft ? a->cs : a->hs, status);
     return r;
   }
   if (*tab)
@@ -837,8 +987,9 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
     *status = SD_ENOMEM;
     return NAN;
   }
-  /* the scale of the integrand: S, or c eps = 3S/(2k^2) for the correction */
-  double scale = a->soft ? 1.5 * a->S / (a->k * a->k) : 1.0;
+  /* the scale of the integrand: 1 (a layer too: R -> 1 on the tail), or
+   * c eps = 3S/(2k^2) for the correction (a layer: over R(T)) */
+  double scale = a->soft ? a->cs : 1.0;
   if (a->A >= 1e-4 && a->which == 0) {
     /* the Gaussian leaves nothing beyond q = 40/A: QAWF's later cycles
      * were exactly zero there, which broke its extrapolation (GSL_EROUND
@@ -847,18 +998,44 @@ static double qawf_term(struct amp *a, double omega, int sine, double q0,
      * over its 4e10 and QAWF converges long before the cut) */
     gsl_integration_qawo_table_set_length(*tab, 40.0 / a->A);
     quad_status(gsl_integration_qawo(&F, q0, 1e-15 * scale, 1e-13, 2000, w, *tab, &r, &e), e,
-                a->soft ? scale : a->S, status);
+                a->soft ? scale : a->hs, status);
     return r;
   }
   quad_status(gsl_integration_qawf(&F, q0, 1e-15 * scale, 2000, w, cw, *tab, &r, &e), e,
-              a->soft ? scale : a->S, status);
+              a->soft ? scale : a->hs, status);
   return r;
+}
+
+/* a layer's breakpoints q T = 0.5 .. 20 inside (0, q0) merged into the
+ * sorted pts[0..np) (np >= 1, pts[0] = 0), then q0; the count */
+static size_t layer_points(double T, double q0, double *pts, size_t np)
+{
+  static const double u[6] = {0.5, 1.0, 2.0, 5.0, 10.0, 20.0};
+  for (int i = 0; isfinite(T) && i < 6; i++) {
+    double b = u[i] / T;
+    if (!(b < q0))
+      break;
+    size_t j = np;
+    while (j > 0 && pts[j - 1] > b) {
+      pts[j] = pts[j - 1];
+      j--;
+    }
+    if (pts[j - 1] == b) {
+      for (; j < np; j++) /* already there: close the gap */
+        pts[j] = pts[j + 1];
+      continue;
+    }
+    pts[j] = b;
+    np++;
+  }
+  pts[np++] = q0;
+  return np;
 }
 
 /* (1/pi) Int_0^inf F(q) cos(qx) dq, or the slope (x = 1: the mean of the
  * two sides when A = 0) */
-static double point_value(double S, double k, double A, double x, int slope,
-                          int *status)
+static double point_value(double S, double k, double A, double T, double x,
+                          int slope, int *status)
 {
   gsl_integration_workspace *w = gsl_integration_workspace_alloc(2000);
   gsl_integration_workspace *cw = gsl_integration_workspace_alloc(2000);
@@ -870,8 +1047,13 @@ static double point_value(double S, double k, double A, double x, int slope,
     return NAN;
   }
   double q0 = 2.0 * M_PI, r = 0.0, e = INFINITY;
-  int soft = k >= 1.0;
-  struct pv p = {S, k, A, x, slope, soft};
+  /* R(T): the layer's factor at the drop's scale q = 1 (1: the half-space) */
+  double RT = sd_layer_factor(1.0, T);
+  int soft = k * RT >= 1.0;
+  double hs = S * fmin(1.0, RT), cs = 1.5 * S / (k * k);
+  if (isfinite(T))
+    cs /= RT;
+  struct pv p = {S, k, A, T, hs, x, slope, soft};
   gsl_function Ff = {pv_full, &p};
   double total;
   if (soft) {
@@ -880,10 +1062,10 @@ static double point_value(double S, double k, double A, double x, int slope,
     double pts[80];
     size_t np = 0;
     pts[np++] = 0.0;
-    for (double b = 1.0 / k; b < q0 && np < 78; b *= 2.0)
+    for (double b = 1.0 / k; b < q0 && np < 70; b *= 2.0)
       pts[np++] = b;
-    pts[np++] = q0;
-    double scale = 1.5 * S / (k * k); /* c eps, the correction's size */
+    np = layer_points(T, q0, pts, np);
+    double scale = cs; /* c eps, the correction's size */
     e = INFINITY; /* a call that fails before it estimates leaves e alone */
     quad_status(gsl_integration_qagp(&Ff, pts, np, 1e-16 * scale, 1e-13, 2000, w, &r, &e), e,
                 scale, status);
@@ -893,15 +1075,29 @@ static double point_value(double S, double k, double A, double x, int slope,
      * returned GSL_EROUND without an error estimate, and the status then
      * hung on whatever the estimate's variable held */
     e = INFINITY;
-    quad_status(gsl_integration_qag(&Ff, 0.0, q0, 1e-15 * S, 1e-13, 2000, GSL_INTEG_GAUSS61, w, &r, &e),
-                e, S, status);
+    if (isfinite(T)) {
+      /* QAG on each piece (QAGP's extrapolation met rounding at S = 100,
+       * T = 0.01 and reported it without an estimate) */
+      double pts[16] = {0.0};
+      size_t np = layer_points(T, q0, pts, 1);
+      for (size_t i = 0; i + 1 < np; i++) {
+        double ri = 0.0;
+        e = INFINITY;
+        quad_status(gsl_integration_qag(&Ff, pts[i], pts[i + 1], 1e-15 * hs, 1e-13, 2000,
+                                        GSL_INTEG_GAUSS61, w, &ri, &e), e, hs, status);
+        r += ri;
+      }
+    } else {
+      quad_status(gsl_integration_qag(&Ff, 0.0, q0, 1e-15 * hs, 1e-13, 2000, GSL_INTEG_GAUSS61, w, &r, &e),
+                  e, hs, status);
+    }
     total = r;
   }
   double om[2] = {1.0 + x, fabs(1.0 - x)};
   double sg1 = (1.0 - x) < 0.0 ? -1.0 : 1.0;
   for (int t = 0; t < 2; t++) {
     double o = om[t], s1 = t == 0 ? 1.0 : sg1;
-    struct amp ag = {S, k, A, 0, slope, soft}, as = {S, k, A, 1, slope, soft};
+    struct amp ag = {S, k, A, T, hs, cs, 0, slope, soft}, as = {S, k, A, T, hs, cs, 1, slope, soft};
     if (!slope) {
       total += 0.5 * qawf_term(&ag, o, 0, q0, w, cw, &tab, status);
       total -= 0.5 * s1 * qawf_term(&as, o, 1, q0, w, cw, &tab, status);
@@ -932,10 +1128,11 @@ int sd_fourier_point_values(const sd_scene *sc, double *h0, double *h1,
     return SD_EINVAL; /* the transform of the 2D drop, one solid tension, S > 0 */
   gsl_error_handler_t *old = gsl_set_error_handler_off();
   int status = SD_SUCCESS;
-  *h0 = point_value(S, k, A, 0.0, 0, &status);
-  *h1 = point_value(S, k, A, 1.0, 0, &status);
+  double T = sc->thickness;
+  *h0 = point_value(S, k, A, T, 0.0, 0, &status);
+  *h1 = point_value(S, k, A, T, 1.0, 0, &status);
   if (A == 0.0) {
-    double mean = point_value(S, k, A, 1.0, 1, &status);
+    double mean = point_value(S, k, A, T, 1.0, 1, &status);
     *m_wet = mean + 0.5 * sc->gamma_ratio;
     *m_dry = mean - 0.5 * sc->gamma_ratio;
   }

@@ -103,9 +103,221 @@ static void check_symbol(void)
   check_true(mono, "R increasing and at most 1 on 1e-3 .. 35");
 }
 
+
+/* ---- the Fourier reference with the layer */
+
+static sd_scene layer_scene(double S, double c, double A, double tol, double T)
+{
+  sd_scene s = test_scene(SD_GEOMETRY_2D, S, c, A, tol);
+  s.method = SD_METHOD_FFT;
+  s.thickness = T;
+  return s;
+}
+
+/* the automatic grid's solve; its status */
+static int fft_solve(const sd_scene *s, sd_result *r)
+{
+  size_t n;
+  double L;
+  sd_fft_grid_for_tol(s, 1, &n, &L);
+  return sd_fft_solve_scene(s, 1, n, L, r);
+}
+
+/* the thin-film model's Green's function: g = IFT[1/(1 + l^4 q^4)] =
+ * (a/2) e^-s (cos s + sin s), s = a|x|, a = 1/(sqrt 2 l); its first and
+ * second derivatives */
+struct film { double a, A, u; };
+static double film_g1(double x, double a)
+{
+  double s = a * fabs(x);
+  return -copysign(a * a * exp(-s) * sin(s), x);
+}
+static double film_g2(double x, double a)
+{
+  double s = a * fabs(x);
+  return -a * a * a * exp(-s) * (cos(s) - sin(s));
+}
+static double film_g2_gauss(double y, void *vp)
+{
+  struct film *f = vp;
+  return film_g2(f->u - y, f->a) * exp(-0.5 * y * y / (f->A * f->A)) / (sqrt(2.0 * M_PI) * f->A);
+}
+/* (g'' * Gaussian)(u) by quadrature, the kink of g'' at y = u a breakpoint */
+static double film_g2_smoothed(double u, double a, double A)
+{
+  struct film f = {a, A, u};
+  gsl_function F = {film_g2_gauss, &f};
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+  double lo = -12.0 * A, hi = 12.0 * A, r = 0.0, e = 0.0;
+  if (u > lo && u < hi) {
+    double pts[3] = {lo, u, hi};
+    gsl_integration_qagp(&F, pts, 3, 0.0, 1e-13, 200, w, &r, &e);
+  } else {
+    gsl_integration_qag(&F, lo, hi, 0.0, 1e-13, 200, GSL_INTEG_GAUSS61, w, &r, &e);
+  }
+  gsl_integration_workspace_free(w);
+  return r;
+}
+/* the local model h + S G T^3 h'''' = -S T^3 f'' per unit sin(theta),
+ * P = S T^3: h = -P [(g''*phi)(x-1) + (g''*phi)(x+1) - (g'(x+1) - g'(x-1))] */
+static double film_height(double P, double G, double A, double x)
+{
+  double l = pow(P * G, 0.25), a = 1.0 / (M_SQRT2 * l);
+  return -P * (film_g2_smoothed(x - 1.0, a, A) + film_g2_smoothed(x + 1.0, a, A) -
+               (film_g1(x + 1.0, a) - film_g1(x - 1.0, a)));
+}
+
+static void check_thin_film(void)
+{
+  /* S T^3 = P fixed, l_T = (P G)^(1/4) = 1 */
+  double P = 0.1, c = 0.1, G = 1.0 / c, A = 1e-2;
+  double ref0 = film_height(P, G, A, 0.0), ref1 = film_height(P, G, A, 1.0);
+  double hm = fmax(fabs(ref0), fabs(ref1));
+  printf("# thin-film model, S T^3 = %g, c = %g, A = %g: h(0) = %.12g, h(1) = %.12g\n", P, c, A, ref0, ref1);
+  double Ts[4] = {0.1, 0.05, 0.025, 0.0125}, e0[4], e1[4], th[4], tsl[4], tsv[4];
+  int ok = 1;
+  for (int i = 0; i < 4; i++) {
+    sd_scene s = layer_scene(P / (Ts[i] * Ts[i] * Ts[i]), c, A, 1e-8, Ts[i]);
+    sd_result r;
+    int st = fft_solve(&s, &r);
+    ok = ok && st == SD_SUCCESS;
+    double sn = sin(r.theta);
+    e0[i] = fabs(r.h0 / sn - ref0) / hm;
+    e1[i] = fabs(r.h1 / sn - ref1) / hm;
+    th[i] = r.theta;
+    tsl[i] = r.theta_sl;
+    tsv[i] = r.theta_sv;
+    printf("# T = %g, S = %g: h(0) %.12g, h(1) %.12g, theta %.10f deg; relative to the film model %.2e, %.2e (estimate %.1e)\n",
+           Ts[i], s.softness, r.h0 / sn, r.h1 / sn, r.theta * 180.0 / M_PI, e0[i], e1[i], r.error_estimate);
+  }
+  check_true(ok, "thin film: the four FFT solves reach --tol 1e-8");
+  for (int i = 1; i < 4; i++) {
+    check_true(e0[i - 1] / e0[i] > 3.0 && e0[i - 1] / e0[i] < 5.0,
+               "thin film h(0): error falls like T^2, T = %g -> %g: ratio %.3f", Ts[i - 1], Ts[i], e0[i - 1] / e0[i]);
+    check_true(e1[i - 1] / e1[i] > 3.0 && e1[i - 1] / e1[i] < 5.0,
+               "thin film h(1): error falls like T^2, T = %g -> %g: ratio %.3f", Ts[i - 1], Ts[i], e1[i - 1] / e1[i]);
+  }
+  check_true(e0[3] < 1e-3 && e1[3] < 1e-3, "thin film: at T = %g the FFT is within 1e-3 of the film model (%.2e, %.2e)",
+             Ts[3], e0[3], e1[3]);
+  /* the angles converge at the same rate: successive differences fall by 4 */
+  double *ang[3] = {th, tsl, tsv};
+  const char *nm[3] = {"theta", "theta_sl", "theta_sv"};
+  for (int j = 0; j < 3; j++) {
+    double d1 = ang[j][1] - ang[j][0], d2 = ang[j][2] - ang[j][1], d3 = ang[j][3] - ang[j][2];
+    check_true(d1 / d2 > 3.0 && d1 / d2 < 5.0 && d2 / d3 > 3.0 && d2 / d3 < 5.0,
+               "thin film %s: successive differences fall like T^2 (ratios %.3f, %.3f)", nm[j], d1 / d2, d2 / d3);
+  }
+}
+
+/* h(0) -> 0 as T -> 0 at fixed S: a film answers only the load's
+ * curvature, and the uniform pressure under the drop has none */
+static void check_h0_vanishes(void)
+{
+  double prev = INFINITY, Ts[4] = {1.0, 0.1, 0.03, 0.01};
+  int mono = 1;
+  sd_result rh;
+  sd_scene sh = layer_scene(1.0, 0.1, 1e-2, 1e-8, INFINITY);
+  fft_solve(&sh, &rh);
+  double h0 = 0.0, h1 = 0.0;
+  for (int i = 0; i < 4; i++) {
+    sd_scene s = layer_scene(1.0, 0.1, 1e-2, 1e-8, Ts[i]);
+    sd_result r;
+    fft_solve(&s, &r);
+    printf("# S = 1: T = %g, h(0) = %.6e, h(1) = %.6e, theta = %.6f deg, theta_sl = %.6f, theta_sv = %.6f\n",
+           Ts[i], r.h0, r.h1, r.theta * 180.0 / M_PI, r.theta_sl * 180.0 / M_PI, r.theta_sv * 180.0 / M_PI);
+    if (!(fabs(r.h0) < prev)) mono = 0;
+    prev = fabs(r.h0);
+    h0 = r.h0;
+    h1 = r.h1;
+    if (i == 3)
+      check_true(fabs(90.0 - r.theta * 180.0 / M_PI) < 0.2 * fabs(90.0 - rh.theta * 180.0 / M_PI),
+                 "T = 0.01: theta %.6f back toward 90 (half-space %.6f)", r.theta * 180.0 / M_PI,
+                 rh.theta * 180.0 / M_PI);
+  }
+  check_true(mono, "|h(0)| falls as T falls (S = 1, T = 1 .. 0.01; half-space %.4e)", rh.h0);
+  check_true(fabs(h0) < 1e-4 * fabs(rh.h0) && fabs(h0) < 1e-3 * fabs(h1),
+             "T = 0.01: |h(0)| = %.2e below 1e-4 of the half-space's %.2e and 1e-3 of h(1)", fabs(h0), fabs(rh.h0));
+}
+
+/* I = Int_0^inf u (1 - R(u)) du, for the thick layer's shift */
+static double one_minus_R(double u, void *vp)
+{
+  (void)vp;
+  return u * (1.0 - sd_layer_symbol(u));
+}
+
+/* T -> inf: the half-space's numbers; the difference is the uniform shift
+ * D = (3 S a2 / (2 pi T^2)) I of the heights (a2 = A^2 + 2/3, for
+ * T >> max(1, k)), which the rigid base takes out of the half-space's
+ * logarithmic far field */
+static void check_thick(void)
+{
+  gsl_function F = {one_minus_R, NULL};
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+  double I = 0.0, e = 0.0;
+  gsl_integration_qag(&F, 0.0, 60.0, 0.0, 1e-13, 200, GSL_INTEG_GAUSS61, w, &I, &e);
+  gsl_integration_workspace_free(w);
+  double S = 1e-3, c = 0.1, A = 1e-2;
+  sd_scene sh = layer_scene(S, c, A, 1e-9, INFINITY);
+  sd_result rh;
+  int sth = fft_solve(&sh, &rh);
+  check_true(sth == SD_SUCCESS, "half-space FFT, S = %g: status %d", S, sth);
+  double Ts[3] = {100.0, 300.0, 1000.0};
+  for (int i = 0; i < 3; i++) {
+    sd_scene s = layer_scene(S, c, A, 1e-9, Ts[i]);
+    sd_result r;
+    int st = fft_solve(&s, &r);
+    check_true(st == SD_SUCCESS, "FFT, T = %g: status %d", Ts[i], st);
+    double D = 1.5 * S * (A * A + 2.0 / 3.0) * I / (M_PI * Ts[i] * Ts[i]);
+    double sn = sin(r.theta), snh = sin(rh.theta);
+    check_close(r.h0 / sn - rh.h0 / snh, D, 0.01, 1e-14, "T = %g: h(0) - h(0) of the half-space against the shift", Ts[i]);
+    check_close(r.h1 / sn - rh.h1 / snh, D, 0.01, 1e-14, "T = %g: h(1) - h(1) of the half-space against the shift", Ts[i]);
+    check_close(r.theta, rh.theta, 0.0, 1e-9, "T = %g: theta the half-space's", Ts[i]);
+    check_close(r.theta_sl, rh.theta_sl, 0.0, 1e-9, "T = %g: theta_sl the half-space's", Ts[i]);
+    if (i == 2) {
+      sd_scene s6 = layer_scene(S, c, A, 1e-6, Ts[i]), h6 = layer_scene(S, c, A, 1e-6, INFINITY);
+      sd_result r6, q6;
+      fft_solve(&s6, &r6);
+      fft_solve(&h6, &q6);
+      double dist = sd_result_distance(&r6, &q6), allow = 1e-6 + r6.error_estimate + q6.error_estimate;
+      check_true(dist <= allow, "T = 1e3, --tol 1e-6: the half-space's numbers to --tol and the two estimates (distance %.2e, allowed %.2e)",
+                 dist, allow);
+    }
+  }
+  printf("# I = Int u (1 - R(u)) du = %.15g\n", I);
+}
+
+/* the FFT against QAWF point values of the inverse transform with the
+ * layer, and its estimate against the difference */
+static void check_against_qawf(void)
+{
+  struct { double S, c, A, T; } sc[] = {
+    {1.0, 0.1, 1e-2, 0.01}, {1.0, 0.1, 1e-2, 0.1}, {1.0, 0.1, 1e-2, 1.0}, {1.0, 0.1, 1e-2, 10.0},
+    {1e-2, 0.5, 1e-2, 0.3}, {100.0, 0.1, 1e-2, 0.05}, {1e-3, 0.1, 1e-2, 100.0}};
+  for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
+    sd_scene s = layer_scene(sc[i].S, sc[i].c, sc[i].A, 1e-9, sc[i].T);
+    double h0, h1, mw, md;
+    int ps = sd_fourier_point_values(&s, &h0, &h1, &mw, &md);
+    sd_result r;
+    int st = fft_solve(&s, &r);
+    double sn = sin(r.theta), hm = fmax(fabs(h0), fabs(h1));
+    double d0 = fabs(r.h0 / sn - h0) / hm, d1 = fabs(r.h1 / sn - h1) / fabs(h1);
+    check_true(ps == SD_SUCCESS && st == SD_SUCCESS, "S = %g, c = %g, T = %g: QAWF status %d, FFT status %d",
+               sc[i].S, sc[i].c, sc[i].T, ps, st);
+    check_true(d0 <= 1e-8 && d1 <= 1e-8, "S = %g, T = %g: FFT against QAWF, h(0) %.2e (of max |h|), h(1) %.2e <= 1e-8",
+               sc[i].S, sc[i].T, d0, d1);
+    check_true(fmax(d0, d1) <= r.error_estimate, "S = %g, T = %g: the FFT's estimate %.2e covers the difference %.2e",
+               sc[i].S, sc[i].T, r.error_estimate, fmax(d0, d1));
+  }
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
   check_symbol();
+  check_against_qawf();
+  check_thick();
+  check_thin_film();
+  check_h0_vanishes();
   return check_summary();
 }

@@ -120,7 +120,7 @@ int cli_read_line(FILE *f, char *buf, size_t cap)
 static const char *const known_keys[] = {
   "softness", "gamma-ratio", "width", "tol", "young", "period", "grid", "geometry",
   "method", "assembly", "compression", "fft-far-field", "format", "profile",
-  "nonlinear", "fixed-volume", "scene", "threads", NULL};
+  "nonlinear", "fixed-volume", "scene", "threads", "thickness", NULL};
 /* its index in known_keys + 1, or 0 */
 static int known_key(const char *k)
 {
@@ -168,7 +168,8 @@ static const char *allowed(const char *k)
     {"method", "bie or fft"}, {"assembly", "dense, sparse or auto"},
     {"compression", "auto or off"}, {"fft-far-field", "subtract or none"},
     {"format", "text or json"}, {"nonlinear", "true or false"},
-    {"fixed-volume", "true or false"}, {"threads", "a whole number in [1, 1024]"}};
+    {"fixed-volume", "true or false"}, {"threads", "a whole number in [1, 1024]"},
+    {"thickness", "[1e-4, 1e3]"}};
   for (size_t i = 0; i < sizeof tab / sizeof tab[0]; i++)
     if (!strcmp(k, tab[i][0]))
       return tab[i][1];
@@ -227,6 +228,7 @@ static int apply(cli_options *o, const char *key, const char *value,
     {"width", &o->scene.width, "0 or [1e-12, 0.1]"},
     {"tol", &o->scene.tol, "[1e-12, 1e-2]"},
     {"young", &o->scene.young_deg, "(0, 180) degrees"},
+    {"thickness", &o->scene.thickness, "[1e-4, 1e3]"},
     {"period", &o->period, "> 0"},
   };
   for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
@@ -479,6 +481,10 @@ int cli_check_scene(const cli_options *o, const char *command, char *err, size_t
   char msg[1024];
   const sd_scene *s = &o->scene;
   int both = command && (!strcmp(command, "validate") || !strcmp(command, "bench"));
+  if (both && isfinite(s->thickness)) {
+    snprintf(err, len, "--thickness is not available with %s in this version (it runs the real-space method, which has no finite layer yet; use solve or sweep with --method fft)", command);
+    return EXIT_INPUT;
+  }
   if (sd_scene_check(s, msg, sizeof msg) || cli_not_yet(o, msg, sizeof msg)) {
     /* a key set in a scene file: name its line */
     char key[24];

@@ -19,7 +19,7 @@ static const char *method_name(sd_method m) { return m == SD_METHOD_FFT ? "fft" 
 
 /* the keys of one solve (doc/interface.md) in one place: JSON objects, sweep
  * tables and their header all read this list.  MAXF bounds the longest
- * list (9 inputs, 29 outputs with --nonlinear and --fixed-volume, status);
+ * list (10 inputs with --thickness, 29 outputs with --nonlinear and --fixed-volume, status);
  * add() refuses to write past it, and test_output checks every combination */
 #define MAXF 48
 struct fields {
@@ -71,6 +71,8 @@ static void collect(const cli_options *o, const sd_result *r, const char *status
   add_text(f, "assembly", asm_used);
   add_num(f, "young", g, s->young_deg);
   add_num(f, "nonlinear", "%.0f", (double)s->nonlinear);
+  if (isfinite(s->thickness)) /* a layer on a rigid base (absent: the half-space) */
+    add_num(f, "thickness", g, s->thickness);
   f->ninputs = f->n; /* the inputs end here */
   add_num(f, "theta", g, r->theta * DEG);
   add_num(f, "theta_sl", g, r->theta_sl * DEG);
@@ -158,6 +160,8 @@ void cli_print_result(FILE *out, const cli_options *o, const sd_result *r)
   fprintf(out, "# softdrop solve: geometry %s, S = %g, c = %g, A = %g, tol = %g, method %s, assembly %s%s\n",
           geometry_name(s->geometry), s->softness, s->gamma_ratio, s->width, s->tol,
           method_name(s->method), asm_used, assembles(s) ? "" : " (no system assembled)");
+  if (isfinite(s->thickness))
+    fprintf(out, "# layer of thickness T = %g on a rigid base\n", s->thickness);
   fprintf(out, "theta           %.12f deg   macroscopic (apparent) contact angle\n", r->theta * DEG);
   fprintf(out, "theta_sl        %.12f deg   wet solid angle from the horizontal\n", r->theta_sl * DEG);
   fprintf(out, "theta_sv        %.12f deg   dry solid angle from the horizontal\n", r->theta_sv * DEG);

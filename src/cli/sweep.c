@@ -22,7 +22,7 @@ static void on_signal(int sig) { interrupted = sig; }
 static int numeric_key(const char *k)
 {
   return !strcmp(k, "softness") || !strcmp(k, "gamma-ratio") || !strcmp(k, "width") ||
-         !strcmp(k, "tol") || !strcmp(k, "young");
+         !strcmp(k, "tol") || !strcmp(k, "young") || !strcmp(k, "thickness");
 }
 
 /* the scene of one sweep point: the base options with the varied value */
@@ -148,7 +148,7 @@ int cli_sweep(int argc, char **argv, int first)
     goto out;
   }
   if (!numeric_key(vary)) {
-    fprintf(stderr, "softdrop: --vary must be one of softness, gamma-ratio, width, tol, young; got '%s'\n", vary);
+    fprintf(stderr, "softdrop: --vary must be one of softness, gamma-ratio, width, tol, young, thickness; got '%s'\n", vary);
     goto out;
   }
   /* the sweep sets the varied option: given as well, it would be ignored */
@@ -253,7 +253,14 @@ int cli_sweep(int argc, char **argv, int first)
   int progress = isatty(2), ntol = 0, nfail = 0;
   volatile int werr = 0;
   long nrows = 0;
-  cli_print_header(out, o, table);
+  /* the header of the first row's options: --vary thickness puts the
+   * thickness key in, which the half-space base leaves out */
+  cli_options *hdr = &o[1];
+  if (ns > 0)
+    point_options(o, vary, vals[0], hdr, val, sizeof val);
+  else
+    *hdr = *o;
+  cli_print_header(out, hdr, table);
   if (fflush(out) != 0)
     werr = errno ? errno : EIO;
   /* the FFT planner is not thread-safe; under a tight address-space limit
