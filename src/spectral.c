@@ -159,10 +159,13 @@ void sd_fft_grid_for_tol(const sd_scene *sc, int far_field, size_t *n, double *L
   else /* images cost about (pi S / 12 h1) / L^2 relative: S over the drop scale */
     Lmin = sqrt(10.0 * big / tol);
   if (isfinite(T)) {
-    /* the layer on the grid, or, when its period is the longer, the
-     * half-space's grid with a thick layer split off */
+    /* the layer on the grid, or, when its period is more than 8 times
+     * the half-space's, that grid with a thick layer split off (at
+     * loose tol the half-space's period is the less accurate: S = 1,
+     * A = 1e-2, tol 1e-4, T = 10 missed tol split at L = 64 and not on
+     * the layer's 256) */
     double Ll = layer_period(k, T, tol), Lh = ldexp(1.0, (int)ceil(log2(Lmin)));
-    Lmin = far_field && layer_below_grid(sc, Lh) ? Lh : Ll;
+    Lmin = far_field && Ll > 8.0 * Lh && layer_below_grid(sc, Lh) ? Lh : Ll;
   }
   double dx;
   if (A > 0.0) {

@@ -23,11 +23,11 @@ static const char *const num_keys[] = {
   "theta_sv", "theta_s", "epsilon", "h0", "h1", "F_el", "F_S", "F_gamma", "area", "volume",
   "unknowns", "seconds", "error_estimate", "rcond", "nonzeros", "seconds_assembly",
   "seconds_factor", "newton_iterations", "newton_total", "R_over_R0", "dF_el", "dF_S",
-  "dF_gamma", "dF_total", "ferr", "nodes", NULL};
+  "dF_gamma", "dF_total", "ferr", "nodes", "thickness", NULL};
 /* the scene inputs: never empty, even in a failed row */
 static const char *const input_keys[] = {
   "geometry", "softness", "gamma_ratio", "width", "tol", "method", "assembly", "young",
-  "nonlinear", NULL};
+  "nonlinear", "thickness", NULL};
 static const char *const geometry_set[] = {"2d", "axi", NULL};
 static const char *const method_set[] = {"bie", "fft", NULL};
 /* doc/interface.md: --assembly dense|sparse|auto, and the echo is one of them */

@@ -53,6 +53,19 @@ expect_bad "noeq.scene:2" --scene "$tmp/noeq.scene" $P
 printf 'colour = blue\n' >"$tmp/key.scene"
 expect_bad "key.scene:1: unknown option --colour" --scene "$tmp/key.scene" $P
 
+# --thickness: its range, and what this version refuses with it
+expect_bad "--thickness must be in \[1e-4, 1e3\]" --thickness 1e-5 --method fft $P
+expect_bad "--thickness must be in \[1e-4, 1e3\]" --thickness 2e3 --method fft $P
+expect_bad "--thickness must be a finite number" --thickness nan --method fft $P
+expect_bad "--thickness must be a finite number" --thickness inf --method fft $P
+expect_bad "--thickness currently needs --method fft" --thickness 0.1 $P
+expect_bad "--thickness with --geometry axi" --thickness 0.1 --method fft --geometry axi $P
+expect_bad "--thickness is not available with validate" validate --thickness 0.1 --method fft
+expect_bad "--thickness is not available with bench" bench --thickness 0.1 --method fft
+expect_bad "sweep point 1 (--thickness 0.1.*): --thickness currently needs --method fft" sweep --vary thickness --from 0.1 --to 1 --points 2
+printf 'method = fft\nthickness = 1e-6\n' >"$tmp/thick.scene"
+expect_bad "thick.scene:2: --thickness" --scene "$tmp/thick.scene" $P
+
 # an existing profile file is not clobbered by a rejected run
 echo keep >"$tmp/keep.txt"
 "$SOFTDROP" --softness -1 --profile "$tmp/keep.txt" >/dev/null 2>&1

@@ -116,6 +116,27 @@ for t in tsv csv jsonl; do
   else bad "sweep --vary young --table $t: $r"; fi
 done
 
+# --thickness: the key thickness, an input, only when given (the half-space
+# has none), in solve's JSON and in every sweep table; --vary thickness
+# puts it in the header of a half-space base
+"$SOFTDROP" solve --method fft --thickness 0.1 --softness 1 --width 1e-2 --tol 1e-4 --format json >"$tmp/j" 2>"$tmp/e"
+rc=$?
+if [ $rc -eq 0 ] && r=$("$READ" json "$tmp/j" thickness theta h0 h1) && grep -q '"thickness": 0.10000000000000001' "$tmp/j"; then
+  ok "solve --thickness 0.1: $r"
+else bad "solve --thickness 0.1: rc=$rc $r $(head -c 200 "$tmp/e")"; fi
+"$SOFTDROP" solve --method fft --softness 1 --width 1e-2 --tol 1e-4 --format json >"$tmp/j" 2>"$tmp/e"
+grep -q thickness "$tmp/j" && bad "solve without --thickness writes the key" || ok "solve without --thickness: no thickness key"
+for t in tsv csv jsonl; do
+  "$SOFTDROP" sweep --method fft --softness 1 --width 1e-2 --tol 1e-4 --vary thickness --from 0.01 --to 10 --points 4 --table $t >"$tmp/s" 2>"$tmp/e"
+  rc=$?
+  if [ $rc -eq 0 ] && r=$("$READ" $t "$tmp/s" thickness theta status); then
+    if [ $t = jsonl ]; then ts=$(grep -o '"thickness": [0-9.e-]*' "$tmp/s" | cut -d' ' -f2 | tr '\n' ' ')
+    else ts=$(awk -F'[\t,]' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "thickness") c = i; next } { printf "%s ", $c }' "$tmp/s"); fi
+    [ "$ts" = "0.01 0.10000000000000001 1 10 " ] && ok "sweep --vary thickness --table $t: thickness column $ts" ||
+      bad "sweep --vary thickness --table $t: thickness column '$ts'"
+  else bad "sweep --vary thickness --table $t: rc=$rc $r $(head -c 200 "$tmp/e")"; fi
+done
+
 # failed rows (inputs and status only) still read strictly and keep every
 # input: a sweep under an address-space limit its solves do not fit in
 # (not under the sanitizers, whose shadow memory needs more)
