@@ -3,9 +3,9 @@
  * Because h is proportional to sin(theta) in the linear model, one
  * factorization per mesh gives p1 = p / sin(theta); theta then follows
  * from the scalar Neumann condition (angles.c) at no further solve.  The
- * error estimate compares the reported solve with one on a coarser mesh
- * (lower order, larger smallest panel); the reported numbers come from the
- * finer one, so the estimate is conservative.
+ * numbers reported are those of a solve of order n; the error estimate
+ * is their difference from the solve of order n + 2 on the same
+ * breakpoints, which bounds the lower order closely (order_estimate).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -219,14 +219,17 @@ static double order_difference(const sd_result *reported, const sd_result *check
  * reported order was 0.69 to 30 times below d with A > 0 (median 0.9),
  * so 1.5 d.  With A = 0 the grading at the contact line, which the order
  * does not change, sets part of the error: down to 0.33 d at tol 1e-10,
- * so 3 d.  Below, a ten-thousandth of tol: what mesh.c leaves a priori
- * to the truncation of the line (L = 60/sqrt(tol) max(1, k)) and to the
- * grading toward the pressure step (down to sqrt(tol)/2). */
+ * so 3 d.  Below, a ten-thousandth of min(tol, 1e-8): what mesh.c leaves
+ * a priori to the truncation of the line (L = 60/sqrt(tol) max(1, k)) and
+ * to the grading toward the pressure step (down to sqrt(tol)/2), both
+ * kept at their tol 1e-8 values for looser tolerances (with tol itself
+ * there, the floor stood up to 4900 times above the true error at --tol
+ * 1e-2). */
 static double order_estimate(const sd_scene *scene, const sd_result *reported,
                              const sd_result *check)
 {
   double e = order_difference(reported, check) * (scene->width == 0.0 ? 3.0 : 1.5);
-  return fmax(e, 1e-4 * scene->tol);
+  return fmax(e, 1e-4 * fmin(scene->tol, 1e-8));
 }
 
 /* how many times the orders may move up by two when the check says the
@@ -251,11 +254,15 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
    * check becomes the reported solve and the next order its check (the
    * order the tolerance sets is measured, mesh.c, but scenes whose
    * numbers are small against the terms they come from need more: axi
-   * S = 1e5, c = 0.5, A = 1e-6, where h(1) is 1.5e-7 of h(0)) */
-  sd_mesh *mesh[2] = {NULL, NULL};
-  sd_result r[2];
-  sd_solution *sols[2] = {NULL, NULL}, *sol = NULL;
+   * S = 1e5, c = 0.5, A = 1e-6, where h(1) is 1.5e-7 of h(0)).  A retry
+   * that does not lower the estimate is undone: past the rounding floor
+   * the differences no longer fall (axi --nonlinear S = 1e4, A = 1e-3 at
+   * tol 1e-12: 9e-12, 2.9e-12, then 7.8e-11) */
+  sd_mesh *mesh[2] = {NULL, NULL}, *prev_mesh = NULL;
+  sd_result r[2], prev_r;
+  sd_solution *sols[2] = {NULL, NULL}, *sol = NULL, *prev_sol = NULL;
   sd_system_workspace *sws = NULL;
+  double prev_e = INFINITY;
   int status = SD_ENOMEM;
   sd_mesh_params par;
   sd_mesh_params_for_tol(scene->tol, &par);
@@ -263,6 +270,7 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
   par.min_order -= 2;
   for (int i = 0, step = 0;; step++) {
     /* i: the slot to fill (both at the start, then the check's) */
+    status = SD_ENOMEM;
     for (int j = i; j < 2; j++) {
       sd_mesh_params pj = par;
       pj.order += 2 * (j + step);
@@ -285,12 +293,35 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
         goto done;
       }
     }
-    if (order_estimate(scene, &r[0], &r[1]) <= scene->tol || step == ORDER_RETRIES ||
-        par.order + 2 * (step + 2) > SD_MAX_ORDER)
+    double e = order_estimate(scene, &r[0], &r[1]);
+    if (prev_sol && !(e < prev_e)) {
+      /* back to the previous pair: its check is this reported solve */
+      sd_solution_free(sols[1]);
+      sd_mesh_free(mesh[1]);
+      sols[1] = sols[0];
+      mesh[1] = mesh[0];
+      r[1] = r[0];
+      sols[0] = prev_sol;
+      mesh[0] = prev_mesh;
+      r[0] = prev_r;
+      prev_sol = NULL;
+      prev_mesh = NULL;
+      break;
+    }
+    sd_solution_free(prev_sol);
+    sd_mesh_free(prev_mesh);
+    prev_sol = NULL;
+    prev_mesh = NULL;
+    /* the next check's order, whose far panels take up to half as many
+     * points again (mesh.c), must stay within the rules' range */
+    int next = par.order + 2 * (step + 2);
+    if (e <= scene->tol || step == ORDER_RETRIES || next + next / 2 > SD_MAX_ORDER)
       break;
     /* the check becomes the reported solve */
-    sd_solution_free(sols[0]);
-    sd_mesh_free(mesh[0]);
+    prev_sol = sols[0];
+    prev_mesh = mesh[0];
+    prev_r = r[0];
+    prev_e = e;
     sols[0] = sols[1];
     mesh[0] = mesh[1];
     r[0] = r[1];
@@ -330,6 +361,8 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
     status = SD_ETOL;
 done:
   sd_system_workspace_free(sws);
+  sd_solution_free(prev_sol);
+  sd_mesh_free(prev_mesh);
   sd_solution_free(sols[0]);
   sd_solution_free(sols[1]);
   sd_mesh_free(mesh[1]);

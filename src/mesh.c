@@ -23,11 +23,10 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   double t = tol < 1e-14 ? 1e-14 : tol;
   /* measured against the closed forms (README, accuracy table): the
    * heights, small differences of O(1) running forces amplified by ln L,
-   * set the order; the angles converge much sooner.  Not below 16: the
-   * estimate is the difference from order n - 2, which at orders 10 and 14
-   * stood 25 to 40 times above the error of the reported order and above
-   * tol itself (S = 1, A = 1e-5: 4e-4 at order 10 and tol 1e-4; S = 100:
-   * 0.11), so that loose tolerances exited 1 where 1e-6 passed */
+   * set the order; the angles converge much sooner.  This is the order of
+   * the check: the reported solve is two orders lower (driver.c).  Not
+   * below 16 (14 reported): lower orders converged erratically (S = 1,
+   * A = 1e-5: an order-10 error of 4e-4 at tol 1e-4; S = 100: 0.11) */
   p->order = t < 3e-11 ? 24 : (t < 3e-9 ? 20 : (t < 1e-7 ? 18 : 16));
   p->ratio = 2.0;
   p->far_ratio = t < 3e-9 ? 2.0 : 3.0;
@@ -53,16 +52,16 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
   /* truncation of the line: the error falls like (max(1,k)/L)^2, up to
    * 0.35 (max(1,k)/L)^2 relative in h (measured: S = 1e-3, c = 0.1,
    * A = 1e-2; 4.5e-3 at S = 1, c = 1): 60/sqrt(tol) keeps it ten
-   * thousand times below tol.  The order-difference estimate does not see
-   * it, so it is bounded here a priori, and the estimate's floor
-   * (driver.c) is that bound */
-  p->extent = 60.0 / sqrt(t);
+   * thousand times below tol, and below 1e-12 for every tol >= 1e-8.  The
+   * order-difference estimate does not see it, so it is bounded here a
+   * priori, and the estimate's floor (driver.c) is that bound */
+  p->extent = 60.0 / sqrt(t < 1e-8 ? t : 1e-8);
   /* the pressure step at the contact line leaves a u ln|u| term in p whose
    * error on a panel of size d is about 1e-4 d^2 (measured at A = 1e-2,
    * c = 1), and it does not fall with the order, so the estimate cannot see
    * it: grade the force core toward it down to sqrt(tol)/2 (4e4 times
-   * below tol, under the estimate's floor) */
-  p->step_panel = 0.5 * sqrt(t);
+   * below tol, under the estimate's floor; for tol >= 1e-8 to 5e-5) */
+  p->step_panel = 0.5 * sqrt(t < 1e-8 ? t : 1e-8);
 }
 
 /* a soft solid's panels between x = 30 and 10 k, where what the solve
