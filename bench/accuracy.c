@@ -5,8 +5,8 @@
  * solve, median wall time of repeated runs, the solver's own estimate, and
  * the true error against the independent references of tests/reference.c
  * (closed form for A = 0, Gaussian convolution for A > 0): the largest of
- * the relative errors of h(0), h(1) (or absolute over 1e-2, for the tiny
- * h(1) of very soft solids) and the absolute angle errors in radians.
+ * the relative errors of h(0), h(1) (beyond the reference's own rounding
+ * bound) and the absolute angle errors in radians.
  * Writes a TSV table on stdout.
  */
 #include <math.h>
@@ -55,8 +55,13 @@ int main(int argc, char **argv)
             t[k] = r.seconds;
           }
           qsort(t, reps, sizeof t[0], cmp);
-          double e[5] = {fabs(r.h0 - h0) / fmax(fabs(h0), 1e-2),
-                         fabs(r.h1 - h1) / fmax(fabs(h1), 1e-2),
+          /* heights relatively, beyond the reference's own rounding bound
+           * (per unit sin(theta)) */
+          double st2 = sin(th);
+          double u0 = A == 0.0 ? ref_dirac_height_unc(S, c, 0.0) : ref_gauss_height_unc(S, c, A, -1.0);
+          double u1 = A == 0.0 ? ref_dirac_height_unc(S, c, 1.0) : ref_gauss_height_unc(S, c, A, 0.0);
+          double e[5] = {fmax(fabs(r.h0 - h0) - st2 * u0, 0.0) / fabs(h0),
+                         fmax(fabs(r.h1 - h1) - st2 * u1, 0.0) / fabs(h1),
                          fabs(r.theta - th), fabs(r.theta_sl - tsl),
                          fabs(r.theta_sv - tsv)};
           const char *names[5] = {"h0", "h1", "theta", "theta_sl", "theta_sv"};

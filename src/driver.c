@@ -224,11 +224,18 @@ static double order_difference(const sd_result *reported, const sd_result *check
  * to the grading toward the pressure step (down to sqrt(tol)/2), both
  * kept at their tol 1e-8 values for looser tolerances (with tol itself
  * there, the floor stood up to 4900 times above the true error at --tol
- * 1e-2). */
+ * 1e-2), except with A = 0. */
 static double order_estimate(const sd_scene *scene, const sd_result *reported,
                              const sd_result *check)
 {
   double e = order_difference(reported, check) * (scene->width == 0.0 ? 3.0 : 1.5);
+  /* A = 0: the first panel's grading (mesh.c: inner) leaves about 1e-10
+   * of h(0) on stiff solids at every tol from 1e-6 to 1e-10, which the
+   * order difference of the orders 14 and 16 of loose tolerances missed
+   * (2.7e-11 against 1.04e-10: c = 0.1 .. 1, S = 1e-10 .. 1e-3, bench/
+   * accuracy), so there the floor follows tol, at a thousandth of it */
+  if (scene->width == 0.0)
+    return fmax(e, 1e-3 * scene->tol);
   return fmax(e, 1e-4 * fmin(scene->tol, 1e-8));
 }
 
