@@ -229,13 +229,11 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
                              const sd_result *check)
 {
   double e = order_difference(reported, check) * (scene->width == 0.0 ? 3.0 : 1.5);
-  /* A = 0: the first panel's grading (mesh.c: inner) leaves about 1e-10
+  /* (A = 0: the first panel's grading, mesh.c's inner, leaves about 1e-10
    * of h(0) on stiff solids at every tol from 1e-6 to 1e-10, which the
-   * order difference of the orders 14 and 16 of loose tolerances missed
-   * (2.7e-11 against 1.04e-10: c = 0.1 .. 1, S = 1e-10 .. 1e-3, bench/
-   * accuracy), so there the floor follows tol, at a thousandth of it */
-  if (scene->width == 0.0)
-    return fmax(e, 1e-3 * scene->tol);
+   * order difference alone missed at loose tolerances, 2.7e-11 against
+   * 1.04e-10 for c = 0.1 .. 1, S = 1e-10 .. 1e-3, bench/accuracy: so each
+   * check is graded two levels deeper there too, sd_solve_bie_keep) */
   return fmax(e, 1e-4 * fmin(scene->tol, 1e-8));
 }
 
@@ -282,6 +280,11 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
       sd_mesh_params pj = par;
       pj.order += 2 * (j + step);
       pj.min_order += 2 * (j + step);
+      /* A = 0: each check is also graded two levels deeper at the contact
+       * line, so that the difference sees the first panel's error, which
+       * the order does not change */
+      if (scene->width == 0.0)
+        pj.inner *= ldexp(1.0, -2 * (j + step));
       if (!(mesh[j] = sd_mesh_alloc(scene, &pj)))
         goto done;
     }
