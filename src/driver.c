@@ -224,7 +224,7 @@ static double order_difference(const sd_result *reported, const sd_result *check
  * to the grading toward the pressure step (down to sqrt(tol)/2), both
  * kept at their tol 1e-8 values for looser tolerances (with tol itself
  * there, the floor stood up to 4900 times above the true error at --tol
- * 1e-2), except with A = 0. */
+ * 1e-2). */
 static double order_estimate(const sd_scene *scene, const sd_result *reported,
                              const sd_result *check)
 {

@@ -70,6 +70,14 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
  * 1e-10, h(1) unchanged to 16 digits; S = 1e4: within 1.4e-11 of its
  * --tol 1e-11 value, estimate 2.2e-11) */
 #define SOFT_RATIO 3.0
+
+/* where a soft solid's middle panels begin (x = 30, with the far field
+ * at 10 k beyond 300), or INFINITY on a stiffer solid: panel_order and
+ * the breakpoints read it from here */
+static double soft_start(double far)
+{
+  return far > 300.0 ? 30.0 : INFINITY;
+}
 /* distances from the contact line, increasing, first = 0, last = dmax */
 static size_t graded_distances(double core, size_t ncore, double step_panel,
                                double first,
@@ -217,7 +225,7 @@ static int panel_order(const sd_mesh_params *par, double d0, double d1,
     w = d1 / near;
   else if (d0 > far)
     w = (far / d0) * (far / d0);
-  else if (far > 300.0 && d0 >= 30.0) {
+  else if (d0 >= soft_start(far)) {
     /* a soft solid between the drop and the elastocapillary length: the
      * lens is split off (lens.c), and what the solve looks for there
      * weighs like (30/x)^2 in the heights; down to half the order (A =
@@ -225,11 +233,12 @@ static int panel_order(const sd_mesh_params *par, double d0, double d1,
      * instead of 932 at 1e-8, h(1) unchanged to 15 digits; from x = 10
      * on, S = 100 lost digits (estimate 4e-11 at 1e-10); a third power, or
      * a quarter of the order, cost 2e-11 .. 2e-8 at S = 1e4) */
-    w = (30.0 / d0) * (30.0 / d0);
+    double s0 = soft_start(far);
+    w = (s0 / d0) * (s0 / d0);
     lo = par->order / 2;
   }
   double rho2 = 3.0 + sqrt(8.0), rho = rho2;
-  if ((d0 >= far || (far > 300.0 && d0 >= 30.0)) && d1 > 2.0 * d0 * (1.0 + 1e-12)) {
+  if ((d0 >= far || d0 >= soft_start(far)) && d1 > 2.0 * d0 * (1.0 + 1e-12)) {
     double b = (d1 + d0) / (d1 - d0);
     rho = b + sqrt(b * b - 1.0);
   }
@@ -256,7 +265,7 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
     goto done;
   size_t nl, nr;
   double core = 0.0;
-  double dsoft = 10.0 * big > 300.0 ? 30.0 : INFINITY;
+  double dsoft = soft_start(10.0 * big);
   if (A > 0.0) {
     core = 8.0 * A;
     size_t ncore = 3;
