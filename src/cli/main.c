@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <unistd.h>
 #include <sys/resource.h>
+#include <malloc.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
@@ -124,10 +125,29 @@ static void one_blas_thread_under_limit(char **argv)
   /* no /proc: go on as we are */
 }
 
+/* A scene allocates and frees its matrices (about 1 MB each at 350
+ * unknowns) several times; glibc serves blocks above 128 KB (a threshold
+ * it raises only as far as the largest block freed) by mmap and gives
+ * freed heap tops back to the system, so every solve faulted its matrices
+ * in afresh: 294000 page faults and 2.3 s of system time in a 200-scene
+ * sweep.  Blocks up to 64 MB now come from the heap and stay there for the
+ * next solve (8800 faults, 0.1 s; the sweep's wall time 7.2 -> 4.5 s).
+ * Not under an address-space limit, where the headroom checks
+ * (memory.c) read VmSize and memory kept would count as used. */
+static void keep_freed_memory(void)
+{
+  struct rlimit rl;
+  if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
+    return;
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
 /* a full disk or a closed pipe must not pass for success */
 int main(int argc, char **argv)
 {
   one_blas_thread_under_limit(argv);
+  keep_freed_memory();
   /* a file-size limit is a write error, and a signal removes the
    * temporary files before it ends the process (output.c) */
   cli_signals_init();
