@@ -22,30 +22,12 @@ int sd_scene_supported(const sd_scene *scene, char *msg, size_t msglen);
 
 /* ---- panel rule: Gauss-Legendre nodes of one order with the Legendre
  * projection that turns node values into coefficients. */
-#define SD_NEAR_LEVELS 56
-
 typedef struct {
   size_t order;
   double *t, *w; /* nodes and weights on [-1, 1] */
   double *proj;  /* proj[k*order + m]: coefficient k from node value m */
   double *bary;  /* barycentric weights of the nodes (Lagrange basis) */
-  /* near-field tables for a target beyond t = 1: the dyadic intervals
-   * B_l = [1 - 2^(1-l), 1 - 2^-l] and T_l = [1 - 2^-l, 1], l < SD_NEAR_LEVELS;
-   * for interval I and its Gauss node q: node[I][q] and
-   * lag[(I*order + q)*order + m] = (Gauss weight) L_m(node), L_m the
-   * Lagrange basis of the panel nodes (I = l for B_l, SD_NEAR_LEVELS + l for T_l);
-   * each interval's tables are filled on first use (sd_rule_near: most
-   * meshes reach a dozen levels of the 56, and an unused table is neither
-   * computed nor faulted in), near_ready[I] set once they are */
-  double *near_node, *near_lag;
-  int near_ready[2 * SD_NEAR_LEVELS];
 } sd_rule;
-
-/* the near-field tables of interval I (above) of a rule, filled on first
- * use under a lock (the parallel assembly shares the rules): the tables
- * are a cache, so the rule stays const to its readers */
-void sd_rule_near(const sd_rule *rule, size_t interval, const double **node,
-                  const double **lag);
 
 sd_rule *sd_rule_alloc(size_t order);
 void sd_rule_free(sd_rule *rule);
@@ -304,6 +286,16 @@ void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
                                double *r, sd_kernel_workspace *ws);
 double sd_kernel_interpolate(const sd_mesh *mesh, size_t j, const double *pj,
                              double X, sd_kernel_workspace *ws);
+/* kernel.c: panel j's interpolant of node values as a Legendre series;
+ * its value at X and (run, may be NULL) its integral from the panel's start */
+typedef struct {
+  size_t n;
+  double mid, half;
+  double c[SD_MAX_ORDER];
+} sd_panel_series;
+void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
+                         sd_panel_series *s);
+double sd_panel_series_eval(const sd_panel_series *s, double X, double *run);
 /* weights of sd_kernel_panel_weights on any interval carrying the nodes of rule */
 void sd_kernel_interval_weights(const sd_rule *rule, double ua, double ub,
                                 double X, double *c, double *l,

@@ -7,8 +7,10 @@
  * Cauchy moments are 2 Q_k(t0) (Legendre functions of the second kind on
  * the cut, forward recurrence, stable for |t0| < 1) and the log moments
  * follow by parts, 2 (Q_{k+1} - Q_{k-1}) / (2k+1).  A target close to the
- * panel but outside it gets a composite Gauss rule graded dyadically
- * toward the near end; a far target the panel's own nodes.
+ * panel but outside it gets the same moments with the Q_k off the cut
+ * (decaying; forward recurrence close to the panel, Miller's backward one
+ * beyond), from its distance to the panel itself so that no digits go in
+ * t0 - 1; a far target the panel's own nodes.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -92,42 +94,71 @@ static void inside_moments(size_t n, double t0, double *mc, double *ml,
   }
 }
 
-/* a target outside the panel but near it, at t0 with |t0| > 1 in the
- * panel's reference coordinates: the dyadic partition toward the near end
- * from the rule's tables; Cauchy weights (the half-length cancels) and log
- * weights per unit half-length, without the ln(half) term */
-static void near_weights(const sd_rule *rule, double t0, double *c, double *l,
-                         sd_kernel_workspace *ws)
+/* Q_0 .. Q_{n} (Legendre functions of the second kind) at tp = 1 + delta
+ * > 1, where Int_{-1}^{1} P_k(t) / (tp - t) dt = 2 Q_k(tp) (Neumann).
+ * They decay like rho^-k, rho = tp + sqrt(tp^2 - 1), while P_k grows like
+ * rho^k: the forward recurrence loses digits as rho^(2k), so it serves
+ * only while rho^(2n) <= 16; otherwise Miller's backward recurrence from
+ * K = n + 37 / ln(rho^2) (its error rho^(-2(K-n)) < 1e-16), normalized
+ * by the exact Q_0 = ln(1 + 2/delta) / 2 */
+static void outside_q(size_t n, double delta, double *Q)
+{
+  double tp = 1.0 + delta, lr2 = 2.0 * log1p(delta + sqrt(delta * (2.0 + delta)));
+  double q0 = 0.5 * log1p(2.0 / delta);
+  if ((double)n * lr2 <= log(16.0)) {
+    Q[0] = q0;
+    Q[1] = tp * q0 - 1.0;
+    for (size_t k = 1; k < n; k++)
+      Q[k + 1] = ((2.0 * k + 1.0) * tp * Q[k] - (double)k * Q[k - 1]) / (k + 1.0);
+    return;
+  }
+  /* here rho^2 > 16^(1/n), so K < 14.4 n; the unnormalized values grow
+   * by rho a step down, rho^K < 1e50 from the start at 1e-200 */
+  size_t K = n + (size_t)ceil(37.0 / lr2) + 2;
+  double qk1 = 0.0, qk = 1e-200; /* q_{K+1}, q_K */
+  for (size_t k = K; k >= 1; k--) {
+    /* q_{k-1} = ((2k + 1) tp q_k - (k + 1) q_{k+1}) / k */
+    double qm = ((2.0 * k + 1.0) * tp * qk - (k + 1.0) * qk1) / (double)k;
+    qk1 = qk;
+    qk = qm;
+    if (k - 1 <= n)
+      Q[k - 1] = qm;
+  }
+  double f = q0 / Q[0];
+  for (size_t k = 0; k <= n; k++)
+    Q[k] *= f;
+}
+
+/* a target outside the panel but near it, at t0 = +-(1 + delta) in the
+ * panel's reference coordinates: the exact moments of P_k (outside_q;
+ * Q_k(-x) = (-1)^(k+1) Q_k(x)), projected on the nodes like the inside
+ * ones; Cauchy weights (the half-length cancels) and log weights per unit
+ * half-length, without the ln(half) term */
+static void near_moment_weights(const sd_rule *rule, double t0, double delta,
+                                double *c, double *l, sd_kernel_workspace *ws)
 {
   size_t n = rule->order;
-  int mirror = t0 < 0.0;
-  double tp = fabs(t0), delta = tp - 1.0;
-  int L = 0;
-  while (L < SD_NEAR_LEVELS - 1 && delta < ldexp(1.0, -L))
-    L++;
-  double *C = ws->mc, *G = ws->ml;
-  for (size_t m = 0; m < n; m++)
-    C[m] = G[m] = 0.0;
-  for (int pass = 0; pass <= L + 1; pass++) {
-    size_t I = pass <= L ? (size_t)pass : (size_t)(SD_NEAR_LEVELS + L);
-    const double *node, *lag;
-    sd_rule_near(rule, I, &node, &lag);
-    for (size_t q = 0; q < n; q++) {
-      double d = tp - node[q];
-      double kc = 1.0 / d, kl = l ? log(d) : 0.0;
-      const double *row = lag + q * n;
-      if (c)
-        for (size_t m = 0; m < n; m++)
-          C[m] += row[m] * kc;
-      if (l)
-        for (size_t m = 0; m < n; m++)
-          G[m] += row[m] * kl;
-    }
+  double *Q = ws->Q, *mc = ws->mc, *ml = ws->ml;
+  outside_q(n, delta, Q);
+  double sgn = t0 < 0.0 ? -1.0 : 1.0, sk = 1.0; /* sgn^k */
+  for (size_t k = 0; k < n; k++) {
+    /* at -tp: Int P_k/(-tp - t) = sgn^(k+1) 2 Q_k(tp), Int P_k ln = sgn^k (...) */
+    mc[k] = sgn * sk * 2.0 * Q[k];
+    if (k == 0)
+      ml[0] = xlogx(2.0 + delta) - xlogx(delta) - 2.0;
+    else
+      ml[k] = sk * 2.0 * (Q[k + 1] - Q[k - 1]) / (2.0 * k + 1.0);
+    sk *= sgn;
   }
   for (size_t m = 0; m < n; m++) {
-    size_t src = mirror ? n - 1 - m : m;
-    if (c) c[m] = mirror ? -C[src] : C[src];
-    if (l) l[m] = G[src];
+    double sc = 0.0, sl = 0.0;
+    for (size_t k = 0; k < n; k++) {
+      double pr = rule->proj[k * n + m];
+      sc += mc[k] * pr;
+      sl += ml[k] * pr;
+    }
+    if (c) c[m] = sc;
+    if (l) l[m] = sl;
   }
 }
 
@@ -169,7 +200,7 @@ void sd_kernel_interval_weights(const sd_rule *rule, double ua, double ub,
   }
   double t0 = (X - mid) / half;
   if (dist > 0.0) {
-    near_weights(rule, t0, c, l, ws);
+    near_moment_weights(rule, t0, dist / half, c, l, ws);
     if (l) {
       double lh = log(half);
       for (size_t m = 0; m < n; m++)
@@ -216,6 +247,46 @@ void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
       s += ws->mc[k] * rule->proj[k * n + m];
     r[m] = half * s;
   }
+}
+
+/* panel j's interpolant of the node values v as a Legendre series: its
+ * value, and its integral from the panel's start, at any point in O(n)
+ * (the slope scans evaluate both thousands of times per panel) */
+void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
+                         sd_panel_series *s)
+{
+  const sd_rule *rule = mesh->prule[j];
+  size_t n = rule->order;
+  s->n = n;
+  s->half = 0.5 * (mesh->ub[j] - mesh->ua[j]);
+  s->mid = 0.5 * (mesh->ub[j] + mesh->ua[j]);
+  for (size_t k = 0; k < n; k++) {
+    double ck = 0.0;
+    for (size_t m = 0; m < n; m++)
+      ck += rule->proj[k * n + m] * v[m];
+    s->c[k] = ck;
+  }
+}
+
+/* the series at X (clamped to the panel), and with run its integral from
+ * the panel's start: Int_{-1}^{t} P_k = (P_{k+1} - P_{k-1}) / (2k + 1) */
+double sd_panel_series_eval(const sd_panel_series *s, double X, double *run)
+{
+  double P[SD_MAX_ORDER + 1], t = (X - s->mid) / s->half;
+  if (t > 1.0) t = 1.0;
+  if (t < -1.0) t = -1.0;
+  size_t n = s->n;
+  sd_legendre_values(n, t, P);
+  double v = 0.0;
+  for (size_t k = 0; k < n; k++)
+    v += s->c[k] * P[k];
+  if (run) {
+    double r = s->c[0] * (t + 1.0);
+    for (size_t k = 1; k < n; k++)
+      r += s->c[k] * (P[k + 1] - P[k - 1]) / (2.0 * k + 1.0);
+    *run = s->half * r;
+  }
+  return v;
 }
 
 /* value of the panel interpolant at X in the panel */

@@ -53,71 +53,9 @@ sd_rule *sd_rule_alloc(size_t order)
     for (size_t k = 0; k < order; k++)
       r->proj[k * order + m] = 0.5 * (2.0 * k + 1.0) * r->w[m] * P[k];
   }
-  /* near-field tables: allocated here, filled by sd_rule_near on first use */
-  size_t ni = 2 * SD_NEAR_LEVELS;
-  r->near_node = malloc(ni * order * sizeof(double));
-  r->near_lag = malloc(ni * order * order * sizeof(double));
-  if (!r->near_node || !r->near_lag) {
-    free(P);
-    gsl_integration_glfixed_table_free(tab);
-    sd_rule_free(r);
-    return NULL;
-  }
   free(P);
   gsl_integration_glfixed_table_free(tab);
   return r;
-}
-
-/* the near-field tables of interval I: Lagrange basis at the Gauss nodes of
- * the dyadic interval, by the barycentric formula (one division an entry;
- * the Legendre series, O(order) an entry, made the rule the larger part of
- * a mesh's cost) */
-static void near_fill(sd_rule *r, size_t I)
-{
-  size_t order = r->order;
-  int l = (int)(I % SD_NEAR_LEVELS);
-  double a, b;
-  if (I < SD_NEAR_LEVELS) {
-    a = 1.0 - ldexp(1.0, 1 - l);
-    b = 1.0 - ldexp(1.0, -l);
-  } else {
-    a = 1.0 - ldexp(1.0, -l);
-    b = 1.0;
-  }
-  double hm = 0.5 * (b - a), cm = 0.5 * (a + b);
-  for (size_t q = 0; q < order; q++) {
-    double tau = cm + hm * r->t[q];
-    r->near_node[I * order + q] = tau;
-    double *L = r->near_lag + (I * order + q) * order, den = 0.0;
-    int on_node = 0;
-    for (size_t m = 0; m < order; m++) {
-      on_node |= tau == r->t[m];
-      L[m] = r->bary[m] / (tau - r->t[m]);
-      den += L[m];
-    }
-    double f = hm * r->w[q] / den;
-    if (on_node) { /* the basis is a unit vector there */
-      sd_rule_lagrange(r, tau, L);
-      f = hm * r->w[q];
-    }
-    for (size_t m = 0; m < order; m++)
-      L[m] *= f;
-  }
-}
-
-void sd_rule_near(const sd_rule *rule, size_t interval, const double **node,
-                  const double **lag)
-{
-  sd_rule *r = (sd_rule *)rule; /* the tables are a cache: see internal.h */
-  if (!__atomic_load_n(&r->near_ready[interval], __ATOMIC_ACQUIRE)) {
-#pragma omp critical(sd_rule_near)
-    if (!r->near_ready[interval]) {
-      near_fill(r, interval);
-      __atomic_store_n(&r->near_ready[interval], 1, __ATOMIC_RELEASE);
-    }
-  }
-  *node = r->near_node + interval * r->order;
-  *lag = r->near_lag + interval * r->order * r->order;
 }
 
 void sd_rule_free(sd_rule *r)
@@ -128,8 +66,6 @@ void sd_rule_free(sd_rule *r)
   free(r->w);
   free(r->proj);
   free(r->bary);
-  free(r->near_node);
-  free(r->near_lag);
   free(r);
 }
 

@@ -199,43 +199,57 @@ static double height_potential(const sd_solution *sol, double u,
 }
 
 /* G h1'' = p1 - f in 2D, G h1'' = p1 - f - (Q - F)/r^2 axisymmetric:
- * the zeros are the slope extrema */
+ * the zeros are the slope extrema.  On one panel, from its traction's
+ * Legendre series (and, axisymmetric, that of p r for Q): O(n) a point */
 struct curv_params {
   const sd_solution *sol;
   size_t panel;
-  sd_kernel_workspace *ws;
-  double *r;
+  sd_panel_series sp, sq; /* p, and p r (axisymmetric; 2D: unused) */
 };
+
+/* P (2D) or Q (axisymmetric) at u on the panel, less F: G h1' (times r) */
+static double panel_running(const struct curv_params *cp, double u, double *p)
+{
+  const sd_solution *sol = cp->sol;
+  int axi = sol->geometry == SD_GEOMETRY_AXI;
+  double run;
+  double pv = sd_panel_series_eval(&cp->sp, u, axi ? NULL : &run);
+  if (axi)
+    sd_panel_series_eval(&cp->sq, u, &run);
+  if (p)
+    *p = pv;
+  return sol->P[cp->panel] + run + sd_solution_singular_running(sol, u) +
+         sd_lens_running(&sol->lens, u) - sd_solution_forcing(sol, u);
+}
 
 static double curvature(double u, void *vp)
 {
   struct curv_params *cp = vp;
   const sd_solution *sol = cp->sol;
   const sd_mesh *m = sol->mesh;
-  double p = sd_kernel_interpolate(m, cp->panel, sol->p + m->start[cp->panel], u, cp->ws);
-  if (sol->geometry != SD_GEOMETRY_AXI)
+  double p;
+  if (sol->geometry != SD_GEOMETRY_AXI) {
+    p = sd_panel_series_eval(&cp->sp, u, NULL);
     return p + sd_lens_traction(&sol->lens, u) - sd_line_force(u, sol->width);
+  }
   double x = 1.0 + u;
   if (sol->lens.on) {
     /* the lens's traction (elliptic integrals) is not at hand: the slope's
      * central difference, whose sign and zero are the curvature's */
-    const sd_mesh *m = sol->mesh;
     double d = 1e-6 * (m->ub[cp->panel] - m->ua[cp->panel]), v[2];
     for (int i = 0; i < 2; i++) {
       double ui = u + (i ? d : -d);
-      v[i] = (sd_solution_running(sol, cp->panel, ui, cp->ws, cp->r) -
-              sd_solution_forcing(sol, ui)) / (1.0 + ui);
+      v[i] = panel_running(cp, ui, NULL) / (1.0 + ui);
     }
     return (v[1] - v[0]) / (2.0 * d);
   }
-  return p - sd_line_force_axi(u, sol->width) -
-         (sd_solution_running(sol, cp->panel, u, cp->ws, cp->r) - sd_solution_forcing(sol, u)) /
-             (x * x);
+  double QF = panel_running(cp, u, &p);
+  return p - sd_line_force_axi(u, sol->width) - QF / (x * x);
 }
 
 /* search one side for the extreme slope: sign = +1 for the maximum */
 static int extreme_slope(const sd_solution *sol, int wet, double *best,
-                         double *ubest, sd_kernel_workspace *ws, double *r)
+                         double *ubest)
 {
   const sd_mesh *m = sol->mesh;
   int axi = sol->geometry == SD_GEOMETRY_AXI;
@@ -246,13 +260,22 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs)
     return SD_ENOMEM;
-  struct curv_params cp = {sol, 0, ws, r};
+  struct curv_params cp;
+  cp.sol = sol;
   gsl_function F = {curvature, &cp};
   const int ns = 4 * (int)m->order;
   for (size_t j = 0; j < m->npanels; j++) {
     if (wet ? m->ub[j] > 0.0 : m->ua[j] < 0.0)
       continue;
     cp.panel = j;
+    size_t o = m->start[j], n = m->prule[j]->order;
+    sd_panel_series_set(m, j, sol->p + o, &cp.sp);
+    if (axi) {
+      double pr[SD_MAX_ORDER];
+      for (size_t q = 0; q < n; q++)
+        pr[q] = sol->p[o + q] * (1.0 + m->u[o + q]);
+      sd_panel_series_set(m, j, pr, &cp.sq);
+    }
     double a = m->ua[j], b = m->ub[j];
     double uprev = a, gprev = curvature(a, &cp);
     for (int s = 0; s <= ns; s++) {
@@ -261,8 +284,7 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
        * is 0/0 there, and its rounding gave +-inf (A = 0.1) */
       double val = axi && 1.0 + us == 0.0
                        ? 0.0
-                       : sign * c * (sd_solution_running(sol, j, us, ws, r) -
-                                     sd_solution_forcing(sol, us)) / (axi ? 1.0 + us : 1.0);
+                       : sign * c * panel_running(&cp, us, NULL) / (axi ? 1.0 + us : 1.0);
       if (val > *best) {
         *best = val;
         *ubest = us;
@@ -281,8 +303,7 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
           if (gsl_root_test_interval(lo, hi, 0.0, 1e-15) == GSL_SUCCESS)
             break;
         }
-        double v = sign * c * (sd_solution_running(sol, j, root, ws, r) -
-                               sd_solution_forcing(sol, root)) / (axi ? 1.0 + root : 1.0);
+        double v = sign * c * panel_running(&cp, root, NULL) / (axi ? 1.0 + root : 1.0);
         if (v > *best) {
           *best = v;
           *ubest = root;
@@ -314,16 +335,9 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
     return isfinite(P1) ? SD_SUCCESS : SD_ENAN;
   }
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
-  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(m->order);
-  double *r = malloc(m->order * sizeof(double));
-  int status = SD_ENOMEM;
-  if (ws && r) {
-    status = extreme_slope(sol, 1, m_wet, u_wet, ws, r);
-    if (!status)
-      status = extreme_slope(sol, 0, m_dry, u_dry, ws, r);
-  }
-  free(r);
-  sd_kernel_workspace_free(ws);
+  int status = extreme_slope(sol, 1, m_wet, u_wet);
+  if (!status)
+    status = extreme_slope(sol, 0, m_dry, u_dry);
   sd_gsl_quiet_end(old);
   return status;
 }

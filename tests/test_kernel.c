@@ -1,6 +1,7 @@
 /* test_kernel.c: the panel quadrature of the Cauchy and log kernels against
  * exact integrals of polynomials (closed forms by partial fractions and by
- * parts), for targets inside, at the end of, near and far from a panel. */
+ * parts, or adaptive quadrature off the panel), for targets inside, at the
+ * end of, near and far from a panel. */
 #include <stdlib.h>
 #include "softdrop.h"
 #include "internal.h"
@@ -79,6 +80,42 @@ int main(void)
         check_close(sc, I[deg], 1e-12, 1e-13, "Cauchy y^%d at X = %.10g", deg, X);
       check_close(sl, J[deg], 1e-12, 1e-13, "log y^%d at X = %.10g", deg, X);
     }
+  }
+  /* near targets outside the panel, either side, at distances from 1e-12
+   * to 0.95 panel lengths (the exact moments with the Q_k off the cut:
+   * forward recurrence close, Miller's backward one farther), for low and
+   * high orders, against adaptive quadrature of the monomials */
+  int orders[] = {4, 8, 24, 40};
+  double dist[] = {1e-12, 1e-6, 1e-3, 0.05, 0.3, 0.95};
+  for (size_t o = 0; o < sizeof orders / sizeof orders[0]; o++) {
+    int n = orders[o];
+    sd_mesh *mo = sd_mesh_alloc_panels(1, &ua, &ub, &n);
+    sd_kernel_workspace *wo = sd_kernel_workspace_alloc((size_t)n);
+    double cn[40], ln[40], In[42], Jn[42]; /* exact() fills I to n */
+    for (size_t d = 0; d < sizeof dist / sizeof dist[0]; d++)
+      for (int side = 0; side < 2; side++) {
+        double X = side ? ub + dist[d] : ua - dist[d];
+        sd_kernel_panel_weights(mo, 0, X, cn, ln, wo);
+        /* close to the panel the recurrence is stable (X^m grows no faster
+         * than the integrals) and adaptive quadrature is not (at 1e-12 it
+         * missed the Cauchy integral of 1 by 2e-8) */
+        if (dist[d] <= 1e-3)
+          exact(0.5, 1.5, X, n - 1, In, Jn);
+        else
+          outside(0.5, 1.5, X, n - 1, In, Jn);
+        for (int deg = 0; deg < n; deg += n > 8 ? 7 : 1) {
+          double sc = 0, sl = 0;
+          for (int q = 0; q < n; q++) {
+            double pv = pow(mo->u[q], deg);
+            sc += cn[q] * pv;
+            sl += ln[q] * pv;
+          }
+          check_close(sc, In[deg], 1e-12, 1e-13, "order %d: Cauchy y^%d at X = %.15g", n, deg, X);
+          check_close(sl, Jn[deg], 1e-12, 1e-13, "order %d: log y^%d at X = %.15g", n, deg, X);
+        }
+      }
+    sd_kernel_workspace_free(wo);
+    sd_mesh_free(mo);
   }
   /* running integral Int_a^X y^m dy */
   for (double X = 0.5; X <= 1.5; X += 0.25) {
