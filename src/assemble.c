@@ -148,7 +148,7 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws)
     double len = mesh->ub[j] - mesh->ua[j];
     double gap = X > mesh->ub[j] ? X - mesh->ub[j] : mesh->ua[j] - X;
     double gap_image = mesh->ua[j] - Ximg; /* the image lies at x <= 0 */
-    if (gap >= len && gap_image >= len) {
+    if (sd_kernel_far(mesh->prule[j], gap, len) && sd_kernel_far(mesh->prule[j], gap_image, len)) {
       /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
       for (size_t m = 0; m < n; m++)
         a[m] = k_over_pi * w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m]));

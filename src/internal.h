@@ -27,6 +27,8 @@ typedef struct {
   double *t, *w; /* nodes and weights on [-1, 1] */
   double *proj;  /* proj[k*order + m]: coefficient k from node value m */
   double *bary;  /* barycentric weights of the nodes (Lagrange basis) */
+  double far_gap; /* targets at least this many half-lengths off the panel
+                     take the plain rule (kernel.c) */
 } sd_rule;
 
 sd_rule *sd_rule_alloc(size_t order);
@@ -296,6 +298,9 @@ typedef struct {
 void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
                          sd_panel_series *s);
 double sd_panel_series_eval(const sd_panel_series *s, double X, double *run);
+/* kernel.c: whether a target gap off a panel of length len takes the
+ * panel's plain rule (the rule's far_gap) */
+int sd_kernel_far(const sd_rule *rule, double gap, double len);
 /* weights of sd_kernel_panel_weights on any interval carrying the nodes of rule */
 void sd_kernel_interval_weights(const sd_rule *rule, double ua, double ub,
                                 double X, double *c, double *l,

@@ -18,10 +18,14 @@
 #include "softdrop.h"
 #include "internal.h"
 
-/* a target is far from a panel when its distance exceeds FAR_RATIO panel
- * lengths: then the order-n Gauss rule on the panel is accurate to about
- * (3 + sqrt 8)^(-2n) for the kernel's own singularity */
-#define FAR_RATIO 1.0
+/* a target is far from a panel when its distance exceeds the rule's
+ * far_gap half-lengths (rule.c): then the order-n Gauss rule on the panel
+ * is accurate to e^-40 for the kernel's own singularity (or to
+ * (3 + sqrt 8)^(-2n) one panel length off, for low orders) */
+int sd_kernel_far(const sd_rule *rule, double gap, double len)
+{
+  return gap >= 0.5 * rule->far_gap * len;
+}
 
 
 struct sd_kernel_workspace {
@@ -170,7 +174,7 @@ void sd_kernel_panel_weights(const sd_mesh *mesh, size_t j, double X,
   double ua = mesh->ua[j], ub = mesh->ub[j];
   double dist = X > ub ? X - ub : (X < ua ? ua - X : 0.0);
   const double *u = mesh->u + mesh->start[j], *w = mesh->w + mesh->start[j];
-  if (dist >= FAR_RATIO * (ub - ua)) {
+  if (sd_kernel_far(rule, dist, ub - ua)) {
     for (size_t m = 0; m < n; m++) {
       double d = X - u[m];
       if (c) c[m] = w[m] / d;
@@ -190,7 +194,7 @@ void sd_kernel_interval_weights(const sd_rule *rule, double ua, double ub,
   size_t n = rule->order;
   double half = 0.5 * (ub - ua), mid = 0.5 * (ua + ub);
   double dist = X > ub ? X - ub : (X < ua ? ua - X : 0.0);
-  if (dist >= FAR_RATIO * (ub - ua)) {
+  if (sd_kernel_far(rule, dist, ub - ua)) {
     for (size_t m = 0; m < n; m++) {
       double d = X - (mid + half * rule->t[m]), w = half * rule->w[m];
       if (c) c[m] = w / d;

@@ -48,6 +48,12 @@ sd_rule *sd_rule_alloc(size_t order)
   /* barycentric weights of Gauss-Legendre nodes: (-1)^m sqrt((1 - t_m^2) w_m) */
   for (size_t m = 0; m < order; m++)
     r->bary[m] = ((m & 1) ? -1.0 : 1.0) * sqrt((1.0 - r->t[m] * r->t[m]) * r->w[m]);
+  /* the order-n Gauss rule integrates 1/(tp - t) with the error
+   * rho^-2n, rho = tp + sqrt(tp^2 - 1): below e^-40 from tp = cosh(20/n)
+   * on (16 points: 0.89 half-lengths off the panel); never nearer than
+   * one panel length (2 half-lengths), where the low orders of the far
+   * panels stop short of that (8 points: 6e-13) */
+  r->far_gap = fmin(2.0, cosh(20.0 / (double)order) - 1.0);
   for (size_t m = 0; m < order; m++) {
     sd_legendre_values(order - 1, r->t[m], P);
     for (size_t k = 0; k < order; k++)

@@ -247,6 +247,20 @@ static double curvature(double u, void *vp)
   return p - sd_line_force_axi(u, sol->width) - QF / (x * x);
 }
 
+/* at a sample of the scan: P - F (Q - F) and the curvature together, from
+ * one evaluation of the Legendre polynomials in 2D */
+static double slope_curvature(struct curv_params *cp, double u, double *curv)
+{
+  const sd_solution *sol = cp->sol;
+  if (sol->geometry == SD_GEOMETRY_AXI) {
+    *curv = curvature(u, cp);
+    return panel_running(cp, u, NULL);
+  }
+  double p, run = panel_running(cp, u, &p);
+  *curv = p + sd_lens_traction(&sol->lens, u) - sd_line_force(u, sol->width);
+  return run;
+}
+
 /* search one side for the extreme slope: sign = +1 for the maximum */
 static int extreme_slope(const sd_solution *sol, int wet, double *best,
                          double *ubest)
@@ -277,21 +291,21 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
       sd_panel_series_set(m, j, pr, &cp.sq);
     }
     double a = m->ua[j], b = m->ub[j];
-    double uprev = a, gprev = curvature(a, &cp);
+    double uprev = a, gprev = 0.0;
     for (int s = 0; s <= ns; s++) {
       double us = s == ns ? b : a + (b - a) * s / ns;
+      double gs, run = slope_curvature(&cp, us, &gs);
       /* on the axis (r = 0) the slope is zero by symmetry: G r h1' = Q - F
        * is 0/0 there, and its rounding gave +-inf (A = 0.1) */
-      double val = axi && 1.0 + us == 0.0
-                       ? 0.0
-                       : sign * c * panel_running(&cp, us, NULL) / (axi ? 1.0 + us : 1.0);
+      double val = axi && 1.0 + us == 0.0 ? 0.0 : sign * c * run / (axi ? 1.0 + us : 1.0);
       if (val > *best) {
         *best = val;
         *ubest = us;
       }
-      if (s == 0)
+      if (s == 0) {
+        gprev = gs;
         continue;
-      double gs = curvature(us, &cp);
+      }
       /* a maximum of sign*h1' where sign*h1'' goes from + to - */
       if (sign * gprev > 0.0 && sign * gs < 0.0) {
         gsl_root_fsolver_set(rs, &F, uprev, us);
