@@ -34,13 +34,16 @@ static void rigid_result(const sd_scene *scene, sd_result *r)
   r->u_wet = r->u_dry = 0.0;
 }
 
-/* theta, the solid angles and the heights read from a solved traction */
+/* theta, the solid angles and the heights read from a solved traction;
+ * with near, the slopes' extrema are looked for where res has them
+ * (sd_contact_slopes_near) */
 static int read_outputs(const sd_scene *scene, const sd_solution *sol,
-                        sd_result *res, sd_kernel_workspace *ws)
+                        sd_result *res, sd_kernel_workspace *ws, int near)
 {
   double mw, md;
   res->stage = "contact-line slopes";
-  int status = sd_contact_slopes(sol, &mw, &res->u_wet, &md, &res->u_dry);
+  int status = near ? sd_contact_slopes_near(sol, &mw, &res->u_wet, &md, &res->u_dry)
+                    : sd_contact_slopes(sol, &mw, &res->u_wet, &md, &res->u_dry);
   if (status)
     return status;
   if (!scene->nonlinear) {
@@ -83,7 +86,7 @@ double sd_rounding_error(const sd_scene *scene, sd_solution *sol,
     sol->p[j] -= sol->last_correction[j];
   sol->sing.alpha -= sol->last_correction[N]; /* zero unless alpha is an unknown */
   sd_solution_running_ends(sol);
-  int status = read_outputs(scene, sol, &r0, ws);
+  int status = read_outputs(scene, sol, &r0, ws, 1);
   for (size_t j = 0; j < N; j++)
     sol->p[j] += sol->last_correction[j];
   sol->sing.alpha = alpha;
@@ -128,7 +131,7 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
     if (status)
       goto done;
   }
-  status = read_outputs(scene, sol, res, ws);
+  status = read_outputs(scene, sol, res, ws, 0);
   if (status)
     goto done;
   res->ferr = 0.0; /* sd_rounding_error, for the solve that is reported */

@@ -168,6 +168,10 @@ double sd_solution_height(const sd_solution *sol, double u,
  * m_dry = min h1' on [1, inf), and where they sit (offsets). */
 int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
                       double *m_dry, double *u_dry);
+/* the same on the panels at and next to *u_wet, *u_dry (given on entry):
+ * for a traction that differs by its rounding only */
+int sd_contact_slopes_near(const sd_solution *sol, double *m_wet, double *u_wet,
+                           double *m_dry, double *u_dry);
 
 /* ---- nonlinear: the exact solid-tension term (nonlinear.c).  Newton's
  * method on the traction inside a secant iteration on theta; A > 0. */

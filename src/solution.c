@@ -261,9 +261,10 @@ static double slope_curvature(struct curv_params *cp, double u, double *curv)
   return run;
 }
 
-/* search one side for the extreme slope: sign = +1 for the maximum */
+/* search one side for the extreme slope: sign = +1 for the maximum; with
+ * near (not NULL) only the panel that holds *near and its neighbours */
 static int extreme_slope(const sd_solution *sol, int wet, double *best,
-                         double *ubest)
+                         double *ubest, const double *near)
 {
   const sd_mesh *m = sol->mesh;
   int axi = sol->geometry == SD_GEOMETRY_AXI;
@@ -278,8 +279,11 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
   cp.sol = sol;
   gsl_function F = {curvature, &cp};
   const int ns = 4 * (int)m->order;
+  size_t jnear = near ? sd_mesh_find_panel(m, *near) : 0;
   for (size_t j = 0; j < m->npanels; j++) {
     if (wet ? m->ub[j] > 0.0 : m->ua[j] < 0.0)
+      continue;
+    if (near && (j + 1 < jnear || j > jnear + 1))
       continue;
     cp.panel = j;
     size_t o = m->start[j], n = m->prule[j]->order;
@@ -332,8 +336,8 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
   return isfinite(*best) ? SD_SUCCESS : SD_ENAN;
 }
 
-int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
-                      double *m_dry, double *u_dry)
+static int contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
+                          double *m_dry, double *u_dry, int near)
 {
   const sd_mesh *m = sol->mesh;
   if (sol->width == 0.0) {
@@ -349,9 +353,26 @@ int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
     return isfinite(P1) ? SD_SUCCESS : SD_ENAN;
   }
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
-  int status = extreme_slope(sol, 1, m_wet, u_wet);
+  double nw = *u_wet, nd = *u_dry;
+  int status = extreme_slope(sol, 1, m_wet, u_wet, near ? &nw : NULL);
   if (!status)
-    status = extreme_slope(sol, 0, m_dry, u_dry);
+    status = extreme_slope(sol, 0, m_dry, u_dry, near ? &nd : NULL);
   sd_gsl_quiet_end(old);
   return status;
+}
+
+int sd_contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
+                      double *m_dry, double *u_dry)
+{
+  return contact_slopes(sol, m_wet, u_wet, m_dry, u_dry, 0);
+}
+
+/* The same near where they were (*u_wet, *u_dry on entry), for a traction
+ * that differs from the one they were found on by its rounding only: the
+ * maximum of a function moves by at most the largest change of its
+ * values, and the local maximum on the panel of the old one by no more */
+int sd_contact_slopes_near(const sd_solution *sol, double *m_wet, double *u_wet,
+                           double *m_dry, double *u_dry)
+{
+  return contact_slopes(sol, m_wet, u_wet, m_dry, u_dry, 1);
 }
