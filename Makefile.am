@@ -13,7 +13,7 @@ include_HEADERS = src/softdrop.h
 src_libsoftdrop_la_SOURCES =
 # only the names of softdrop.h are exported by the shared library
 src_libsoftdrop_la_LDFLAGS = -version-info $(SD_LT_VERSION) $(OPENMP_CFLAGS) \
-	-export-symbols-regex '^sd_(strerror|scene_set_default|scene_check|solve_scene|solve_profile|free|sweep|set_threads|version)$$'
+	-export-symbols-regex '^sd_(strerror|scene_set_default|scene_check|solve_scene|solve_scene_ws|workspace_alloc|workspace_free|solve_profile|free|sweep|set_threads|version)$$'
 src_libsoftdrop_la_LIBADD = src/libsdcore.la $(DEP_LIBS)
 noinst_LTLIBRARIES = src/libsdcore.la
 src_libsdcore_la_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \

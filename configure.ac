@@ -13,8 +13,10 @@ LT_INIT
 dnl the shared library's interface version (libtool's current:revision:age;
 dnl change it by libtool's rules on every release that changes the API)
 dnl (2:0:0: sd_scene grew by thickness, a struct the caller allocates, so
-dnl old binaries are not compatible: current + 1, age 0)
-AC_SUBST([SD_LT_VERSION], [2:0:0])
+dnl old binaries are not compatible: current + 1, age 0; 3:0:1: the
+dnl workspace a series of solves shares, sd_workspace_alloc, _free and
+dnl sd_solve_scene_ws, added: current + 1, age + 1, the soname stays .so.2)
+AC_SUBST([SD_LT_VERSION], [3:0:1])
 PKG_PROG_PKG_CONFIG
 
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],

@@ -105,7 +105,7 @@ static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void 
     double *a = row + o;
     sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
     for (size_t m = 0; m < n; m++)
-      a[m] = -gs * x * dg[m];
+      a[m] = -gs * (x * dg[m]); /* the cache's K times gs, to the bit */
     split_kernel_part(job->Kmat, (size_t)M * i + o, a, n);
     add_running(mesh, j, own_panel, X, 1, a, r, ws);
   }
@@ -136,7 +136,7 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws)
   const sd_singular *sg = job->sg;
   size_t np = mesh->npanels, own_panel = node_panel(mesh, i);
   int M = job->M;
-  double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
+  double c[SD_MAX_ORDER], ci[SD_MAX_ORDER], r[SD_MAX_ORDER];
   double X = mesh->u[i], Ximg = -2.0 - X;
   /* the solid tension, and so k = 3 S G / 2, of the side the node is on */
   double k = X < 0.0 ? job->k_wet : job->k_dry, k_over_pi = k / M_PI;
@@ -151,15 +151,14 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws)
     if (sd_kernel_far(mesh->prule[j], gap, len) && sd_kernel_far(mesh->prule[j], gap_image, len)) {
       /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
       for (size_t m = 0; m < n; m++)
-        a[m] = k_over_pi * w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m]));
+        a[m] = k_over_pi * (w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m])));
     } else {
       sd_kernel_panel_weights(mesh, j, X, c, NULL, ws);
+      sd_kernel_panel_weights(mesh, j, Ximg, ci, NULL, ws);
       for (size_t m = 0; m < n; m++)
-        a[m] = k_over_pi * c[m];
-      sd_kernel_panel_weights(mesh, j, Ximg, c, NULL, ws);
-      for (size_t m = 0; m < n; m++)
-        a[m] -= k_over_pi * c[m];
+        a[m] = k_over_pi * (c[m] - ci[m]);
     }
+    /* (k / pi times the kernel's weights: the cache's R + s K to the bit) */
     split_kernel_part(job->Kmat, (size_t)M * i + o, a, n);
     add_running(mesh, j, own_panel, X, 0, a, r, ws);
   }
@@ -239,6 +238,118 @@ int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
 {
   return sd_assemble_rows(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
                   ctx->lens, Amat, NULL, b, NULL, (int)mesh->n);
+}
+
+/* ---- the cache of rows apart from the scene (assemble.h) */
+#define CACHE_MESHES 4
+
+typedef struct {
+  int axi;
+  size_t npanels, n;
+  double *ua, *ub;   /* the mesh's panels */
+  int *order;
+  double *R, *K;     /* n x n each */
+  unsigned long used; /* the cache's clock at the last use */
+} cache_entry;
+
+struct sd_assembly_cache {
+  cache_entry e[CACHE_MESHES];
+  unsigned long clock;
+};
+
+sd_assembly_cache *sd_assembly_cache_alloc(void)
+{
+  return calloc(1, sizeof(sd_assembly_cache));
+}
+
+static void entry_clear(cache_entry *e)
+{
+  free(e->ua); free(e->ub); free(e->order); free(e->R); free(e->K);
+  memset(e, 0, sizeof *e);
+}
+
+void sd_assembly_cache_free(sd_assembly_cache *cache)
+{
+  if (!cache)
+    return;
+  for (int i = 0; i < CACHE_MESHES; i++)
+    entry_clear(&cache->e[i]);
+  free(cache);
+}
+
+static int entry_is(const cache_entry *e, int axi, const sd_mesh *m)
+{
+  if (!e->R || e->axi != axi || e->npanels != m->npanels || e->n != m->n)
+    return 0;
+  for (size_t j = 0; j < m->npanels; j++)
+    if (e->ua[j] != m->ua[j] || e->ub[j] != m->ub[j] ||
+        e->order[j] != (int)m->prule[j]->order)
+      return 0;
+  return 1;
+}
+
+/* R + s K into Amat, s per row from the side of its node */
+static void rows_from_parts(const cache_entry *e, const sd_assembly_ctx *ctx,
+                            const sd_mesh *m, double *Amat)
+{
+  size_t N = m->n;
+  double unit = ctx->axi ? 1.5 : M_PI;
+  for (size_t i = 0; i < N; i++) {
+    double s = (m->u[i] < 0.0 ? ctx->k_wet : ctx->k_dry) / unit;
+    const double *r = e->R + i * N, *k = e->K + i * N;
+    double *a = Amat + i * N;
+    for (size_t q = 0; q < N; q++)
+      a[q] = r[q] + s * k[q];
+  }
+}
+
+int sd_assemble_mesh_cached(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
+                            double *Amat, sd_assembly_cache *cache)
+{
+  if (!cache)
+    return sd_assemble_mesh(ctx, mesh, Amat, NULL);
+  int axi = ctx->axi;
+  cache->clock++;
+  for (int i = 0; i < CACHE_MESHES; i++)
+    if (entry_is(&cache->e[i], axi, mesh)) {
+      cache->e[i].used = cache->clock;
+      rows_from_parts(&cache->e[i], ctx, mesh, Amat);
+      return SD_SUCCESS;
+    }
+  /* a new mesh: its parts in the least recently used slot */
+  cache_entry *e = &cache->e[0];
+  for (int i = 1; i < CACHE_MESHES; i++)
+    if (cache->e[i].used < e->used)
+      e = &cache->e[i];
+  entry_clear(e);
+  size_t N = mesh->n, np = mesh->npanels;
+  e->ua = malloc(np * sizeof(double));
+  e->ub = malloc(np * sizeof(double));
+  e->order = malloc(np * sizeof(int));
+  e->R = malloc(N * N * sizeof(double));
+  e->K = malloc(N * N * sizeof(double));
+  if (!e->ua || !e->ub || !e->order || !e->R || !e->K) {
+    entry_clear(e); /* no room to keep it: assembled as without a cache */
+    return sd_assemble_mesh(ctx, mesh, Amat, NULL);
+  }
+  double unit = axi ? 1.5 : M_PI;
+  int status = sd_assemble_rows(mesh, axi, unit, unit, ctx->width, ctx->sg, ctx->lens,
+                                e->R, e->K, NULL, NULL, (int)N);
+  if (status) {
+    entry_clear(e);
+    return status;
+  }
+  for (size_t j = 0; j < np; j++) {
+    e->ua[j] = mesh->ua[j];
+    e->ub[j] = mesh->ub[j];
+    e->order[j] = (int)mesh->prule[j]->order;
+  }
+  e->axi = axi;
+  e->npanels = np;
+  e->n = N;
+  e->used = cache->clock;
+  rows_from_parts(e, ctx, mesh, Amat);
+  return SD_SUCCESS;
 }
 
 /* the right-hand side alone, and with scol (may be NULL) the split-off

@@ -33,4 +33,19 @@ int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
                      double *Amat, double *b);
 int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
                     double *scol);
+
+/* What a series of solves (a sweep's scenes, one thread) can share: the
+ * rows of a mesh apart from the scene.  A row is R + s K, the running
+ * integral R and the kernel K per unit s = k / pi (2D) or k / 1.5
+ * (axisymmetric, G S), k the side's 3 S G / 2: on the same mesh a stiffer
+ * or softer scene needs only the sum.  A few meshes are kept (a scene
+ * solves two orders, and retries), the oldest goes first. */
+typedef struct sd_assembly_cache sd_assembly_cache;
+sd_assembly_cache *sd_assembly_cache_alloc(void);
+void sd_assembly_cache_free(sd_assembly_cache *cache);
+/* sd_assemble_mesh's Amat (no right-hand side), from the cache's parts of
+ * the mesh when it holds them, else assembled apart and kept; cache may
+ * be NULL (sd_assemble_mesh) */
+int sd_assemble_mesh_cached(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
+                            double *Amat, sd_assembly_cache *cache);
 #endif

@@ -614,7 +614,7 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   }
   if (!McC || !RM || !x_corr || (nr > 1 && (!p_sing || !continuity)))
     goto done;
-  if ((status = sd_assemble_mesh(ctx, cm, A, NULL)))
+  if ((status = sd_assemble_mesh_cached(ctx, cm, A, sws->cache)))
     goto done;
   /* the C rows: p~_C + R_J M_CO p_O = y_J */
   memcpy(McC, A + oc * Nc, (size_t)n4 * Nc * sizeof(double));

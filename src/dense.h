@@ -8,8 +8,11 @@
 /* Dense system storage for up to nmax unknowns, reused by the solves of a
  * scene (its pages are touched once, at allocation). */
 typedef struct sd_system_workspace sd_system_workspace;
+struct sd_assembly_cache;
 struct sd_system_workspace {
   size_t nmax;
+  struct sd_assembly_cache *cache; /* borrowed, may be NULL: the rows a
+                                      series of solves shares (assemble.h) */
   double *Amat, *b, *rs, *cs, *work;
   double *Acopy, *bcopy; /* the equilibrated system and its residual */
   int *ipiv, *iwork;

@@ -249,6 +249,13 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
 int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
                       sd_solution **sol_out, sd_mesh **mesh_out)
 {
+  return sd_solve_bie_cached(scene, res, sol_out, mesh_out, NULL);
+}
+
+int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
+                        sd_solution **sol_out, sd_mesh **mesh_out,
+                        struct sd_assembly_cache *cache)
+{
   double t0 = sd_clock();
   *sol_out = NULL;
   *mesh_out = NULL;
@@ -297,6 +304,7 @@ int sd_solve_bie_keep(const sd_scene *scene, sd_result *res,
       sd_system_workspace_free(sws);
       if (!(sws = sd_system_workspace_alloc(need)))
         goto done;
+      sws->cache = cache;
     }
     for (; i < 2; i++) {
       r[i].stage = NULL;

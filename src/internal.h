@@ -368,6 +368,12 @@ void sd_solution_far_offset_at(sd_solution *sol, double x_match);
  * without the checks and the dispatch) */
 int sd_solve_bie_keep(const sd_scene *scene, sd_result *result,
                       sd_solution **sol, sd_mesh **mesh);
+/* the same with the rows a series of solves shares (assemble.h; cache may
+ * be NULL) */
+struct sd_assembly_cache;
+int sd_solve_bie_cached(const sd_scene *scene, sd_result *result,
+                        sd_solution **sol, sd_mesh **mesh,
+                        struct sd_assembly_cache *cache);
 /* result.c: every field of result to "not computed" (NaN numbers, zero
  * counts and times, no stage, an empty message) */
 void sd_result_reset(sd_result *result);

@@ -158,6 +158,18 @@ typedef struct {
  * are still valid, and result->message says by how much). */
 int sd_solve_scene(const sd_scene *scene, sd_result *result);
 
+/* What a series of solves in one thread can share (a sweep's scenes): the
+ * rows of the real-space system apart from the scene, for the meshes the
+ * last few solves used (a few tens of MB at most).  The same numbers as
+ * without it, bit for bit; faster where scenes share a mesh (stiff solids
+ * at the same gamma_ratio, width and tol).  One workspace per thread: it
+ * is not shared between threads.  sd_sweep uses one. */
+typedef struct sd_workspace sd_workspace;
+sd_workspace *sd_workspace_alloc(void);
+void sd_workspace_free(sd_workspace *w);
+/* sd_solve_scene with the workspace w (NULL: none, as sd_solve_scene) */
+int sd_solve_scene_ws(const sd_scene *scene, sd_result *result, sd_workspace *w);
+
 /* The scene solved (as sd_solve_scene) and the solid's profile on *n
  * points x >= 0 that show the ridge (log-spaced in |x - 1|; lengths in
  * units of R): height h, slope hp = h' and, on the wet side x <= 1, the

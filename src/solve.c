@@ -11,6 +11,7 @@
 #include <gsl/gsl_errno.h>
 #include "softdrop.h"
 #include "internal.h"
+#include "assemble.h"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -64,8 +65,30 @@ static int solve_fft_auto(const sd_scene *scene, sd_result *r)
   return sd_fft_solve_scene(scene, 1, n, L, r);
 }
 
+struct sd_workspace {
+  sd_assembly_cache *cache;
+};
+
+sd_workspace *sd_workspace_alloc(void)
+{
+  sd_workspace *w = calloc(1, sizeof *w);
+  if (w && !(w->cache = sd_assembly_cache_alloc())) {
+    free(w);
+    return NULL;
+  }
+  return w;
+}
+
+void sd_workspace_free(sd_workspace *w)
+{
+  if (!w)
+    return;
+  sd_assembly_cache_free(w->cache);
+  free(w);
+}
+
 static int solve_any(const sd_scene *scene, sd_result *r, sd_solution **sol,
-                     sd_mesh **mesh)
+                     sd_mesh **mesh, sd_workspace *w)
 {
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
   sd_result_reset(r);
@@ -85,7 +108,7 @@ static int solve_any(const sd_scene *scene, sd_result *r, sd_solution **sol,
   } else {
     sd_solution *s = NULL;
     sd_mesh *m = NULL;
-    st = sd_solve_bie_keep(scene, r, &s, &m);
+    st = sd_solve_bie_cached(scene, r, &s, &m, w ? w->cache : NULL);
     sd_solution_free(s);
     sd_mesh_free(m);
   }
@@ -96,7 +119,12 @@ static int solve_any(const sd_scene *scene, sd_result *r, sd_solution **sol,
 
 int sd_solve_scene(const sd_scene *scene, sd_result *result)
 {
-  return solve_any(scene, result, NULL, NULL);
+  return solve_any(scene, result, NULL, NULL, NULL);
+}
+
+int sd_solve_scene_ws(const sd_scene *scene, sd_result *result, sd_workspace *w)
+{
+  return solve_any(scene, result, NULL, NULL, w);
 }
 
 int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
@@ -104,7 +132,7 @@ int sd_solve_scene_keep(const sd_scene *scene, sd_result *result,
 {
   *sol = NULL;
   *mesh = NULL;
-  return solve_any(scene, result, sol, mesh);
+  return solve_any(scene, result, sol, mesh, NULL);
 }
 
 void sd_free(void *p)
@@ -177,6 +205,7 @@ int sd_sweep(const sd_scene *base, const char *name, size_t n,
   sd_scene s = *base;
   double *field = name ? sweep_field(&s, name) : NULL;
   int first = SD_SUCCESS;
+  sd_workspace *w = sd_workspace_alloc(); /* NULL: solved without one */
   for (size_t i = 0; i < n; i++) {
     int st;
     if (!field) {
@@ -187,12 +216,13 @@ int sd_sweep(const sd_scene *base, const char *name, size_t n,
       st = SD_EINVAL;
     } else {
       *field = values[i];
-      st = sd_solve_scene(&s, &results[i]);
+      st = sd_solve_scene_ws(&s, &results[i], w);
     }
     if (status)
       status[i] = st;
     if (st != SD_SUCCESS && first == SD_SUCCESS)
       first = st;
   }
+  sd_workspace_free(w);
   return n == 0 && !field ? SD_EINVAL : first;
 }

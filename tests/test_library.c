@@ -256,6 +256,47 @@ int main(void)
     st = sd_theta_solve(0.1, 0.3, -0.2, &th);
     check_true(st == SD_SUCCESS && current_handler() == counting_handler, "sd_theta_solve: the caller's handler in place");
   }
+  /* a workspace shared by a series of solves (sd_solve_scene_ws): every
+   * scene's numbers bit for bit those of the scene solved alone, whatever
+   * came before it: stiff scenes on one mesh (the cache's hits), softer
+   * ones on their own, unequal tensions (a row's k from its side), the
+   * axisymmetric rows, a scene met again after others */
+  {
+    sd_workspace *w = sd_workspace_alloc();
+    check_true(w != NULL, "sd_workspace_alloc");
+    struct { sd_geometry g; double S, c, A, young; } seq[] = {
+      {SD_GEOMETRY_2D, 1e-6, 0.1, 1e-5, 90.0}, {SD_GEOMETRY_2D, 1e-4, 0.1, 1e-5, 90.0},
+      {SD_GEOMETRY_2D, 1e-2, 0.1, 1e-5, 90.0}, {SD_GEOMETRY_2D, 3.0, 0.1, 1e-5, 90.0},
+      {SD_GEOMETRY_2D, 1e-4, 0.5, 1e-3, 60.0}, {SD_GEOMETRY_2D, 2e-4, 0.5, 1e-3, 60.0},
+      {SD_GEOMETRY_AXI, 1e-3, 0.1, 1e-4, 90.0}, {SD_GEOMETRY_AXI, 2e-3, 0.1, 1e-4, 90.0},
+      {SD_GEOMETRY_2D, 1e-6, 0.1, 1e-5, 90.0}, {SD_GEOMETRY_2D, 0.0, 0.1, 1e-5, 90.0}};
+    for (size_t i = 0; i < sizeof seq / sizeof seq[0]; i++) {
+      sd_scene sc;
+      sd_scene_set_default(&sc);
+      sc.geometry = seq[i].g;
+      sc.softness = seq[i].S;
+      sc.gamma_ratio = seq[i].c;
+      sc.width = seq[i].A;
+      sc.young_deg = seq[i].young;
+      sd_result a, b;
+      int sa = sd_solve_scene_ws(&sc, &a, w), sb = sd_solve_scene(&sc, &b);
+      check_true(sa == sb && a.theta == b.theta && a.theta_sl == b.theta_sl &&
+                     a.theta_sv == b.theta_sv && a.h0 == b.h0 && a.h1 == b.h1 &&
+                     a.F_el == b.F_el && a.error_estimate == b.error_estimate &&
+                     a.unknowns == b.unknowns,
+                 "workspace scene %zu (%s, S %g, c %g, A %g, young %g): the numbers of the "
+                 "scene alone, bit for bit (h1 %.17g against %.17g)", i,
+                 seq[i].g == SD_GEOMETRY_AXI ? "axi" : "2d", seq[i].S, seq[i].c, seq[i].A,
+                 seq[i].young, a.h1, b.h1);
+    }
+    sd_scene sc;
+    sd_scene_set_default(&sc);
+    sd_result a, b;
+    int sa = sd_solve_scene_ws(&sc, &a, NULL), sb = sd_solve_scene(&sc, &b);
+    check_true(sa == sb && a.h1 == b.h1, "sd_solve_scene_ws without a workspace is sd_solve_scene");
+    sd_workspace_free(w);
+    sd_workspace_free(NULL);
+  }
   /* and the handler still works for the caller: a GSL error now reaches it */
   handler_calls = 0;
   gsl_sf_result lr;

@@ -269,7 +269,13 @@ int cli_sweep(int argc, char **argv, int first)
   int parallel = o->scene.method == SD_METHOD_BIE && sd_address_headroom() > 1e9;
   /* a scene started before a signal is finished and its row written, in
    * order: the rows held back for the order are never thrown away */
-#pragma omp parallel for ordered schedule(dynamic, 1) if (parallel)
+  /* each thread's scenes share what their solves can (sd_workspace: the
+   * rows of the meshes they have in common); a thread that cannot have
+   * one solves without */
+#pragma omp parallel if (parallel)
+  {
+  sd_workspace *ws = sd_workspace_alloc();
+#pragma omp for ordered schedule(dynamic, 1)
   for (long i = 0; i < ns; i++) {
     int run = !interrupted && !werr;
     sd_result r;
@@ -288,7 +294,7 @@ int cli_sweep(int argc, char **argv, int first)
       } else if (pc.scene.fixed_volume) {
         st = sd_solve_fixed_volume(&pc.scene, &r);
       } else {
-        st = sd_solve_scene(&pc.scene, &r);
+        st = sd_solve_scene_ws(&pc.scene, &r, ws);
       }
     }
 #pragma omp ordered
@@ -305,6 +311,8 @@ int cli_sweep(int argc, char **argv, int first)
       if (progress)
         fprintf(stderr, "\rsoftdrop sweep: %ld of %ld", i + 1, ns);
     }
+  }
+  sd_workspace_free(ws);
   }
   if (progress)
     fprintf(stderr, "\n");
