@@ -256,6 +256,31 @@ void sd_profile_free(sd_profile *prof);
 double sd_layer_symbol(double u);
 /* R(|q| T), 1 for the half-space (T infinite) */
 double sd_layer_factor(double q, double thickness);
+/* The layer in real space.  Height at x per unit normal line load at 0
+ * (the units of solution.c's kernel, whose half-space Green's function is
+ * -(3/2pi) ln|x|): g_T(x) = g_1(x/T) = -(3/2pi) ln|x| + r_T(x), with the
+ * smooth even remainder
+ *     r_T(x) = (3/2pi) ln T + sigma(x/T),
+ * so that solution.c's h1(x) = S (3/2pi) Int p1(y) (ln 1/|x-y| + ln 1/|x+y|) dy
+ * gains S Int p1(y) (r_T(x-y) + r_T(x+y)) dy on a layer, and its slope
+ * S Int p1(y) (r_T'(x-y) + r_T'(x+y)) dy, r_T'(x) = sigma'(x/T)/T.  In
+ * assemble.c's rows P + k Hilb[p] = F (k = 3 S G/2, Hilb[p] = (1/pi) Int p(y)
+ * (1/(x-y) + 1/(x+y)) dy, i.e. G h1' = P - F with the Cauchy kernel
+ * -(3/2pi)/(x-y) of the slope), the layer's rows read
+ *     P + k Hilb[p] - (2k/3) Int p(y) (r_T'(x-y) + r_T'(x+y)) dy = F.
+ * sigma(0) = -0.4662, sigma ~ (3/2pi) ln xi - 0.1979 exp(-0.7391 xi) for
+ * large xi (cos y0 = y0).  About 1e-16 absolute, a few ns a call. */
+/* sigma(xi), even; NaN for NaN */
+double sd_layer_sigma(double xi);
+/* sigma'(xi), odd */
+double sd_layer_sigma_slope(double xi);
+/* g_1(xi) = -(3/2pi) ln|xi| + sigma(xi), the layer's Green's function at
+ * T = 1 (+inf at 0) */
+double sd_layer_green(double xi);
+/* r_T(x), 0 for T infinite, NaN for T <= 0 */
+double sd_layer_remainder(double x, double thickness);
+/* r_T'(x) = d r_T / dx, odd in x, 0 for T infinite */
+double sd_layer_remainder_slope(double x, double thickness);
 
 /* ---- spectral: the Fourier reference (spectral.c) */
 /* bytes the FFT of n points needs */

@@ -5,9 +5,22 @@
  *     R(u) = (sinh 2u - 2u) / (cosh 2u + 2u^2 + 1),
  * R -> 1 exponentially for u -> inf (1 - R ~ (4u^2 + 4u + 2) e^-2u), R ~ (2/3) u^3 (1 - 9 u^2/5) for
  * u -> 0.  One function for every user of the symbol.
+ *
+ * In real space (doc/model.md, "in real space"): the layer's 2D Green's
+ * function, height per unit line load, is g_T(x) = g_1(x/T),
+ *     g_1(xi) = (1/pi) Int_0^inf (3/(2q)) R(q) cos(q xi) dq
+ *             = -(3/2pi) ln|xi| + sigma(xi),
+ * sigma even and smooth, g_1 -> c0 exp(-y0 |xi|) (cos y0 = y0, the pole
+ * q = i y0 of the symbol).  sigma and sigma' come from Chebyshev series
+ * (src/layer_table.h, made by tools/gen_layer_green.c from long double
+ * quadrature: a static table, since the coefficients do not depend on the
+ * scene and a table costs nothing at run time): in t = xi^2 on [0, 2]
+ * (even, no log), g_1 and g_1' on [2,4], [4,8], [8,16], the pole's term
+ * beyond.  About 1e-16 absolute.
  */
 #include <math.h>
 #include "internal.h"
+#include "layer_table.h"
 
 double sd_layer_symbol(double u)
 {
@@ -33,4 +46,89 @@ double sd_layer_symbol(double u)
 double sd_layer_factor(double q, double thickness)
 {
   return isinf(thickness) ? 1.0 : sd_layer_symbol(fabs(q) * thickness);
+}
+
+/* sum c_k T_k(z), |z| <= 1 (Clenshaw) */
+static double chebyshev(const double *c, int n, double z)
+{
+  double b1 = 0.0, b2 = 0.0;
+  for (int k = n - 1; k >= 1; k--) {
+    double b0 = 2.0 * z * b1 - b2 + c[k];
+    b2 = b1;
+    b1 = b0;
+  }
+  return z * b1 - b2 + c[0];
+}
+
+#define NTERMS(c) ((int)(sizeof c / sizeof *c))
+#define SD_3_2PI (1.5 / M_PI)
+
+/* g_1(xi) (slope 0) or g_1'(xi) (slope 1) for xi >= 2 */
+static double green_far(double xi, int slope)
+{
+  if (xi >= 16.0) {
+    /* the next poles, +-1.809 + 2.487 i, add below 1e-17 here */
+    double e = SD_LAYER_C0 * exp(-SD_LAYER_Y0 * xi);
+    return slope ? -SD_LAYER_Y0 * e : e;
+  }
+  if (xi < 4.0)
+    return slope ? chebyshev(dg_2, NTERMS(dg_2), xi - 3.0)
+                 : chebyshev(g_2, NTERMS(g_2), xi - 3.0);
+  if (xi < 8.0)
+    return slope ? chebyshev(dg_4, NTERMS(dg_4), 0.5 * xi - 3.0)
+                 : chebyshev(g_4, NTERMS(g_4), 0.5 * xi - 3.0);
+  return slope ? chebyshev(dg_8, NTERMS(dg_8), 0.25 * xi - 3.0)
+               : chebyshev(g_8, NTERMS(g_8), 0.25 * xi - 3.0);
+}
+
+double sd_layer_sigma(double xi)
+{
+  xi = fabs(xi);
+  if (xi < 2.0)
+    return chebyshev(sigma_t, NTERMS(sigma_t), 0.5 * xi * xi - 1.0);
+  if (!(xi <= INFINITY))
+    return NAN;
+  return SD_3_2PI * log(xi) + green_far(xi, 0);
+}
+
+double sd_layer_sigma_slope(double xi)
+{
+  double a = fabs(xi), d;
+  if (a < 2.0)
+    d = a * chebyshev(dsigma_t, NTERMS(dsigma_t), 0.5 * a * a - 1.0);
+  else if (a <= INFINITY)
+    d = SD_3_2PI / a + green_far(a, 1);
+  else
+    return NAN;
+  return xi < 0.0 ? -d : d;
+}
+
+double sd_layer_green(double xi)
+{
+  xi = fabs(xi);
+  if (xi < 2.0)
+    return -SD_3_2PI * log(xi) + sd_layer_sigma(xi);
+  return xi <= INFINITY ? green_far(xi, 0) : NAN;
+}
+
+double sd_layer_remainder(double x, double thickness)
+{
+  if (!(thickness > 0.0))
+    return NAN;
+  if (isinf(thickness))
+    return isnan(x) ? NAN : 0.0;
+  double xi = fabs(x) / thickness;
+  if (xi < 2.0)
+    return SD_3_2PI * log(thickness) + sd_layer_sigma(xi);
+  /* (3/2pi) (ln T + ln xi) + g_1 with one logarithm */
+  return xi <= INFINITY ? SD_3_2PI * log(fabs(x)) + green_far(xi, 0) : NAN;
+}
+
+double sd_layer_remainder_slope(double x, double thickness)
+{
+  if (!(thickness > 0.0))
+    return NAN;
+  if (isinf(thickness))
+    return isnan(x) ? NAN : 0.0;
+  return sd_layer_sigma_slope(x / thickness) / thickness;
 }

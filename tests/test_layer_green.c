@@ -1,0 +1,383 @@
+/* test_layer_green.c: the finite layer's Green's function in real space
+ * (layer.c; doc/model.md, Finite layer on a rigid base, in real space),
+ * g_1(xi) = -(3/2pi) ln xi + sigma(xi), against sources that share nothing
+ * with its Chebyshev table:
+ *  - sigma and sigma' against GSL's adaptive quadrature (QAG near 0, QAWO
+ *    with the cosine or sine weight beyond) of the defining transform,
+ *    the log part in closed form through E1(1), at xi from 0 to 100;
+ *  - the large-xi form against the sum of residues at the complex zeros of
+ *    cosh 2s + 2s^2 + 1, found here by Newton's method: the nearest,
+ *    s = i y0 with cos y0 = y0, sets the decay rate;
+ *  - the moments Int xi^2m g_1 = (-1)^m (2m)! a_2m / 2 (m = 0, 1, 2), a_2m
+ *    the Taylor coefficients of the symbol K_1(q) = (3/2q) R(q) from the
+ *    series of sinh and cosh (in particular Int g_1 = 0);
+ *  - g_T and the remainder r_T (and its slope) at T = 0.5 against the
+ *    Fourier series of K_T on a period of 100 T: the half-space's part
+ *    summed in closed form (-(3/2pi) ln|2 sin(pi x/L)|), the layer's
+ *    exponentially convergent part summed directly;
+ *  - the thin-film limit: the height under a Gaussian load of unit width,
+ *    h(0)/T^3 -> 1 with the error -5.4 T^2 (from a_4; rate 2 in T), and
+ *    the next term a_6 15 T^4 too.
+ * Timing of the solver's calls printed. */
+#include <complex.h>
+#include <stdlib.h>
+#include <time.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_expint.h>
+#include <gsl/gsl_errno.h>
+#include "softdrop.h"
+#include "internal.h"
+#include "check.h"
+
+#define K32PI (1.5 / M_PI)
+
+/* 1 - R(s) without cancellation: (e^-2s + 2s^2 + 2s + 1)/(cosh 2s + 2s^2 + 1),
+ * numerator and denominator times 2 e^-2s for s > 1 */
+static double one_minus_r(double s)
+{
+  double p = 2.0 * s * s + 2.0 * s + 1.0, d = 2.0 * s * s + 1.0;
+  if (s <= 1.0)
+    return (exp(-2.0 * s) + p) / (cosh(2.0 * s) + d);
+  double e = exp(-2.0 * s);
+  return 2.0 * e * (e + p) / (1.0 + e * e + 2.0 * e * d);
+}
+
+static gsl_integration_workspace *ws;
+static gsl_integration_qawo_table *qawo;
+
+typedef struct { double xi; } par;
+
+/* (e^-s - (1 - R) cos(s xi)) / s on [0, 1] */
+static double head_integrand(double s, void *p)
+{
+  double xi = ((par *)p)->xi;
+  return (exp(-s) - one_minus_r(s) * cos(s * xi)) / s;
+}
+
+static double tail_over_s(double s, void *p)
+{
+  (void)p;
+  return one_minus_r(s) / s;
+}
+
+static double plain_one_minus_r(double s, void *p)
+{
+  (void)p;
+  return one_minus_r(s);
+}
+
+/* Int_a^b f(s) cos or sin(s xi) ds by QAWO (b - a = 39: 1 - R < 1e-30 beyond s = 40) */
+static double oscillatory(double (*f)(double, void *), double a, double xi, int sine)
+{
+  gsl_function F = {f, NULL};
+  double r, e;
+  if (xi == 0.0) {
+    if (sine)
+      return 0.0;
+    gsl_integration_qag(&F, a, a + 39.0, 1e-16, 1e-14, 1000, GSL_INTEG_GAUSS61, ws, &r, &e);
+    return r;
+  }
+  gsl_integration_qawo_table_set(qawo, xi, 39.0, sine ? GSL_INTEG_SINE : GSL_INTEG_COSINE);
+  gsl_integration_qawo(&F, a, 1e-16, 1e-14, 1000, ws, qawo, &r, &e);
+  return r;
+}
+
+/* sigma(xi) = (3/2pi) Int_0^inf (e^-s - (1 - R(s)) cos(s xi)) / s ds, from
+ * Int_0^inf (cos(s xi) - e^-s)/s ds = -ln xi; split at s = 1, where
+ * Int_1^inf e^-s/s = E1(1) */
+static double sigma_quad(double xi)
+{
+  par p = {xi};
+  gsl_function F = {head_integrand, &p};
+  double head, e;
+  gsl_integration_qag(&F, 0.0, 1.0, 1e-16, 1e-14, 1000, GSL_INTEG_GAUSS61, ws, &head, &e);
+  return K32PI * (head + gsl_sf_expint_E1(1.0) - oscillatory(tail_over_s, 1.0, xi, 0));
+}
+
+/* sigma'(xi) = (3/2pi) Int_0^inf (1 - R(s)) sin(s xi) ds */
+static double dsigma_quad(double xi)
+{
+  return K32PI * oscillatory(plain_one_minus_r, 0.0, xi, 1);
+}
+
+static void check_quadrature(void)
+{
+  double xs[] = {0.0, 1e-6, 1e-3, 0.1, 0.5, 1.0, 1.5, 1.999, 2.0, 2.001, 2.5, 3.0, 3.999, 4.0,
+                 5.0, 6.5, 7.999, 8.0, 11.0, 15.99, 16.0, 16.01, 20.0, 30.0, 50.0, 100.0};
+  double worst = 0.0, worst_d = 0.0;
+  for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
+    double xi = xs[i], s = sd_layer_sigma(xi), ref = sigma_quad(xi);
+    check_close(s, ref, 0.0, 1e-13, "sigma(%g) against QAG + QAWO of the transform", xi);
+    worst = fmax(worst, fabs(s - ref));
+    if (xi > 0.0) {
+      double d = sd_layer_sigma_slope(xi), dref = dsigma_quad(xi);
+      check_close(d, dref, 0.0, 1e-13, "sigma'(%g) against QAWO of the sine transform", xi);
+      worst_d = fmax(worst_d, fabs(d - dref));
+    } else
+      check_close(sd_layer_sigma_slope(0.0), 0.0, 0.0, 0.0, "sigma'(0) = 0 (sigma even)");
+  }
+  printf("# largest difference from quadrature: sigma %.1e, sigma' %.1e\n", worst, worst_d);
+  /* the test's 1 - R against the library's symbol, where both are exact
+   * (1 - R not small) */
+  double us[] = {0.1, 0.7, 1.0, 1.3, 3.0};
+  for (int i = 0; i < 5; i++)
+    check_close(one_minus_r(us[i]), 1.0 - sd_layer_symbol(us[i]), 1e-14, 1e-16,
+                "the test's 1 - R(%g) against 1 - sd_layer_symbol", us[i]);
+}
+
+/* the even and odd symmetry, and the seams of the table (xi = 2, 4, 8,
+ * 16): both sides agree */
+static void check_seams(void)
+{
+  double seams[] = {2.0, 4.0, 8.0, 16.0};
+  for (int i = 0; i < 4; i++) {
+    double lo = nextafter(seams[i], 0.0), hi = seams[i];
+    check_close(sd_layer_sigma(lo), sd_layer_sigma(hi), 0.0, 2e-15, "sigma continuous at xi = %g", hi);
+    check_close(sd_layer_sigma_slope(lo), sd_layer_sigma_slope(hi), 0.0, 2e-15,
+                "sigma' continuous at xi = %g", hi);
+  }
+  check_sanity(sd_layer_sigma(-1.3) == sd_layer_sigma(1.3) &&
+               sd_layer_sigma_slope(-1.3) == -sd_layer_sigma_slope(1.3) &&
+               sd_layer_remainder_slope(-0.7, 0.2) == -sd_layer_remainder_slope(0.7, 0.2),
+               "sigma even, sigma' and r_T' odd");
+  check_sanity(sd_layer_remainder(0.3, INFINITY) == 0.0 && sd_layer_remainder_slope(0.3, INFINITY) == 0.0 &&
+               isnan(sd_layer_remainder(0.3, 0.0)) && isnan(sd_layer_remainder_slope(0.3, -1.0)) &&
+               isnan(sd_layer_sigma(NAN)) && isnan(sd_layer_remainder(NAN, 1.0)),
+               "no remainder on the half-space; NaN for T <= 0 and NaN x");
+}
+
+/* the poles of K_1 in the upper half plane: zeros of D(s) = cosh 2s + 2s^2 + 1 */
+#define NPOLES 9
+static double complex pole[NPOLES];
+
+static double complex newton_zero(double complex s)
+{
+  for (int it = 0; it < 100; it++) {
+    double complex d = ccosh(2.0 * s) + 2.0 * s * s + 1.0, dd = 2.0 * csinh(2.0 * s) + 4.0 * s;
+    double complex step = d / dd;
+    s -= step;
+    if (cabs(step) < 1e-16 * cabs(s))
+      break;
+  }
+  return s;
+}
+
+/* g_1(xi) = (1/2pi) Int K_1(s) e^{i s xi} ds = i sum Res over the upper
+ * half plane; K_1 = (3/2) (sinh 2s - 2s) / (s D(s)); a pole off the
+ * imaginary axis and its mirror -conj(s) give -2 Im Res */
+static double green_residues(double xi, int npoles)
+{
+  double g = 0.0;
+  for (int n = 0; n < npoles; n++) {
+    double complex s = pole[n];
+    double complex res = 1.5 * (csinh(2.0 * s) - 2.0 * s) / (s * (2.0 * csinh(2.0 * s) + 4.0 * s)) *
+                         cexp(I * s * xi);
+    g += n == 0 ? creal(I * res) : -2.0 * cimag(res);
+  }
+  return g;
+}
+
+static void check_residues(void)
+{
+  /* starting guesses: the first from cos y = y, the next from the
+   * asymptotics cosh s ~ +-i s: Im s about pi apart, Re s about ln(2 Im s) */
+  double complex guess = 0.74 * I;
+  for (int n = 0; n < NPOLES; n++) {
+    pole[n] = newton_zero(guess);
+    double b = n == 0 ? 2.49 : cimag(pole[n]) + M_PI;
+    guess = log(2.0 * b) + b * I;
+  }
+  /* none missed in between: the residue sum below meets the quadrature's
+   * table to 1e-17 at xi = 2, where a missing pole would weigh e^-2 Im s */
+  int distinct = 1;
+  for (int n = 1; n < NPOLES; n++)
+    printf("# pole %d: %.10f + %.10f i\n", n, creal(pole[n]), cimag(pole[n]));
+  for (int n = 1; n < NPOLES; n++)
+    distinct = distinct && cimag(pole[n]) > cimag(pole[n - 1]) + 1.5 && creal(pole[n]) > 1.0;
+  check_true(distinct, "%d distinct zeros of cosh 2s + 2s^2 + 1 (Im s = %.4f, %.4f, %.4f, ..., %.4f)",
+             NPOLES, cimag(pole[0]), cimag(pole[1]), cimag(pole[2]), cimag(pole[NPOLES - 1]));
+  /* the nearest is on the imaginary axis, s = i y0, cos y0 = y0 (D(iy) =
+   * 2 (cos^2 y - y^2)); y0 by the fixed point of cos */
+  double y = 0.7;
+  for (int it = 0; it < 200; it++)
+    y = cos(y);
+  check_close(cimag(pole[0]), y, 1e-15, 0.0, "the nearest pole i y0: cos y0 = y0");
+  check_close(creal(pole[0]), 0.0, 0.0, 1e-15, "the nearest pole is on the imaginary axis");
+  double xs[] = {2.0, 2.5, 3.0, 4.0, 6.0, 8.0, 12.0, 15.99, 16.0, 20.0, 30.0, 45.0};
+  for (size_t i = 0; i < sizeof xs / sizeof *xs; i++)
+    check_close(sd_layer_green(xs[i]), green_residues(xs[i], NPOLES), 1e-12, 2e-16,
+                "g_1(%g) against the sum of %d residues", xs[i], NPOLES);
+  /* the decay rate, read off the function itself */
+  double rate = log(sd_layer_green(20.0) / sd_layer_green(21.0));
+  check_close(rate, y, 1e-12, 0.0, "decay rate -d ln|g_1|/dxi at xi = 20 is y0");
+  printf("# g_1 ~ %.10f exp(-%.10f xi): the layer's Green's function decays over T/%.6f\n",
+         green_residues(0.0, 1), y, y);
+}
+
+/* Taylor coefficients a_0, a_2, ..., a_{2 (n-1)} of K_1(q) = (3/2) (sinh 2q - 2q) / (q D(q)) */
+static void symbol_series(double *a, int n)
+{
+  double num[16], den[16], f = 1.0;
+  /* (sinh 2q - 2q)/q = sum_{m>=1} 2^(2m+1) q^(2m) / (2m+1)!,
+   * D = cosh 2q + 2q^2 + 1 = 2 + 4 q^2 + sum_{m>=2} 4^m q^(2m) / (2m)! */
+  for (int m = 0; m < n; m++) {
+    if (m > 0)
+      f *= 4.0 / ((2.0 * m - 1.0) * (2.0 * m)); /* 4^m / (2m)! */
+    num[m] = m == 0 ? 0.0 : 2.0 * f / (2.0 * m + 1.0);
+    den[m] = m == 0 ? 2.0 : m == 1 ? 4.0 : f;
+  }
+  for (int m = 0; m < n; m++) {
+    double v = 1.5 * num[m];
+    for (int j = 0; j < m; j++)
+      v -= a[j] * den[m - j];
+    a[m] = v / den[0];
+  }
+}
+
+typedef struct { int n; } mom;
+
+static double moment_far(double xi, void *p)
+{
+  return pow(xi, ((mom *)p)->n) * sd_layer_green(xi);
+}
+
+static double moment_near(double xi, void *p)
+{
+  return pow(xi, ((mom *)p)->n) * sd_layer_sigma(xi);
+}
+
+static void check_moments(void)
+{
+  double a[5];
+  symbol_series(a, 5);
+  check_close(a[1], 1.0, 1e-15, 0.0, "K_1 = q^2 + ... (the thin film's T^3 q^2)");
+  check_close(a[2], -1.8, 1e-15, 0.0, "K_1's q^4 coefficient -9/5");
+  double fact = 1.0;
+  for (int m = 0; m <= 2; m++) {
+    mom p = {2 * m};
+    if (m > 0)
+      fact *= (2.0 * m - 1.0) * (2.0 * m);
+    gsl_function Fn = {moment_near, &p}, Ff = {moment_far, &p};
+    double near, far, e;
+    gsl_integration_qag(&Fn, 0.0, 2.0, 1e-16, 1e-15, 1000, GSL_INTEG_GAUSS61, ws, &near, &e);
+    gsl_integration_qag(&Ff, 2.0, 80.0, 1e-16, 1e-15, 1000, GSL_INTEG_GAUSS61, ws, &far, &e);
+    /* Int_0^2 xi^n ln xi = 2^(n+1)/(n+1) (ln 2 - 1/(n+1)) */
+    double n1 = 2.0 * m + 1.0, logpart = pow(2.0, n1) / n1 * (M_LN2 - 1.0 / n1);
+    double value = near - K32PI * logpart + far;
+    double ref = (m % 2 ? -1.0 : 1.0) * fact * a[m] / 2.0;
+    /* the table's 1e-17 weighted by xi^4 out to 16: about 1e-12 in the fourth */
+    check_close(value, ref, m == 2 ? 2e-13 : 1e-13, 1e-15, "Int_0^inf xi^%d g_1 = %s(%d)! a_%d / 2 from R's series", 2 * m,
+                m % 2 ? "-" : "", 2 * m, 2 * m);
+  }
+}
+
+/* the Fourier series of K_T on the period L: g_per(x) and g_per'(x) */
+static void fourier_green(double x, double T, double L, double *g, double *dg)
+{
+  double sum = 0.0, dsum = 0.0;
+  for (int k = 1; k <= 2000; k++) {
+    double q = 2.0 * M_PI * k / L, w = 1.5 / q * one_minus_r(q * T);
+    if (w < 1e-30)
+      break;
+    sum += w * cos(q * x);
+    dsum -= w * q * sin(q * x);
+  }
+  *g = -K32PI * log(fabs(2.0 * sin(M_PI * x / L))) - 2.0 / L * sum;
+  *dg = -K32PI * M_PI / L / tan(M_PI * x / L) - 2.0 / L * dsum;
+}
+
+static void check_fourier(void)
+{
+  double T = 0.5, L = 100.0 * T;
+  double xs[] = {1e-6, 0.01, 0.1, 0.5, 0.99, 1.0, 1.7, 3.0, 5.0, 9.0};
+  for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
+    double x = xs[i], g, dg;
+    fourier_green(x, T, L, &g, &dg);
+    /* the periodic images at L -+ x: below 1e-16 */
+    double mine = sd_layer_green(x / T) + sd_layer_green((L - x) / T) + sd_layer_green((L + x) / T);
+    if (x >= 0.01)
+      check_close(mine, g, 0.0, 1e-13, "g_T(%g), T = %g, against the Fourier series of K_T", x, T);
+    check_close(sd_layer_remainder(x, T), g + K32PI * log(x), 0.0, 1e-13,
+                "r_T(%g) = g_T + (3/2pi) ln x, T = %g, against the Fourier series", x, T);
+    if (x >= 0.01) /* below, the series' (3/2pi)/x cancels its digits */
+      check_close(sd_layer_remainder_slope(x, T), dg + K32PI / x, 0.0, 1e-13,
+                  "r_T'(%g) = g_T' + (3/2pi)/x, T = %g, against the Fourier series", x, T);
+  }
+}
+
+/* the thin-film limit: h(0) = Int g_T(y) f(y) dy for f = exp(-y^2/2),
+ * = 2 T Int_0^inf g_1(u) f(T u) du */
+typedef struct { double T; } film;
+
+static double film_integrand(double u, void *p)
+{
+  double T = ((film *)p)->T;
+  return sd_layer_green(u) * exp(-0.5 * T * T * u * u);
+}
+
+static double film_height(double T)
+{
+  film p = {T};
+  gsl_function F = {film_integrand, &p};
+  double near, far, e;
+  gsl_integration_qags(&F, 0.0, 2.0, 1e-16, 1e-14, 1000, ws, &near, &e);
+  gsl_integration_qag(&F, 2.0, 80.0, 1e-16, 1e-14, 1000, GSL_INTEG_GAUSS61, ws, &far, &e);
+  return 2.0 * T * (near + far);
+}
+
+static void check_thin_film(void)
+{
+  /* K_T = T^3 sum a_2m (qT)^(2m-2) q^2: h(0)/T^3 = sum_m a_2m (2m-1)!! T^(2m-2)
+   * for the Gaussian (f^(2m)(0) = (-1)^m (2m-1)!!): 1 - 5.4 T^2 + ... */
+  double a[5];
+  symbol_series(a, 5);
+  double Ts[] = {0.1, 0.05, 0.025, 0.0125}, prev = 0.0;
+  for (int i = 0; i < 4; i++) {
+    double T = Ts[i], ratio = film_height(T) / (T * T * T);
+    double two = 1.0 + 3.0 * a[2] * T * T, three = two + 15.0 * a[3] * pow(T, 4.0);
+    double next = 105.0 * fabs(a[4]) * pow(T, 6.0);
+    check_close(ratio, three, 0.0, 2.0 * next + 1e-11,
+                "thin film T = %g: h(0)/T^3 against 1 + 3 a_4 T^2 + 15 a_6 T^4 (next term %.1e)", T, next);
+    double err = ratio - 1.0;
+    if (i > 0) {
+      double order = log2(prev / err);
+      check_close(order, 2.0, 0.0, i == 1 ? 0.15 : 0.05,
+                  "thin film: h(0)/T^3 - 1 falls at order 2 in T (T = %g -> %g: %.3f)", Ts[i - 1], T, order);
+    }
+    printf("# T = %g: h(0)/T^3 = %.12f, (h(0)/T^3 - 1)/T^2 = %.6f (limit 3 a_4 = %.1f)\n", T, ratio,
+           err / (T * T), 3.0 * a[2]);
+    prev = err;
+  }
+}
+
+static void time_calls(void)
+{
+  enum { N = 1000000 };
+  double T = 0.37, sum = 0.0;
+  struct timespec t0, t1;
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  for (int i = 0; i < N; i++) {
+    double x = 1e-5 * i; /* xi from 0 to 27: every interval */
+    sum += sd_layer_remainder(x, T) + sd_layer_remainder_slope(x, T);
+  }
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  double ns = ((t1.tv_sec - t0.tv_sec) * 1e9 + (t1.tv_nsec - t0.tv_nsec)) / N;
+  printf("# r_T and r_T' at one point: %.1f ns (both calls; checksum %g)\n", ns, sum);
+}
+
+int main(void)
+{
+  gsl_set_error_handler_off();
+  ws = gsl_integration_workspace_alloc(1000);
+  qawo = gsl_integration_qawo_table_alloc(1.0, 39.0, GSL_INTEG_COSINE, 30);
+  check_quadrature();
+  check_seams();
+  check_residues();
+  check_moments();
+  check_fourier();
+  check_thin_film();
+  time_calls();
+  gsl_integration_qawo_table_free(qawo);
+  gsl_integration_workspace_free(ws);
+  return check_summary();
+}
