@@ -269,7 +269,7 @@ double sd_layer_factor(double q, double thickness);
  * -(3/2pi)/(x-y) of the slope), the layer's rows read
  *     P + k Hilb[p] - (2k/3) Int p(y) (r_T'(x-y) + r_T'(x+y)) dy = F.
  * sigma(0) = -0.4662, sigma ~ (3/2pi) ln xi - 0.1979 exp(-0.7391 xi) for
- * large xi (cos y0 = y0).  About 1e-16 absolute, a few ns a call. */
+ * large xi (cos y0 = y0).  About 1e-16 absolute, 25-35 ns a call. */
 /* sigma(xi), even; NaN for NaN */
 double sd_layer_sigma(double xi);
 /* sigma'(xi), odd */
@@ -281,6 +281,20 @@ double sd_layer_green(double xi);
 double sd_layer_remainder(double x, double thickness);
 /* r_T'(x) = d r_T / dx, odd in x, 0 for T infinite */
 double sd_layer_remainder_slope(double x, double thickness);
+/* The axisymmetric ring kernel on a layer (ring.c's G = (3 s/(pi (r+s)))
+ * K(m) per unit ring load and unit S, = (3/2) s Int_0^inf J0(kr) J0(ks) dk):
+ *     G_T(r, s) = (3/2) s Int_0^inf R(kT) J0(kr) J0(ks) dk = G(r, s) + D_T(r, s),
+ *     D_T(r, s) = -(3/2) (s/T) Int_0^inf (1 - R(u)) J0(u r/T) J0(u s/T) du,
+ * D_T smooth in r and s (G_T(r, s) = (s/T) Gamma(r/T, s/T)).  A point
+ * evaluation by quadrature (its cost grows like (r + s)/T: about 0.4 ms at
+ * r + s = 4 T), with the workspace of the Gauss rule: */
+typedef struct sd_layer_ring sd_layer_ring;
+sd_layer_ring *sd_layer_ring_alloc(void);
+void sd_layer_ring_free(sd_layer_ring *w);
+/* D_T(r, s) and dD_T/dr (either may be NULL), 0 for T infinite;
+ * SD_EINVAL unless r, s >= 0 finite and T > 0 */
+int sd_layer_ring_remainder(const sd_layer_ring *w, double r, double s, double thickness,
+                            double *D, double *dD);
 
 /* ---- spectral: the Fourier reference (spectral.c) */
 /* bytes the FFT of n points needs */

@@ -17,8 +17,15 @@
  * scene and a table costs nothing at run time): in t = xi^2 on [0, 2]
  * (even, no log), g_1 and g_1' on [2,4], [4,8], [8,16], the pole's term
  * beyond.  About 1e-16 absolute.
+ *
+ * The axisymmetric ring kernel's change on a layer, G_T(r, s) - G(r, s) =
+ * -(3/2) (s/T) Int_0^inf (1 - R(u)) J0(u r/T) J0(u s/T) du (G of ring.c),
+ * by composite Gauss-Legendre quadrature at one point (no table yet).
  */
 #include <math.h>
+#include <stdlib.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_bessel.h>
 #include "internal.h"
 #include "layer_table.h"
 
@@ -131,4 +138,74 @@ double sd_layer_remainder_slope(double x, double thickness)
   if (isinf(thickness))
     return isnan(x) ? NAN : 0.0;
   return sd_layer_sigma_slope(x / thickness) / thickness;
+}
+
+/* 1 - R(u) without cancellation, u >= 0: (e^-2u + 2u^2 + 2u + 1) /
+ * (cosh 2u + 2u^2 + 1), numerator and denominator times 2 e^-2u above 1 */
+static double symbol_complement(double u)
+{
+  double p = 2.0 * u * u + 2.0 * u + 1.0, d = 2.0 * u * u + 1.0;
+  if (u <= 1.0)
+    return (exp(-2.0 * u) + p) / (cosh(2.0 * u) + d);
+  double e = exp(-2.0 * u);
+  return 2.0 * e * (e + p) / (1.0 + e * e + 2.0 * e * d);
+}
+
+/* the ring quadrature: 20-point Gauss-Legendre panels on 0 < u < 25
+ * (1 - R(25) < 1e-18) */
+#define SD_RING_GAUSS 20
+#define SD_RING_UMAX 25.0
+
+struct sd_layer_ring {
+  gsl_integration_glfixed_table *gl;
+};
+
+sd_layer_ring *sd_layer_ring_alloc(void)
+{
+  sd_layer_ring *w = malloc(sizeof *w);
+  if (!w)
+    return NULL;
+  w->gl = gsl_integration_glfixed_table_alloc(SD_RING_GAUSS);
+  if (!w->gl) {
+    free(w);
+    return NULL;
+  }
+  return w;
+}
+
+void sd_layer_ring_free(sd_layer_ring *w)
+{
+  if (!w)
+    return;
+  gsl_integration_glfixed_table_free(w->gl);
+  free(w);
+}
+
+int sd_layer_ring_remainder(const sd_layer_ring *w, double r, double s, double thickness,
+                            double *D, double *dD)
+{
+  if (!(r >= 0.0 && s >= 0.0 && r < INFINITY && s < INFINITY && thickness > 0.0))
+    return SD_EINVAL;
+  double sum = 0.0, dsum = 0.0;
+  if (!isinf(thickness)) {
+    double rho = r / thickness, sig = s / thickness;
+    /* J0(u rho) J0(u sig) oscillates at up to rho + sig: at most 6 radians a
+     * panel, where 20 points are exact to rounding */
+    double h = fmin(0.5, 6.0 / (rho + sig + 1e-300));
+    size_t npanel = (size_t)ceil(SD_RING_UMAX / h);
+    h = SD_RING_UMAX / (double)npanel;
+    for (size_t p = 0; p < npanel; p++)
+      for (size_t i = 0; i < SD_RING_GAUSS; i++) {
+        double u, wi;
+        gsl_integration_glfixed_point(h * (double)p, h * (double)(p + 1), i, &u, &wi, w->gl);
+        double q = wi * symbol_complement(u), js = gsl_sf_bessel_J0(u * sig);
+        sum += q * gsl_sf_bessel_J0(u * rho) * js;
+        dsum += q * u * gsl_sf_bessel_J1(u * rho) * js;
+      }
+  }
+  if (D)
+    *D = -1.5 * s / thickness * sum;
+  if (dD) /* d/dr J0(u r/T) = -(u/T) J1(u r/T) */
+    *dD = 1.5 * s / (thickness * thickness) * dsum;
+  return SD_SUCCESS;
 }

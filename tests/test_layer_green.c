@@ -350,19 +350,106 @@ static void check_thin_film(void)
   }
 }
 
-static void time_calls(void)
+/* ---- the ring kernel on a layer: G_T = G (ring.c) + D_T (layer.c) */
+static sd_layer_ring *ring;
+
+static double ring_total(double r, double s, double T, double *dG)
 {
-  enum { N = 1000000 };
-  double T = 0.37, sum = 0.0;
+  double G, g, D, dD;
+  sd_ring_kernel(r, s, r - s, &G, &g);
+  sd_layer_ring_remainder(ring, r, s, T, &D, &dD);
+  if (dG)
+    *dG = g + dD;
+  return G + D;
+}
+
+typedef struct { double s, T; int n; } ring_par;
+
+static double ring_moment_integrand(double r, void *p)
+{
+  ring_par *rp = p;
+  return pow(r, rp->n) * ring_total(r, rp->s, rp->T, NULL);
+}
+
+static void check_ring(void)
+{
+  /* a ring of large radius R0 is locally a line: G_T(R0 + x, R0) -> g_T(x),
+   * the 2D Green's function of the table, with an error O(T/R0) */
+  double T = 0.5, x = 0.4, prev = 0.0, prevd = 0.0;
+  double R0s[] = {12.5, 25.0, 50.0}, rich[3];
+  for (int i = 0; i < 3; i++) {
+    double R0 = R0s[i], dG, G = ring_total(R0 + x, R0, T, &dG);
+    double err = G - sd_layer_green(x / T), errd = dG - sd_layer_sigma_slope(x / T) / T + K32PI / x;
+    printf("# ring of radius %g T, x = %g T: G_T - g_T = %.3e, slope %.3e\n", R0 / T, x / T, err, errd);
+    if (i > 0) {
+      check_close(prev / err, 2.0, 0.1, 0.0, "ring kernel on a layer -> the line's g_T at order 1 in T/R0 (%g -> %g)",
+                  R0s[i - 1] / T, R0 / T);
+      check_close(prevd / errd, 2.0, 0.1, 0.0, "its slope -> the line's g_T' at order 1 in T/R0 (%g -> %g)",
+                  R0s[i - 1] / T, R0 / T);
+    }
+    rich[i] = i > 0 ? 2.0 * err - prev : 0.0; /* Richardson: O((T/R0)^2) left */
+    prev = err;
+    prevd = errd;
+  }
+  check_close(rich[1] / rich[2], 4.0, 0.15, 0.0,
+              "the line limit extrapolated (2 e(2 R0) - e(R0)) falls at order 2: the limit is g_T itself");
+  /* the moments of the ring's heights from the Hankel transform,
+   * Int_0^inf G_T(r, s) J0(kr) r dr = s J0(ks) K_T(k), K_T = T^3 k^2 + ...:
+   * Int G_T r dr = 0, Int G_T r^3 dr = -4 s T^3 (normalization of D_T
+   * against ring.c's G) */
+  double s = 1.0, Tm = 0.2, refs[2] = {0.0, -4.0 * s * Tm * Tm * Tm};
+  for (int m = 0; m < 2; m++) {
+    ring_par p = {s, Tm, 1 + 2 * m};
+    gsl_function F = {ring_moment_integrand, &p};
+    double in, out, e1, e2;
+    gsl_integration_qags(&F, 0.0, s, 1e-13, 1e-11, 1000, ws, &in, &e1);
+    gsl_integration_qags(&F, s, s + 40.0 * Tm, 1e-13, 1e-11, 1000, ws, &out, &e2);
+    check_close(in + out, refs[m], 1e-8, 1e-10, "Int_0^inf G_T(r, %g) r^%d dr at T = %g from the Hankel transform",
+                s, 1 + 2 * m, Tm);
+  }
+  /* symmetry: G_T(r, s)/s = G_T(s, r)/r, as D_T's integrand */
+  double a, b;
+  sd_layer_ring_remainder(ring, 0.3, 1.1, 0.4, &a, NULL);
+  sd_layer_ring_remainder(ring, 1.1, 0.3, 0.4, &b, NULL);
+  check_sanity(fabs(a / 1.1 - b / 0.3) < 1e-15, "D_T(r, s)/s symmetric");
+  check_sanity(sd_layer_ring_remainder(ring, 1.0, 1.0, 0.0, &a, NULL) == SD_EINVAL &&
+               sd_layer_ring_remainder(ring, -1.0, 1.0, 1.0, &a, NULL) == SD_EINVAL &&
+               sd_layer_ring_remainder(ring, 1.0, 1.0, INFINITY, &a, &b) == SD_SUCCESS && a == 0.0 && b == 0.0,
+               "D_T: SD_EINVAL for T <= 0 or r < 0, 0 on the half-space");
+}
+
+/* ns a call of r_T (slope 0) or r_T' (slope 1), xi = x/T spread over
+ * 0 .. 27 (every interval), the best of three passes */
+static double time_ring(double *checksum)
+{
   struct timespec t0, t1;
+  double D, dD;
   clock_gettime(CLOCK_MONOTONIC, &t0);
-  for (int i = 0; i < N; i++) {
-    double x = 1e-5 * i; /* xi from 0 to 27: every interval */
-    sum += sd_layer_remainder(x, T) + sd_layer_remainder_slope(x, T);
+  for (int i = 0; i < 100; i++) {
+    sd_layer_ring_remainder(ring, 1.0 + 1e-3 * i, 1.0, 0.5, &D, &dD);
+    *checksum += D + dD;
   }
   clock_gettime(CLOCK_MONOTONIC, &t1);
-  double ns = ((t1.tv_sec - t0.tv_sec) * 1e9 + (t1.tv_nsec - t0.tv_nsec)) / N;
-  printf("# r_T and r_T' at one point: %.1f ns (both calls; checksum %g)\n", ns, sum);
+  return ((t1.tv_sec - t0.tv_sec) * 1e6 + (t1.tv_nsec - t0.tv_nsec) * 1e-3) / 100;
+}
+
+static double time_calls(int slope, double *checksum)
+{
+  enum { N = 1000000 };
+  double T = 0.37, best = INFINITY;
+  for (int pass = 0; pass < 3; pass++) {
+    struct timespec t0, t1;
+    double sum = 0.0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (int i = 0; i < N; i++) {
+      double x = 1e-5 * i;
+      sum += slope ? sd_layer_remainder_slope(x, T) : sd_layer_remainder(x, T);
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    best = fmin(best, ((t1.tv_sec - t0.tv_sec) * 1e9 + (t1.tv_nsec - t0.tv_nsec)) / N);
+    *checksum += sum;
+  }
+  return best;
 }
 
 int main(void)
@@ -376,7 +463,12 @@ int main(void)
   check_moments();
   check_fourier();
   check_thin_film();
-  time_calls();
+  ring = sd_layer_ring_alloc();
+  check_ring();
+  double sum = 0.0, t = time_calls(0, &sum), ts = time_calls(1, &sum);
+  double tr = time_ring(&sum);
+  printf("# one call: r_T %.1f ns, r_T' %.1f ns; D_T and D_T' at r + s = 4 T %.0f us (checksum %g)\n", t, ts, tr, sum);
+  sd_layer_ring_free(ring);
   gsl_integration_qawo_table_free(qawo);
   gsl_integration_workspace_free(ws);
   return check_summary();
