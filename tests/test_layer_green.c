@@ -11,13 +11,17 @@
  *  - the moments Int xi^2m g_1 = (-1)^m (2m)! a_2m / 2 (m = 0, 1, 2), a_2m
  *    the Taylor coefficients of the symbol K_1(q) = (3/2q) R(q) from the
  *    series of sinh and cosh (in particular Int g_1 = 0);
- *  - g_T and the remainder r_T (and its slope) at T = 0.5 against the
- *    Fourier series of K_T on a period of 100 T: the half-space's part
- *    summed in closed form (-(3/2pi) ln|2 sin(pi x/L)|), the layer's
- *    exponentially convergent part summed directly;
+ *  - g_T at T = 0.5 against one FFT of K_T on a period of 100 T (the
+ *    half-space's part summed in closed form, -(3/2pi) ln|2 sin(pi x/L)|,
+ *    the layer's exponentially convergent part by FFTW's DCT), and the
+ *    remainder r_T and its slope against the same series summed directly;
  *  - the thin-film limit: the height under a Gaussian load of unit width,
  *    h(0)/T^3 -> 1 with the error -5.4 T^2 (from a_4; rate 2 in T), and
- *    the next term a_6 15 T^4 too.
+ *    the next term a_6 15 T^4 too;
+ *  - the ring kernel's change D_T (axisymmetric) with ring.c's G: a ring of
+ *    radius R0 >> T tends to the line's g_T at order 1 in T/R0 (2 once
+ *    extrapolated), and the Hankel moments Int G_T r dr = 0, Int G_T r^3 dr
+ *    = -4 s T^3.
  * Timing of the solver's calls printed. */
 #include <complex.h>
 #include <stdlib.h>
@@ -25,6 +29,7 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_expint.h>
 #include <gsl/gsl_errno.h>
+#include <fftw3.h>
 #include "softdrop.h"
 #include "internal.h"
 #include "check.h"
@@ -286,17 +291,46 @@ static void fourier_green(double x, double T, double L, double *g, double *dg)
   *dg = -K32PI * M_PI / L / tan(M_PI * x / L) - 2.0 / L * dsum;
 }
 
+/* g_T on the grid x_j = j L/N of one period by one FFT (FFTW's DCT-I of
+ * the layer's exponentially decaying part, the half-space's part in closed
+ * form): the largest difference from the table over 0 < x <= 10 (beyond,
+ * the periodic images, below 1e-16 there, are added to the table's side) */
+static double fft_green_error(double T, double L, int N)
+{
+  int n = N / 2 + 1;
+  double *in = fftw_malloc(sizeof(double) * n), *out = fftw_malloc(sizeof(double) * n);
+  fftw_plan plan = fftw_plan_r2r_1d(n, in, out, FFTW_REDFT00, FFTW_ESTIMATE);
+  /* out_j = in_0 + (-1)^j in_{n-1} + 2 sum_{k=1}^{n-2} in_k cos(pi j k/(n-1)) */
+  in[0] = 0.0;
+  for (int k = 1; k < n; k++) {
+    double q = 2.0 * M_PI * k / L, w = 1.5 / q * one_minus_r(q * T);
+    in[k] = k < n - 1 ? 0.5 * w : w;
+  }
+  fftw_execute(plan);
+  double worst = 0.0;
+  for (int j = 1; j < n && j * L / N <= 10.0; j++) {
+    double x = j * L / N;
+    double g = -K32PI * log(fabs(2.0 * sin(M_PI * x / L))) - 2.0 / L * out[j];
+    double mine = sd_layer_green(x / T) + sd_layer_green((L - x) / T) + sd_layer_green((L + x) / T);
+    worst = fmax(worst, fabs(mine - g));
+  }
+  fftw_destroy_plan(plan);
+  fftw_free(in);
+  fftw_free(out);
+  return worst;
+}
+
 static void check_fourier(void)
 {
   double T = 0.5, L = 100.0 * T;
+  int N = 8192; /* q up to 514: 1 - R(qT) < 1e-100 beyond */
+  check_close(fft_green_error(T, L, N), 0.0, 0.0, 1e-13,
+              "g_T, T = %g, against one FFT of K_T on %d points of a period %g (largest over 0 < x <= 10)",
+              T, N, L);
   double xs[] = {1e-6, 0.01, 0.1, 0.5, 0.99, 1.0, 1.7, 3.0, 5.0, 9.0};
   for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
     double x = xs[i], g, dg;
     fourier_green(x, T, L, &g, &dg);
-    /* the periodic images at L -+ x: below 1e-16 */
-    double mine = sd_layer_green(x / T) + sd_layer_green((L - x) / T) + sd_layer_green((L + x) / T);
-    if (x >= 0.01)
-      check_close(mine, g, 0.0, 1e-13, "g_T(%g), T = %g, against the Fourier series of K_T", x, T);
     check_close(sd_layer_remainder(x, T), g + K32PI * log(x), 0.0, 1e-13,
                 "r_T(%g) = g_T + (3/2pi) ln x, T = %g, against the Fourier series", x, T);
     if (x >= 0.01) /* below, the series' (3/2pi)/x cancels its digits */
