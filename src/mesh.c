@@ -88,20 +88,17 @@ static size_t graded_distances(double core, size_t ncore, double step_panel,
   d[nb++] = 0.0;
   double cur = 0.0;
   if (ncore > 0) {
-    /* the core's panels double outward (core / 4, / 2, 1 for three), so
-     * that the ratio-2 chain of the compression (compress.c) runs through
-     * it; the step of the Laplace pressure at the contact line leaves a
-     * u ln|u| term in p: grade the first core panel toward it, halving */
-    double first_core = ldexp(core, -(int)(ncore - 1));
+    /* the step of the Laplace pressure at the contact line leaves a
+     * u ln|u| term in p: grade the first core panel toward it */
     int levels = 0;
-    while (levels < 60 && ldexp(first_core, -levels) > step_panel)
+    while (levels < 60 && ldexp(core / ncore, -levels) > step_panel)
       levels++;
     for (int l = levels; l > 0; l--) {
-      cur = first_core * ldexp(1.0, -l);
+      cur = core / ncore * ldexp(1.0, -l);
       d[nb++] = cur;
     }
-    for (size_t i = 0; i < ncore && cur < dmax; i++) {
-      cur = ldexp(first_core, (int)i);
+    for (size_t i = 1; i <= ncore && cur < dmax; i++) {
+      cur = core * (double)i / (double)ncore;
       if (cur > dmax) cur = dmax;
       d[nb++] = cur;
     }
