@@ -1,6 +1,6 @@
 # Makefile.am: softdrop library, command-line program, tests and benchmarks
 ACLOCAL_AMFLAGS = -I m4
-AM_CFLAGS = -Wall -Wextra $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS) $(OPENMP_CFLAGS)
+AM_CFLAGS = -Wall -Wextra $(SD_FP_CFLAGS) $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS) $(OPENMP_CFLAGS)
 DEP_LIBS = $(GSL_LIBS) $(FFTW_LIBS) $(SUITESPARSE_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
 # the program and the tests link the library's objects themselves (the
 # convenience library libsdcore: every internal name, no run-time search)

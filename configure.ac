@@ -44,6 +44,19 @@ LIBS=$save_LIBS
 
 AC_SEARCH_LIBS([cos], [m])
 AC_OPENMP
+
+dnl no fused multiply-adds where the source has a multiply and an add: the
+dnl numbers do not depend on the target's FMA (GCC fuses by default in GNU
+dnl C mode on targets that have it, e.g. -march=haswell, aarch64), and a
+dnl sweep's shared rows give the same bits as the rows of a scene alone
+AC_MSG_CHECKING([whether $CC accepts -ffp-contract=off])
+sd_save_CFLAGS=$CFLAGS
+CFLAGS="$CFLAGS -ffp-contract=off"
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+  [SD_FP_CFLAGS=-ffp-contract=off; AC_MSG_RESULT([yes])],
+  [SD_FP_CFLAGS=; AC_MSG_RESULT([no])])
+CFLAGS=$sd_save_CFLAGS
+AC_SUBST([SD_FP_CFLAGS])
 dnl FFTW's OpenMP threads for the Fourier reference (libfftw3_omp, in
 dnl Debian's libfftw3-dev); without it the transforms run on one thread
 AC_CHECK_LIB([fftw3_omp], [fftw_init_threads],

@@ -316,13 +316,17 @@ int sd_assemble_mesh_cached(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
       rows_from_parts(&cache->e[i], ctx, mesh, Amat);
       return SD_SUCCESS;
     }
+  /* under an address-space limit memory kept counts against the solves'
+   * headroom (memory.c): a new mesh is kept only with room to spare */
+  size_t N = mesh->n, np = mesh->npanels;
+  if (sd_address_headroom() < 1e9 + 8.0 * 2.0 * (double)N * (double)N * CACHE_MESHES)
+    return sd_assemble_mesh(ctx, mesh, Amat, NULL);
   /* a new mesh: its parts in the least recently used slot */
   cache_entry *e = &cache->e[0];
   for (int i = 1; i < CACHE_MESHES; i++)
     if (cache->e[i].used < e->used)
       e = &cache->e[i];
   entry_clear(e);
-  size_t N = mesh->n, np = mesh->npanels;
   e->ua = malloc(np * sizeof(double));
   e->ub = malloc(np * sizeof(double));
   e->order = malloc(np * sizeof(int));

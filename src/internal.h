@@ -257,7 +257,7 @@ double sd_layer_factor(double q, double thickness);
  * -(3/2pi)/(x-y) of the slope), the layer's rows read
  *     P + k Hilb[p] - (2k/3) Int p(y) (r_T'(x-y) + r_T'(x+y)) dy = F.
  * sigma(0) = -0.4662, sigma ~ (3/2pi) ln xi - 0.1979 exp(-0.7391 xi) for
- * large xi (cos y0 = y0).  About 1e-16 absolute, 25-35 ns a call. */
+ * large xi (cos y0 = y0).  About 1e-16 absolute, 22-50 ns a call. */
 /* sigma(xi), even; NaN for NaN */
 double sd_layer_sigma(double xi);
 /* sigma'(xi), odd */

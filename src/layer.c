@@ -14,7 +14,7 @@
  * q = i y0 of the symbol).  sigma and sigma' come from Chebyshev series
  * (src/layer_table.h, made by tools/gen_layer_green.c from long double
  * quadrature: a static table, since the coefficients do not depend on the
- * scene and a table costs nothing at run time): in t = xi^2 on [0, 2]
+ * scene and a table costs nothing at run time): in t = xi^2 for xi in [0, 2]
  * (even, no log), g_1 and g_1' on [2,4], [4,8], [8,16], the pole's term
  * beyond.  About 1e-16 absolute.
  *

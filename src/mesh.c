@@ -136,8 +136,7 @@ sd_mesh *sd_mesh_alloc_panels(size_t np, const double *ua, const double *ub,
   return sd_mesh_alloc_like(NULL, np, ua, ub, order);
 }
 
-/* with a donor, its rules serve (the donor must outlive the mesh): a rule
- * with its near-field tables costs about a millisecond to build */
+/* with a donor, its rules serve (the donor must outlive the mesh) */
 sd_mesh *sd_mesh_alloc_like(const sd_mesh *donor, size_t np, const double *ua,
                             const double *ub, const int *order)
 {

@@ -6,6 +6,7 @@
  * which is exact for polynomials of degree < order.  The kernel module
  * integrates the series against singular kernels.
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <gsl/gsl_integration.h>
@@ -43,16 +44,48 @@ sd_rule *sd_rule_alloc(size_t order)
     sd_rule_free(r);
     return NULL;
   }
-  for (size_t m = 0; m < order; m++)
-    gsl_integration_glfixed_point(-1.0, 1.0, m, &r->t[m], &r->w[m], tab);
+  /* GSL's nodes, checked by Newton's method on P_n: its own computation
+   * for orders it has no table of left the weights of order 38 summing to
+   * 2 - 2e-11, of orders 41 .. 63 off by 1e-12 .. 3e-11.  A node Newton
+   * moves by more than a few ulps, or whose weight is more than 1e-14 off
+   * 2 / ((1 - t^2) P_n'(t)^2), takes Newton's pair; the others keep GSL's */
+  for (size_t m = 0; m < order; m++) {
+    double t, w, t_gsl;
+    gsl_integration_glfixed_point(-1.0, 1.0, m, &t, &w, tab);
+    t_gsl = t;
+    double dp = 1.0;
+    for (int it = 0; it < 3; it++) {
+      double p0 = 1.0, p1 = t;
+      for (size_t k = 1; k < order; k++) {
+        double p2 = ((2.0 * k + 1.0) * t * p1 - (double)k * p0) / (k + 1.0);
+        p0 = p1;
+        p1 = p2;
+      }
+      /* P_n' = n (t P_n - P_{n-1}) / (t^2 - 1); (1 - t)(1 + t) keeps the
+       * digits of 1 - t^2 near the ends */
+      dp = -(double)order * (t * p1 - p0) / ((1.0 - t) * (1.0 + t));
+      t -= p1 / dp;
+    }
+    double wn = 2.0 / ((1.0 - t) * (1.0 + t) * dp * dp);
+    if (fabs(t - t_gsl) <= 4.0 * DBL_EPSILON * fabs(t_gsl) &&
+        fabs(wn - w) <= 1e-14 * wn) {
+      r->t[m] = t_gsl;
+      r->w[m] = w;
+    } else {
+      r->t[m] = t;
+      r->w[m] = wn;
+    }
+  }
   /* barycentric weights of Gauss-Legendre nodes: (-1)^m sqrt((1 - t_m^2) w_m) */
   for (size_t m = 0; m < order; m++)
     r->bary[m] = ((m & 1) ? -1.0 : 1.0) * sqrt((1.0 - r->t[m] * r->t[m]) * r->w[m]);
-  /* the order-n Gauss rule integrates 1/(tp - t) with the error
-   * rho^-2n, rho = tp + sqrt(tp^2 - 1): below e^-40 from tp = cosh(20/n)
-   * on (16 points: 0.89 half-lengths off the panel); never nearer than
-   * one panel length (2 half-lengths), where the low orders of the far
-   * panels stop short of that (8 points: 6e-13) */
+  /* the order-n Gauss rule integrates a smooth density against 1/(tp - t)
+   * with the error rho^-2n, rho = tp + sqrt(tp^2 - 1): below e^-40 from
+   * tp = cosh(20/n) on (16 points: 0.89 half-lengths off the panel; each
+   * node's own weight, a Lagrange basis function's integral, is only good
+   * to about rho^-n, 1e-10 there); never farther than one panel length
+   * (2 half-lengths), where the low orders of the far panels stop short of
+   * e^-40 (8 points: 6e-13) */
   r->far_gap = fmin(2.0, cosh(20.0 / (double)order) - 1.0);
   for (size_t m = 0; m < order; m++) {
     sd_legendre_values(order - 1, r->t[m], P);

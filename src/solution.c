@@ -353,7 +353,7 @@ static int contact_slopes(const sd_solution *sol, double *m_wet, double *u_wet,
     return isfinite(P1) ? SD_SUCCESS : SD_ENAN;
   }
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
-  double nw = *u_wet, nd = *u_dry;
+  double nw = near ? *u_wet : 0.0, nd = near ? *u_dry : 0.0;
   int status = extreme_slope(sol, 1, m_wet, u_wet, near ? &nw : NULL);
   if (!status)
     status = extreme_slope(sol, 0, m_dry, u_dry, near ? &nd : NULL);

@@ -81,10 +81,12 @@ int main(void)
       check_close(sl, J[deg], 1e-12, 1e-13, "log y^%d at X = %.10g", deg, X);
     }
   }
-  /* near targets outside the panel, either side, at distances from 1e-12
-   * to 0.95 panel lengths (the exact moments with the Q_k off the cut:
-   * forward recurrence close, Miller's backward one farther), for low and
-   * high orders, against adaptive quadrature of the monomials */
+  /* targets outside the panel, either side, at distances from 1e-12 to
+   * 0.95 panel lengths: the exact moments with the Q_k off the cut
+   * (forward recurrence close, Miller's backward one farther) up to the
+   * rule's far_gap, the plain rule beyond it (orders 24 and 40 at 0.3 and
+   * 0.95), for low and high orders, against the exact recurrence or
+   * adaptive quadrature of the monomials */
   int orders[] = {4, 8, 24, 40};
   double dist[] = {1e-12, 1e-6, 1e-3, 0.05, 0.3, 0.95};
   for (size_t o = 0; o < sizeof orders / sizeof orders[0]; o++) {
@@ -116,6 +118,24 @@ int main(void)
       }
     sd_kernel_workspace_free(wo);
     sd_mesh_free(mo);
+  }
+  /* the rules themselves: every order integrates t^(2j) exactly for
+   * 2j < 2n, 2 / (2j + 1) (GSL's own weights of orders 38 and 41 .. 63
+   * were up to 3e-11 off; rule.c corrects them) */
+  for (int n = 2; n <= 64; n++) {
+    sd_rule *r = sd_rule_alloc((size_t)n);
+    double worst = 0.0;
+    for (int j = 0; 2 * j < 2 * n - 1; j += (n > 20 ? 3 : 1)) {
+      long double s = 0.0L;
+      for (int q = 0; q < n; q++)
+        s += (long double)r->w[q] * powl(r->t[q], 2 * j);
+      double e = fabs((double)(s - 2.0L / (2 * j + 1))) / (2.0 / (2 * j + 1));
+      if (e > worst)
+        worst = e;
+    }
+    /* (a node's rounding moves t^2j by 2j ulps of it: 1.4e-14 at 2j = 62) */
+    check_close(worst, 0.0, 0.0, 5e-14, "Gauss-Legendre order %d: t^2j exact to %.1e", n, worst);
+    sd_rule_free(r);
   }
   /* running integral Int_a^X y^m dy */
   for (double X = 0.5; X <= 1.5; X += 0.25) {

@@ -212,9 +212,11 @@ static void check_residues(void)
   for (size_t i = 0; i < sizeof xs / sizeof *xs; i++)
     check_close(sd_layer_green(xs[i]), green_residues(xs[i], NPOLES), 1e-12, 2e-16,
                 "g_1(%g) against the sum of %d residues", xs[i], NPOLES);
-  /* the decay rate, read off the function itself */
-  double rate = log(sd_layer_green(20.0) / sd_layer_green(21.0));
-  check_close(rate, y, 1e-12, 0.0, "decay rate -d ln|g_1|/dxi at xi = 20 is y0");
+  /* the decay rate, read off the function itself where the Chebyshev
+   * table (not the pole term of xi > 16) gives it: the next poles add
+   * exp(-(2.487 - 0.739) xi) < 1e-8 relative from xi = 11 on */
+  double rate = log(sd_layer_green(12.0) / sd_layer_green(13.0));
+  check_close(rate, y, 1e-8, 0.0, "decay rate -d ln|g_1|/dxi between xi = 12 and 13 (the table) is y0");
   printf("# g_1 ~ %.10f exp(-%.10f xi): the layer's Green's function decays over T/%.6f\n",
          green_residues(0.0, 1), y, y);
 }
