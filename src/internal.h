@@ -241,10 +241,16 @@ int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
  * writes x, h, h', H (NaN-free: H is 0 outside |x| <= 1 and flagged). */
 typedef struct {
   size_t n;
-  double *x, *h, *dh, *H;
+  double *x, *u, *h, *dh, *H; /* u = x - 1, the points as computed */
   int *wet; /* 1 where |x| <= 1 */
 } sd_profile;
 
+/* the points (out to far, at most 1e4, finest near x = 1 for width A and
+ * k = 3 S G / 2), wet flags and liquid arc; h, h' zero (a rigid solid's) */
+sd_profile *sd_profile_points(double A, double k, double far, double theta,
+                              double h1_value);
+/* the points of sd_profile_points with the real-space solution's h, h'
+ * (sol NULL: the rigid solid, flat) */
 sd_profile *sd_profile_alloc(const sd_solution *sol, double theta,
                              double h1_value);
 void sd_profile_free(sd_profile *prof);
@@ -277,6 +283,11 @@ int sd_fft_solve_grid_slopes(const sd_scene *scene, size_t n, double L,
  * n < 32 */
 int sd_fft_solve_scene(const sd_scene *scene, int far_field, size_t n,
                        double L, sd_result *result);
+/* The same, and with prof not NULL the profile (A > 0; SD_ENOTIMPL for
+ * A = 0): the points of sd_profile_points out to x = L, h and h' read from
+ * the grid by windowed sinc interpolation (the caller frees *prof) */
+int sd_fft_solve_scene_profile(const sd_scene *scene, int far_field, size_t n,
+                               double L, sd_result *result, sd_profile **prof);
 /* bytes this machine can give (70% of the free physical memory) */
 double sd_memory_available(void);
 /* h1(0), h1(1) and, for A = 0, the one-sided slopes at x = 1 (per unit

@@ -163,8 +163,9 @@ int sd_solve_scene(const sd_scene *scene, sd_result *result);
  * units of R): height h, slope hp = h' and, on the wet side x <= 1, the
  * liquid's surface H (NaN outside).  On SD_SUCCESS or SD_ETOL the four
  * arrays are allocated with malloc and the caller frees them (free or
- * sd_free); otherwise they are NULL and *n is 0.  The real-space method
- * only (SD_ENOTIMPL for SD_METHOD_FFT). */
+ * sd_free); otherwise they are NULL and *n is 0.  SD_METHOD_FFT gives
+ * the same points, h and h' by oscillatory quadrature of the inverse
+ * transform (the scene's automatic grid for the angles). */
 int sd_solve_profile(const sd_scene *scene, sd_result *result, size_t *n,
                      double **x, double **h, double **hp, double **H);
 /* free() of the library's C runtime, for callers without one (Python) */

@@ -47,8 +47,9 @@ int sd_set_threads(int n)
   return SD_SUCCESS;
 }
 
-/* --method fft on the automatic grid, far field subtracted */
-static int solve_fft_auto(const sd_scene *scene, sd_result *r)
+/* --method fft on the automatic grid, far field subtracted (with prof
+ * not NULL its profile too) */
+static int solve_fft_auto(const sd_scene *scene, sd_result *r, sd_profile **prof)
 {
   size_t n;
   double L;
@@ -61,7 +62,7 @@ static int solve_fft_auto(const sd_scene *scene, sd_result *r)
     r->stage = "allocation";
     return SD_ENOMEM;
   }
-  return sd_fft_solve_scene(scene, 1, n, L, r);
+  return sd_fft_solve_scene_profile(scene, 1, n, L, r, prof);
 }
 
 static int solve_any(const sd_scene *scene, sd_result *r, sd_solution **sol,
@@ -76,7 +77,7 @@ static int solve_any(const sd_scene *scene, sd_result *r, sd_solution **sol,
     snprintf(r->message, sizeof r->message,
              "--method fft keeps no solution on a mesh (a profile is written by --method bie only)");
   } else if (scene->method == SD_METHOD_FFT) {
-    st = solve_fft_auto(scene, r);
+    st = solve_fft_auto(scene, r, NULL);
   } else if (scene->fixed_volume) {
     st = sol ? sd_solve_fixed_volume_keep(scene, r, sol, mesh)
              : sd_solve_fixed_volume(scene, r);
@@ -122,18 +123,40 @@ int sd_solve_profile(const sd_scene *scene, sd_result *result, size_t *n,
 {
   *n = 0;
   *x = *h = *hp = *H = NULL;
-  sd_solution *sol;
-  sd_mesh *mesh;
-  int st = sd_solve_scene_keep(scene, result, &sol, &mesh);
-  if (st != SD_SUCCESS && st != SD_ETOL) {
+  sd_profile *p = NULL;
+  int st;
+  if (scene->method == SD_METHOD_FFT) {
+    /* the Fourier method's profile, read from its grid */
+    gsl_error_handler_t *old = sd_gsl_quiet_begin();
+    sd_result_reset(result);
+    st = sd_scene_validate(scene, result);
+    if (!st && scene->width == 0.0) {
+      st = SD_ENOTIMPL;
+      snprintf(result->message, sizeof result->message,
+               "--profile with --method fft needs --width > 0 (the slope's jump at A = 0 is not read from the grid)");
+    }
+    if (!st)
+      st = solve_fft_auto(scene, result, &p);
+    sd_result_describe(scene, st, result);
+    sd_gsl_quiet_end(old);
+    if (st != SD_SUCCESS && st != SD_ETOL) {
+      sd_profile_free(p);
+      return st;
+    }
+  } else {
+    sd_solution *sol = NULL;
+    sd_mesh *mesh = NULL;
+    st = sd_solve_scene_keep(scene, result, &sol, &mesh);
+    if (st != SD_SUCCESS && st != SD_ETOL) {
+      sd_solution_free(sol);
+      sd_mesh_free(mesh);
+      return st;
+    }
+    /* sol is NULL for the rigid solid: a flat profile (as the command line's) */
+    p = sd_profile_alloc(sol, result->theta, result->h1);
     sd_solution_free(sol);
     sd_mesh_free(mesh);
-    return st;
   }
-  /* sol is NULL for the rigid solid: a flat profile (as the command line's) */
-  sd_profile *p = sd_profile_alloc(sol, result->theta, result->h1);
-  sd_solution_free(sol);
-  sd_mesh_free(mesh);
   double *a[4] = { NULL, NULL, NULL, NULL };
   for (int k = 0; p && k < 4; k++)
     a[k] = malloc(p->n * sizeof(double));

@@ -56,6 +56,8 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_min.h>
+#include <gsl/gsl_sf_bessel.h>
+#include <gsl/gsl_sf_expint.h>
 #include "softdrop.h"
 #include "internal.h"
 
@@ -482,7 +484,7 @@ int sd_fft_solve_grid(const sd_scene *sc, size_t n, double L, int far_field,
  * the grid, which converge to the Gibbs overshoot; kept for comparison */
 static int grid_slopes(const sd_scene *sc, size_t n, double L,
                        int far_field, int grid_extrema, sd_result *r,
-                       struct grid_read *rd);
+                       struct grid_read *rd, sd_profile **prof);
 
 int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
                              int far_field, int grid_extrema, sd_result *r)
@@ -493,7 +495,7 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
   /* a layer on the grid has no algebraic far field */
   far_field = far_field && isinf(grid_thickness(sc, L));
   if (!st)
-    st = grid_slopes(sc, n, L, far_field, grid_extrema, r, NULL);
+    st = grid_slopes(sc, n, L, far_field, grid_extrema, r, NULL, NULL);
   gsl_set_error_handler(old);
   return st;
 }
@@ -501,9 +503,12 @@ int sd_fft_solve_grid_slopes(const sd_scene *sc, size_t n, double L,
 static double layer_shift(double S, double k, double A, double T, double x,
                           int slope, int *status);
 
+static int grid_profile(const sd_scene *sc, const struct grid_values *g,
+                        double theta, double h1, sd_profile **prof);
+
 static int grid_slopes(const sd_scene *sc, size_t n, double L,
                        int far_field, int grid_extrema, sd_result *r,
-                       struct grid_read *rd)
+                       struct grid_read *rd, sd_profile **prof)
 {
   double t0 = sd_clock();
   struct grid_values g = {0, 0, 0, NULL};
@@ -594,10 +599,131 @@ static int grid_slopes(const sd_scene *sc, size_t n, double L,
     r->ferr = 0.0;
     r->u_wet = r->u_dry = 0.0;
     r->seconds_assembly = r->seconds_factor = 0.0;
+    if (prof) {
+      r->stage = "profile from the grid";
+      st = grid_profile(sc, &g, r->theta, r->h1, prof);
+      if (!st)
+        r->stage = NULL;
+    }
   }
   free(g.buf);
   r->seconds = sd_clock() - t0;
   return st;
+}
+
+/* ---- the profile from the grid (A > 0).  The grid's values are those of
+ * a trigonometric polynomial, the transform's series cut at q_N = pi/dx,
+ * and it is read between the grid points by the Kaiser-windowed sinc over
+ * 2 W points, the grid extended by its symmetries (h even, h' odd about
+ * x = 0 and about x = L).  The transform above 0.85 q_N is below tol on
+ * the automatic grid (the Gaussian: A q_N = 7.4 at tol 1e-8), and the
+ * window's stop band, beta = 0.15 pi W, leaves about e^-beta of what is
+ * below it.  What is not band-limited is the Laplace pressure's step at
+ * x = 1, where h'' jumps by -c: the grid's slope there misses the
+ * series' rest beyond q_N (first order in dx, kink_rest), and the kink
+ * itself, -(c/2)|x - 1| in h' and -(c/4)(x - 1)|x - 1| in h (confined
+ * to a few dx by kink_part), is taken off the samples before the
+ * interpolation and added back after it. */
+#define SINC_W 96
+
+/* the grid value at index j of any sign: h (slope 0) or h' (slope 1) */
+static double grid_ext(const struct grid_values *g, long j, int slope)
+{
+  long half = (long)(g->n / 2), per = 2 * half;
+  double sg = 1.0;
+  j %= per;
+  if (j < 0) j += per;
+  if (j > half) { j = per - j; sg = -1.0; }
+  return slope ? sg * grid_dh(g, (size_t)j) : grid_h(g, (size_t)j);
+}
+
+/* what the grid's slope misses at x of the series beyond q_N, to leading
+ * order: the kink gives F's tail -3S sin q / (q^2 (1 + k q)), whose rest
+ * (1/pi) Int_qN^inf -q F sin(qx) dq has the non-oscillating part
+ * (3S / 2pi) [I(x - 1) - I(x + 1)], I(t) = Int_qN^inf cos(qt) / (q (1 +
+ * k q)) dq, in sine and cosine integrals; I(0) = ln(1 + 1/(k q_N)), about
+ * c dx / pi^2 (1.5e-7 at S = 1, c = 0.1, dx = 2^-16).  At the grid
+ * points beyond x = 1 it falls like 1/j^2 (the oscillating part vanishes
+ * there); the Gaussian's and the layer's tails (R = 1 at q_N T >= 4 pi)
+ * are below it. */
+static double kink_rest_i(double t, double k, double qN)
+{
+  double b = 1.0 / k, at = fabs(t);
+  if (at * qN < 1e-8)
+    return log1p(b / qN);
+  double z = (qN + b) * at;
+  return -gsl_sf_Ci(qN * at) + cos(b * at) * gsl_sf_Ci(z) - sin(b * at) * (0.5 * M_PI - gsl_sf_Si(z));
+}
+
+struct kink { double S, k, c, qN, w; };
+
+/* the kink at x = 1 of h (slope 0) or h', per unit sin(theta), confined
+ * by 1/(1 + z^8), z = (x - 1)/w, w = 16 dx: flat to O(z^8) at the kink
+ * (a Gaussian's O(z^2) left a kink of the third derivative that cost
+ * 1e-9 of h' at A = 1e-5) and without the growth far out */
+static double kink_part(const struct kink *kp, double x, int slope)
+{
+  double t = x - 1.0, z = t / kp->w, z2 = z * z, z4 = z2 * z2, e = 1.0 / (1.0 + z4 * z4);
+  return (slope ? -0.5 * kp->c * fabs(t) : -0.25 * kp->c * t * fabs(t)) * e;
+}
+
+/* a sample with the rest beyond q_N added (slopes) and the kink taken off */
+static double grid_smooth(const struct grid_values *g, const struct kink *kp, long j, int slope)
+{
+  double x = j * g->dx, v = grid_ext(g, j, slope) - kink_part(kp, x, slope);
+  if (slope)
+    v += 1.5 * kp->S / M_PI * (kink_rest_i(x - 1.0, kp->k, kp->qN) - kink_rest_i(x + 1.0, kp->k, kp->qN));
+  return v;
+}
+
+static double grid_sinc(const struct grid_values *g, const struct kink *kp, double x, int slope)
+{
+  double t = x / g->dx, beta = 0.15 * M_PI * SINC_W;
+  long j0 = (long)floor(t);
+  if (t == (double)j0)
+    return grid_smooth(g, kp, j0, slope) + kink_part(kp, x, slope);
+  double sum = 0.0, i0b = gsl_sf_bessel_I0_scaled(beta);
+  double sp = sin(M_PI * (t - j0)); /* sin(pi (t - j)) = (-1)^(j - j0) sp */
+  for (long j = j0 - SINC_W + 1; j <= j0 + SINC_W; j++) {
+    double d = t - j, z = d / SINC_W, r = sqrt(fmax(0.0, 1.0 - z * z));
+    double w = gsl_sf_bessel_I0_scaled(beta * r) * exp(beta * (r - 1.0)) / i0b;
+    double sn = ((j - j0) & 1) ? -sp : sp;
+    sum += grid_smooth(g, kp, j, slope) * w * sn / (M_PI * d);
+  }
+  return sum + kink_part(kp, x, slope);
+}
+
+/* the profile's points out to the grid's end (x <= L), h and h' read from
+ * the grid (sin(theta) times them), a thick layer's change split off the
+ * grid added by quadrature at each */
+static int grid_profile(const sd_scene *sc, const struct grid_values *g,
+                        double theta, double h1, sd_profile **prof)
+{
+  double S = sc->softness, c = sc->gamma_ratio, k = 1.5 * S / c, A = sc->width, T = sc->thickness;
+  *prof = NULL;
+  if (!(A > 0.0))
+    return SD_ENOTIMPL;
+  sd_profile *p = sd_profile_points(A, k, g->L - 1.0, theta, h1);
+  if (!p)
+    return SD_ENOMEM;
+  int st = SD_SUCCESS, split = layer_below_grid(sc, g->L);
+  double s = sin(theta);
+  struct kink kp = {S, k, c, M_PI / g->dx, 16.0 * g->dx};
+  for (size_t i = 0; i < p->n && !st; i++) {
+    double x = p->x[i], h = grid_sinc(g, &kp, x, 0), dh = grid_sinc(g, &kp, x, 1);
+    if (split) {
+      h += layer_shift(S, k, A, T, x, 0, &st);
+      dh += layer_shift(S, k, A, T, x, 1, &st);
+    }
+    p->h[i] = s * h;
+    p->dh[i] = s * dh;
+  }
+  if (st) {
+    sd_profile_free(p);
+    return st;
+  }
+  *prof = p;
+  return SD_SUCCESS;
 }
 
 /* ---- the error estimate, from sums over the fine grid's own samples at
@@ -706,11 +832,19 @@ static void estimate_sums(size_t n, double L, double S, double k, double A,
 }
 
 static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
-                     sd_result *r);
+                     sd_result *r, sd_profile **prof);
 
 int sd_fft_solve_scene(const sd_scene *sc, int far_field, size_t n, double L,
                        sd_result *r)
 {
+  return sd_fft_solve_scene_profile(sc, far_field, n, L, r, NULL);
+}
+
+int sd_fft_solve_scene_profile(const sd_scene *sc, int far_field, size_t n,
+                               double L, sd_result *r, sd_profile **prof)
+{
+  if (prof)
+    *prof = NULL;
   gsl_error_handler_t *old = gsl_set_error_handler_off();
   sd_result_reset(r);
   sd_scene s = *sc;
@@ -721,14 +855,14 @@ int sd_fft_solve_scene(const sd_scene *sc, int far_field, size_t n, double L,
   /* a layer on the grid has no algebraic far field */
   far_field = far_field && isinf(grid_thickness(sc, L));
   if (!st)
-    st = fft_scene(sc, far_field, n, L, r);
+    st = fft_scene(sc, far_field, n, L, r, prof);
   sd_result_describe(sc, st, r);
   gsl_set_error_handler(old);
   return st;
 }
 
 static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
-                     sd_result *r)
+                     sd_result *r, sd_profile **prof)
 {
   double t0 = sd_clock();
   if (sc->softness == 0.0) {
@@ -742,10 +876,12 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
     r->rcond = 1.0;
     r->u_wet = r->u_dry = 0.0;
     r->seconds = sd_clock() - t0;
+    if (prof && !(*prof = sd_profile_points(sc->width, 0.0, L - 1.0, r->theta, 0.0)))
+      return SD_ENOMEM;
     return SD_SUCCESS;
   }
   struct grid_read rd;
-  int st = grid_slopes(sc, n, L, far_field, 0, r, &rd);
+  int st = grid_slopes(sc, n, L, far_field, 0, r, &rd, prof);
   if (st)
     return st;
   double S = sc->softness, c = sc->gamma_ratio, k = 1.5 * S / c, A = sc->width;
@@ -1145,3 +1281,4 @@ int sd_fourier_point_values(const sd_scene *sc, double *h0, double *h1,
     return status;
   return isfinite(*h0) && isfinite(*h1) ? SD_SUCCESS : SD_ENAN;
 }
+

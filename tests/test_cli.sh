@@ -186,7 +186,12 @@ rc=$?
 expect_bad "largest grid that fits" --method fft --width 1e-11 --tol 1e-10
 expect_bad "whole number of points" --method fft --grid 1000 --period 3
 expect_bad "--grid N" --method fft --grid 18 --period 1
-expect_bad "--profile" --method fft --profile "$tmp/prof.txt"
+expect_bad "--profile with --method fft needs --width > 0" --method fft --width 0 --softness 1e-6 --tol 1e-4 --profile "$tmp/prof.txt"
+rm -f "$tmp/prof.txt"
+"$SOFTDROP" --method fft --softness 1e-3 --width 1e-2 --tol 1e-6 --thickness 0.1 --profile "$tmp/prof.txt" >"$tmp/f" 2>"$tmp/fe"
+rc=$?
+{ [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && grep -q "^# layer of thickness 0.1" "$tmp/prof.txt" &&
+  ok "--method fft --thickness writes the profile (exit $rc)" || bad "--method fft --profile: rc=$rc $(cat "$tmp/fe")"
 "$SOFTDROP" validate --softness 1e-3 --width 1e-2 --tol 1e-6 >"$tmp/v" 2>"$tmp/ve"
 rc=$?
 [ $rc -eq 0 ] && grep -q "agree within" "$tmp/v" && ok "validate: bie, fft and quadrature agree" ||

@@ -12,7 +12,12 @@
  *    local model h + S G T^3 h'''' = -S T^3 f'' (closed-form Green's
  *    function, Gaussian convolution by quadrature) at second order in T;
  *    h(0) -> 0 as T -> 0; the FFT against QAWF point values with the
- *    layer, within the FFT's own error estimate. */
+ *    layer, within the FFT's own error estimate;
+ *  - the Fourier method's profile (read from its grid): the half-space's
+ *    against the real-space profile at the same scene, a thin film's
+ *    against the film model at every point (second order in T), a thick
+ *    layer's (split off the grid) against the half-space's real-space
+ *    profile shifted by the thick layer's uniform shift. */
 #include <stdlib.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_errno.h>
@@ -129,8 +134,9 @@ static int fft_solve(const sd_scene *s, sd_result *r)
 struct film { double a, A, u; };
 static double film_g1(double x, double a)
 {
+  /* sign(x) times, not copysign: sin(s) < 0 beyond s = pi */
   double s = a * fabs(x);
-  return -copysign(a * a * exp(-s) * sin(s), x);
+  return (x < 0.0 ? 1.0 : -1.0) * a * a * exp(-s) * sin(s);
 }
 static double film_g2(double x, double a)
 {
@@ -239,6 +245,124 @@ static void check_h0_vanishes(void)
              "T = 0.01: |h(0)| = %.2e below 1e-4 of the half-space's %.2e and 1e-3 of h(1)", fabs(h0), fabs(rh.h0));
 }
 
+/* a profile by sd_solve_profile; its status */
+struct prof { size_t n; double *x, *h, *dh, *H; sd_result r; int st; };
+static void prof_solve(const sd_scene *s, struct prof *p)
+{
+  p->st = sd_solve_profile(s, &p->r, &p->n, &p->x, &p->h, &p->dh, &p->H);
+}
+static void prof_free(struct prof *p)
+{
+  free(p->x);
+  free(p->h);
+  free(p->dh);
+  free(p->H);
+}
+
+/* the largest differences of h and h' at the points both profiles have
+ * (the first 291 are the same: both from sd_profile_points with the same
+ * A and k), relative to b's largest |h| and |h'| over those points; shift
+ * is added to b's heights */
+static void prof_diff(const struct prof *a, const struct prof *b, double shift,
+                      double xmax, double *eh, double *es, size_t *common)
+{
+  double hm = 0.0, sm = 0.0, dh = 0.0, ds = 0.0;
+  size_t m = 0;
+  for (size_t i = 0; i < a->n && i < b->n; i++) {
+    if (a->x[i] != b->x[i] || a->x[i] > xmax)
+      continue;
+    m++;
+    hm = fmax(hm, fabs(b->h[i] + shift));
+    sm = fmax(sm, fabs(b->dh[i]));
+    dh = fmax(dh, fabs(a->h[i] - b->h[i] - shift));
+    ds = fmax(ds, fabs(a->dh[i] - b->dh[i]));
+  }
+  *eh = dh / hm;
+  *es = ds / sm;
+  *common = m;
+}
+
+static void check_profile_half_space(void)
+{
+  double S = 1e-2, c = 0.1, A = 1e-2;
+  sd_scene sf = layer_scene(S, c, A, 1e-8, INFINITY), sb = test_scene(SD_GEOMETRY_2D, S, c, A, 1e-10);
+  struct prof pf, pb;
+  prof_solve(&sf, &pf);
+  prof_solve(&sb, &pb);
+  check_true((pf.st == SD_SUCCESS || pf.st == SD_ETOL) && pb.st == SD_SUCCESS,
+             "profile, half-space S = %g: FFT status %d, real space status %d", S, pf.st, pb.st);
+  if (pf.n == 0 || pb.n == 0)
+    return;
+  double eh, es;
+  size_t m;
+  prof_diff(&pf, &pb, 0.0, INFINITY, &eh, &es, &m);
+  double allow = 1e-8 + pf.r.error_estimate + pb.r.error_estimate;
+  printf("# FFT profile against the real-space profile, S = %g, c = %g, A = %g: %zu points, h %.2e, h' %.2e (estimates %.1e, %.1e)\n",
+         S, c, A, m, eh, es, pf.r.error_estimate, pb.r.error_estimate);
+  check_true(m >= 291, "profile: %zu common points (the 291 out to x = 2)", m);
+  check_true(eh <= allow && es <= allow,
+             "FFT profile = real-space profile: h %.2e, h' %.2e of their largest, within --tol and the estimates (%.2e)",
+             eh, es, allow);
+  prof_free(&pf);
+  prof_free(&pb);
+}
+
+/* the thin film's profile: the film model at every point, error falling
+ * like T^2 (S T^3 fixed, as check_thin_film) */
+static void check_profile_thin_film(void)
+{
+  double P = 0.1, c = 0.1, G = 1.0 / c, A = 1e-2, Ts[2] = {0.025, 0.0125}, e[2], es[2];
+  for (int t = 0; t < 2; t++) {
+    sd_scene s = layer_scene(P / (Ts[t] * Ts[t] * Ts[t]), c, A, 1e-8, Ts[t]);
+    struct prof p;
+    prof_solve(&s, &p);
+    check_true(p.st == SD_SUCCESS, "thin-film profile, T = %g: status %d", Ts[t], p.st);
+    double sn = sin(p.r.theta), hm = 0.0, d = 0.0;
+    for (size_t i = 0; i < p.n; i++) {
+      double ref = film_height(P, G, A, p.x[i]);
+      hm = fmax(hm, fabs(ref));
+      d = fmax(d, fabs(p.h[i] / sn - ref));
+    }
+    e[t] = d / hm;
+    /* h(1) of the profile is the solve's */
+    size_t i1 = 0;
+    while (i1 < p.n && p.x[i1] != 1.0) i1++;
+    es[t] = i1 < p.n ? fabs(p.h[i1] - p.r.h1) / fabs(p.r.h1) : INFINITY;
+    printf("# thin-film profile, T = %g: %zu points, largest |h - film model| %.2e of the largest |h|\n", Ts[t], p.n, e[t]);
+    prof_free(&p);
+  }
+  check_true(e[0] / e[1] > 3.0 && e[0] / e[1] < 5.0,
+             "thin-film profile: the largest error falls like T^2, T = %g -> %g: ratio %.3f", Ts[0], Ts[1], e[0] / e[1]);
+  check_true(e[1] < 1e-3, "thin-film profile: within 1e-3 of the film model at T = %g (%.2e)", Ts[1], e[1]);
+  check_true(es[0] < 1e-8 && es[1] < 1e-8, "thin-film profile: h at x = 1 is the solve's h(1) (%.1e, %.1e)", es[0], es[1]);
+}
+
+/* a thick layer split off the grid (T = 1000): near the drop the
+ * half-space's real-space profile shifted by the uniform D of
+ * check_thick, the slopes the half-space's */
+static void check_profile_thick(double I)
+{
+  double S = 1e-3, c = 0.1, A = 1e-2, T = 1000.0;
+  sd_scene sf = layer_scene(S, c, A, 1e-9, T), sb = test_scene(SD_GEOMETRY_2D, S, c, A, 1e-11);
+  struct prof pf, pb;
+  prof_solve(&sf, &pf);
+  prof_solve(&sb, &pb);
+  check_true(pf.st == SD_SUCCESS && pb.st == SD_SUCCESS, "thick-layer profile: FFT status %d, real space %d", pf.st, pb.st);
+  if (pf.n == 0 || pb.n == 0)
+    return;
+  double D = 1.5 * S * (A * A + 2.0 / 3.0) * I / (M_PI * T * T) * sin(pb.r.theta), eh, es, e0, es0;
+  size_t m;
+  prof_diff(&pf, &pb, D, 2.0, &eh, &es, &m);
+  prof_diff(&pf, &pb, 0.0, 2.0, &e0, &es0, &m);
+  printf("# thick layer T = %g, profile on x <= 2 against the half-space's real-space one: h %.2e (unshifted %.2e), h' %.2e\n",
+         T, eh, e0, es);
+  check_true(eh <= 1e-4 * e0 + 1e-9, "thick layer: the profile is the half-space's shifted by D = %.3e (left %.2e, unshifted %.2e)",
+             D, eh, e0);
+  check_true(es <= 1e-9, "thick layer: slopes the half-space's (%.2e)", es);
+  prof_free(&pf);
+  prof_free(&pb);
+}
+
 /* I = Int_0^inf u (1 - R(u)) du, for the thick layer's shift */
 static double one_minus_R(double u, void *vp)
 {
@@ -250,7 +374,7 @@ static double one_minus_R(double u, void *vp)
  * D = (3 S a2 / (2 pi T^2)) I of the heights (a2 = A^2 + 2/3, for
  * T >> max(1, k)), which the rigid base takes out of the half-space's
  * logarithmic far field */
-static void check_thick(void)
+static void check_thick(double *Iout)
 {
   gsl_function F = {one_minus_R, NULL};
   gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
@@ -285,6 +409,7 @@ static void check_thick(void)
     }
   }
   printf("# I = Int u (1 - R(u)) du = %.15g\n", I);
+  *Iout = I;
 }
 
 /* the FFT against QAWF point values of the inverse transform with the
@@ -316,8 +441,12 @@ int main(void)
   gsl_set_error_handler_off();
   check_symbol();
   check_against_qawf();
-  check_thick();
+  double I;
+  check_thick(&I);
   check_thin_film();
   check_h0_vanishes();
+  check_profile_half_space();
+  check_profile_thin_film();
+  check_profile_thick(I);
   return check_summary();
 }

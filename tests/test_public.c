@@ -138,12 +138,34 @@ int main(void)
   free(hp);
   free(H);
 
+  /* the Fourier method's profile: its result sd_solve_scene's, h(0) and
+   * h(1) at the grid points x = 0 and 1 the result's; none for A = 0 */
   sd_scene f = s;
   f.method = SD_METHOD_FFT;
   f.tol = 1e-4;
+  if (f.width == 0.0)
+    f.width = 1e-2;
+  st = sd_solve_profile(&f, &r, &n, &x, &h, &hp, &H);
+  st1 = sd_solve_scene(&f, &r1);
+  check_true((st == SD_SUCCESS || st == SD_ETOL) && st == st1 && n > 100 && x && h && hp && H,
+             "a profile from the Fourier method: %s, %zu points (%s)", sd_strerror(st), n, r.message);
+  if (n > 0) {
+    check_true(r.theta == r1.theta && r.h0 == r1.h0 && r.h1 == r1.h1,
+               "fft: its result is sd_solve_scene's, to the bit (theta %.17g)", r.theta);
+    size_t i1 = n;
+    for (size_t i = 0; i < n; i++)
+      if (x[i] == 1.0) i1 = i;
+    check_true(x[0] == 0.0 && i1 < n && h[0] == r.h0 && h[i1] == r.h1,
+               "fft: h(0) and h(1) of the profile are the result's (grid points)");
+  }
+  sd_free(x);
+  free(h);
+  free(hp);
+  free(H);
+  f.width = 0.0;
   st = sd_solve_profile(&f, &r, &n, &x, &h, &hp, &H);
   check_true(st == SD_ENOTIMPL && n == 0 && !x && !h && !hp && !H && r.message[0],
-             "no profile from the Fourier method: %s (%s)", sd_strerror(st), r.message);
+             "no profile from the Fourier method at A = 0: %s (%s)", sd_strerror(st), r.message);
 
   /* a sweep: each result is that scene's, in order */
   double vals[3] = { 1e-3, 1e-1, 10.0 };

@@ -189,11 +189,17 @@ for args, call in [(["sweep", "--vary", "colour"], lambda: softdrop.sweep("colou
     check(rc == 2 and got == want, "%s: ValueError('%s')%s" % (" ".join(args), got,
           "" if got == want else " but the CLI says '%s'" % want))
 try:
-    softdrop.profile(method="fft", tol=1e-4)
+    softdrop.profile(method="fft", tol=1e-4, width=0.0)
     got = None
 except ValueError as e:
     got = str(e)
-check(got is not None and "profile" in got, "profile(method='fft') raises ValueError('%s')" % got)
+check(got is not None and "--width" in got, "profile(method='fft', width=0) raises ValueError('%s')" % got)
+# the Fourier method's profile: at x = 1 its h is the solve's h(1)
+pf = softdrop.profile(method="fft", tol=1e-6, width=1e-2, softness=1e-2)
+rf = softdrop.solve(method="fft", tol=1e-6, width=1e-2, softness=1e-2)
+i1 = int(np.argmin(abs(pf["x"] - 1.0)))
+check(pf["x"][i1] == 1.0 and abs(pf["h"][i1] - rf["h1"]) <= 1e-12 * abs(rf["h1"]),
+      "profile(method='fft'): h(1) %.12g, the solve's %.12g" % (pf["h"][i1], rf["h1"]))
 
 # a missed tolerance: a warning with the CLI's text, and the CLI's numbers
 hard = {"method": "fft", "tol": 1e-4, "width": 0.05}  # the grid for 1e-4 gives 1.4e-4

@@ -27,9 +27,14 @@ static int cmd_solve(int argc, char **argv, int first)
   cli_outfile of;
   memset(&of, 0, sizeof of);
   of.fd = -1;
+  if (o.profile && o.scene.method == SD_METHOD_FFT && o.scene.width == 0.0) {
+    fprintf(stderr, "softdrop: --profile with --method fft needs --width > 0 (the slope's jump at A = 0 is not read from the grid; --method bie writes it)\n");
+    return EXIT_INPUT;
+  }
   /* the profile's file is created before the solve, so that a bad path
    * costs nothing */
-  if (o.profile && o.scene.method != SD_METHOD_FFT &&
+  sd_profile *p = NULL;
+  if (o.profile &&
       cli_outfile_open(&of, "--profile", o.profile, msg, sizeof msg)) {
     fprintf(stderr, "softdrop: %s\n", msg);
     return EXIT_INPUT;
@@ -37,15 +42,13 @@ static int cmd_solve(int argc, char **argv, int first)
   if (o.scene.method == SD_METHOD_FFT) {
     size_t n;
     double L;
-    if (o.profile) {
-      fprintf(stderr, "softdrop: --profile is written by --method bie only\n");
-      return EXIT_INPUT;
-    }
     if (cli_fft_grid(&o, &n, &L, msg, sizeof msg)) {
       fprintf(stderr, "softdrop: %s\n", msg);
+      cli_outfile_discard(&of);
       return EXIT_INPUT;
     }
-    status = sd_fft_solve_scene(&o.scene, strcmp(o.fft_far_field, "none") != 0, n, L, &r);
+    status = sd_fft_solve_scene_profile(&o.scene, strcmp(o.fft_far_field, "none") != 0, n, L, &r,
+                                        o.profile ? &p : NULL);
   } else {
     if (o.scene.fixed_volume) {
       status = sd_solve_fixed_volume_keep(&o.scene, &r, &sol, &mesh);
@@ -70,8 +73,10 @@ static int cmd_solve(int argc, char **argv, int first)
   }
   int rc = EXIT_OK;
   if (o.profile) {
-    /* sol is NULL for the rigid solid: a flat profile */
-    sd_profile *p = sd_profile_alloc(sol, r.theta, r.h1);
+    /* sol is NULL for the rigid solid: a flat profile; the Fourier
+     * method's came with its solve */
+    if (o.scene.method != SD_METHOD_FFT)
+      p = sd_profile_alloc(sol, r.theta, r.h1);
     if (!p) {
       cli_outfile_discard(&of);
       fprintf(stderr, "softdrop: --profile: out of memory\n");

@@ -482,6 +482,10 @@ int cli_write_profile(cli_outfile *of, const cli_options *o, const sd_result *r,
           s->young_deg != 90.0 ? ", young" : "", s->nonlinear ? ", nonlinear" : "");
   if (s->young_deg != 90.0)
     fprintf(f, "# young %.17g deg\n", s->young_deg);
+  if (isfinite(s->thickness))
+    fprintf(f, "# layer of thickness %.17g on a rigid base\n", s->thickness);
+  if (s->method == SD_METHOD_FFT)
+    fprintf(f, "# method fft: h, h' read from the grid (windowed sinc), out to its half-period\n");
   if (s->fixed_volume)
     fprintf(f, "# fixed volume: R/R0 = %.17g; softness and width above are per R0, lengths below in units of R\n",
             r->R_over_R0);
