@@ -14,6 +14,21 @@
  * (QAGIU) and cos / sin parts of frequency 1 or 2 (QAWF).  At r = 1 the
  * Fourier integral of h1' gives the mean of the two one-sided slopes when
  * A = 0; the jump is -1/G exactly (G r h1' = Q - F, F jumps by 1).
+ *
+ * A layer of thickness T on a rigid base (scene thickness finite,
+ * doc/model.md): the symbol 3/(2k) times R(kT) (sd_layer_factor), so
+ * that 3 S / (2 + 3 S G k) becomes 3 S R / (2 + 3 S R G k), S R in the
+ * place of S (R = 1 exactly for the half-space: its numbers to the bit).
+ * What the half-space's treatment rests on still holds: R -> 1
+ * exponentially at large k (the Hankel-asymptotic tail, QAWF, the
+ * Gaussian's pieces), and near k = 0 the response R ~ (2/3)(kT)^3 only
+ * makes the integrand smaller.  The tail's pieces run out to 40/T as
+ * well as 40/A (R - 1 below 1e-30 beyond), so that no rule on a mapped
+ * infinite range has to find the layer's scale; the lens's split holds
+ * for every R (1/(G k) - 2/(G k (2 + 3 S R G k)) is the response), and
+ * is taken where the film is soft at the drop's scale, 3 S G R(T) / 2 >= 1;
+ * the absolute tolerances scale with the heights, S min(1, R(T / l)),
+ * l = min(1, (S G T^3)^(1/4)) (hk_scene).
  */
 #include <complex.h>
 #include <math.h>
@@ -31,11 +46,12 @@
 typedef struct { double c; int gauss, power, n1, n2; } term;
 
 typedef struct {
-  double S, G, A;
+  double S, G, A, T; /* T: the layer's thickness, INFINITY for the half-space */
   const term *t;
   int nt;
   int part;    /* tail: 0 non-oscillatory, 1 cosine, 2 sine */
-  int squared; /* the response squared (elastic energy) */
+  int squared; /* the response squared: 1 the elastic energy, 2 the
+                * solid's (times R once more: |h'|^2 has R^2, F_el R) */
   int soft;    /* the elastic correction to the lens only (see soft_lens) */
   int outer;   /* soft, small k: the terms are ft(k) times 1, J0(k) or -k J1(k) */
   double scale; /* of the integral, for the absolute tolerances */
@@ -50,10 +66,13 @@ typedef struct {
  * 2 J1/k ~ -k^2/8 cancels, so there it comes from its series. */
 static double amplitude(const hk *h, const term *t, double k)
 {
-  double a = h->soft ? -t->c * 2.0 / (h->G * k * (2.0 + 3.0 * h->S * h->G * k))
-                     : t->c * 3.0 * h->S / (2.0 + 3.0 * h->S * h->G * k);
+  double R = sd_layer_factor(k, h->T), SR = h->S * R;
+  double a = h->soft ? -t->c * 2.0 / (h->G * k * (2.0 + 3.0 * SR * h->G * k))
+                     : t->c * 3.0 * SR / (2.0 + 3.0 * SR * h->G * k);
   if (h->squared)
-    a *= 2.0 / (2.0 + 3.0 * h->S * h->G * k);
+    a *= 2.0 / (2.0 + 3.0 * SR * h->G * k);
+  if (h->squared == 2)
+    a *= R;
   if (t->gauss)
     a *= exp(-0.5 * t->gauss * h->A * h->A * k * k);
   if (t->power == 1) a *= k;
@@ -167,6 +186,8 @@ static int integrate(hk *h, int omega, double *value)
    * the steady part, QAWO for the oscillating ones), so that no adaptive
    * rule has to find the cut-off on a mapped infinite range */
   double a = K0, K1 = h->A > 0.0 ? 40.0 / h->A : K0;
+  if (isfinite(h->T) && 40.0 / h->T > K1)
+    K1 = 40.0 / h->T;
   for (double b; a < K1; a = b) {
     b = fmin(4.0 * a, K1);
     h->part = 0;
@@ -210,10 +231,19 @@ static int hk_scene(const sd_scene *scene, int squared, hk *h)
   sd_scene_tensions(scene, &G_wet, &G_dry);
   if (G_wet != G_dry || scene->softness <= 0.0)
     return SD_EINVAL;
-  *h = (hk){scene->softness, G_wet, scene->width, NULL, 0, 0, squared, 0, 0, scene->softness};
-  if (!squared && 1.5 * scene->softness * G_wet >= 1.0) {
+  double T = scene->thickness, RT = sd_layer_factor(1.0, T);
+  if (!(T > 0.0))
+    return SD_EINVAL;
+  /* the heights' scale: S, or on a thin layer S R(T / l), l the smaller
+   * of 1 and the film's length (S G T^3)^(1/4) (S R(T) alone was below a
+   * film's heights by 1e2 at S = 1, T = 0.03, and its tolerances out of
+   * reach) */
+  double lT = pow(scene->softness * G_wet * T * T * T, 0.25);
+  double hs = scene->softness * fmin(1.0, sd_layer_factor(1.0 / fmin(1.0, lT), T));
+  *h = (hk){scene->softness, G_wet, scene->width, T, NULL, 0, 0, squared, 0, 0, hs};
+  if (!squared && 1.5 * scene->softness * G_wet * RT >= 1.0) {
     h->soft = 1;
-    h->scale = 1.0 / (1.5 * scene->softness * G_wet * G_wet);
+    h->scale = 1.0 / (1.5 * scene->softness * G_wet * G_wet * RT);
   }
   return SD_SUCCESS;
 }
@@ -295,6 +325,8 @@ int sd_hankel_energies(const sd_scene *scene, double *F_el1, double *F_S1)
   hk h;
   if (hk_scene(scene, 1, &h))
     return SD_EINVAL;
+  /* F_S's integrand has R^2, F_el's R (Parseval: |H|^2 k^3 and
+   * |H|^2 k / (S K_T), H the transform of h) */
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
   int g = scene->width > 0.0;
   /* ft^2 = e^2 J0^2 - 4 e J0 J1 / k + 4 J1^2 / k^2, and k ft^2 */
@@ -305,6 +337,7 @@ int sd_hankel_energies(const sd_scene *scene, double *F_el1, double *F_S1)
   h.nt = 3;
   int status = integrate(&h, 2, &ve), st;
   h.t = ts;
+  h.squared = 2;
   if ((st = integrate(&h, 2, &vs)))
     status = st;
   *F_el1 = M_PI * ve;

@@ -298,7 +298,9 @@ int sd_fourier_point_values(const sd_scene *scene, double *h0, double *h1,
 /* ---- hankel: the axisymmetric reference (hankel.c).  h1(0), h1(1) and,
  * for A = 0, the one-sided slopes at r = 1 (per unit sin theta; for A > 0
  * both are h1'(1)), by oscillatory quadrature of the Hankel transform;
- * equal solid tensions only (SD_EINVAL otherwise) */
+ * equal solid tensions only (SD_EINVAL otherwise).  A finite scene
+ * thickness gives the layer on a rigid base (the symbol times R(kT); not
+ * reachable from the command line yet), INFINITY the half-space */
 int sd_hankel_point_values(const sd_scene *scene, double *h0, double *h1,
                            double *m_wet, double *m_dry);
 /* F_el and the quadratic (small-slope) F_S of the axisymmetric drop per unit

@@ -17,10 +17,15 @@
  *    against the real-space profile at the same scene, a thin film's
  *    against the film model at every point (second order in T), a thick
  *    layer's (split off the grid) against the half-space's real-space
- *    profile shifted by the thick layer's uniform shift. */
+ *    profile shifted by the thick layer's uniform shift;
+ *  - the axisymmetric reference with the layer (hankel.c): thick layers
+ *    against the half-space plus the uniform shift derived for the Hankel
+ *    transform, thin films against the film model's own Hankel transform
+ *    by direct quadrature (second order in T), h(0) -> 0 as T -> 0. */
 #include <stdlib.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_sf_bessel.h>
 #include "softdrop.h"
 #include "internal.h"
 #include "check.h"
@@ -436,6 +441,147 @@ static void check_against_qawf(void)
   }
 }
 
+/* ---- the axisymmetric reference with the layer (hankel.c) */
+
+static sd_scene axi_scene(double S, double c, double A, double T)
+{
+  sd_scene s = test_scene(SD_GEOMETRY_2D, S, c, A, 1e-8);
+  s.geometry = SD_GEOMETRY_AXI;
+  s.thickness = T;
+  return s;
+}
+
+/* J = Int_0^inf u^2 (1 - R(u)) du, for the axisymmetric thick layer's shift */
+static double u2_one_minus_R(double u, void *vp)
+{
+  (void)vp;
+  return u * u * (1.0 - sd_layer_symbol(u));
+}
+
+/* T -> inf: the half-space's numbers.  For T >> max(1, k) the layer
+ * changes the response only where k T is a few units (k << 1), where
+ * 3 S R / (2 + 3 S R G k) - 3 S / (2 + 3 S G k) = (3 S / 2) (R - 1)
+ * (1 + O(k)) and the traction's transform is ft = e J0 - 2 J1/k =
+ * -(1/8 + A^2/2) k^2 + O(k^4), J0(k r) = 1 + O(k^2): a uniform shift of
+ * the heights, D = (3 S / 2) (1/8 + A^2/2) J / T^3 (the 2D shift's T^-2
+ * becomes T^-3: the Hankel measure k dk against dq), and the slopes the
+ * half-space's to O(D / T^2) */
+static void check_hankel_thick(void)
+{
+  gsl_function F = {u2_one_minus_R, NULL};
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+  double J = 0.0, e = 0.0;
+  gsl_integration_qag(&F, 0.0, 60.0, 0.0, 1e-13, 200, GSL_INTEG_GAUSS61, w, &J, &e);
+  gsl_integration_workspace_free(w);
+  printf("# J = Int u^2 (1 - R(u)) du = %.15g\n", J);
+  double S = 1e-3, c = 0.1, A = 1e-2;
+  sd_scene sh = axi_scene(S, c, A, INFINITY);
+  double h0, h1, mw, md, F1, FS1;
+  int st = sd_hankel_point_values(&sh, &h0, &h1, &mw, &md);
+  int ste = sd_hankel_energies(&sh, &F1, &FS1);
+  check_true(st == SD_SUCCESS && ste == SD_SUCCESS, "Hankel, half-space S = %g: status %d, %d", S, st, ste);
+  double Ts[3] = {100.0, 300.0, 1000.0};
+  for (int i = 0; i < 3; i++) {
+    sd_scene s = axi_scene(S, c, A, Ts[i]);
+    double g0, g1, gw, gd, G1, GS1;
+    int sl = sd_hankel_point_values(&s, &g0, &g1, &gw, &gd);
+    int sle = sd_hankel_energies(&s, &G1, &GS1);
+    check_true(sl == SD_SUCCESS && sle == SD_SUCCESS, "Hankel, T = %g: status %d, %d", Ts[i], sl, sle);
+    double D = 1.5 * S * (0.125 + 0.5 * A * A) * J / (Ts[i] * Ts[i] * Ts[i]);
+    printf("# Hankel T = %g: h(0) - half-space %.6e, h(1) - half-space %.6e, shift D %.6e (of h(1) %.2e)\n",
+           Ts[i], g0 - h0, g1 - h1, D, D / fabs(h1));
+    check_close(g0 - h0, D, 0.01, 1e-17, "Hankel T = %g: h(0) - h(0) of the half-space against the shift", Ts[i]);
+    check_close(g1 - h1, D, 0.01, 1e-17, "Hankel T = %g: h(1) - h(1) of the half-space against the shift", Ts[i]);
+    check_close(gw, mw, 1e-9, 0.0, "Hankel T = %g: the slope at r = 1 the half-space's", Ts[i]);
+    check_close(G1, F1, 1e-6, 0.0, "Hankel T = %g: F_el the half-space's", Ts[i]);
+    check_close(GS1, FS1, 1e-6, 0.0, "Hankel T = %g: F_S the half-space's", Ts[i]);
+    if (i == 2)
+      check_true(fabs(g0 - h0 - D) <= 1e-10 * fabs(h0) && fabs(g1 - h1 - D) <= 1e-10 * fabs(h1),
+                 "Hankel T = 1e3: the half-space's heights plus D to 1e-10 relative (%.1e, %.1e)",
+                 fabs(g0 - h0 - D) / fabs(h0), fabs(g1 - h1 - D) / fabs(h1));
+  }
+}
+
+/* the axisymmetric thin-film model h + S G T^3 lap^2 h = -S T^3 lap f, by
+ * its own Hankel transform: h(r) = P Int_0^inf k^3 ft(k) J0(k r) / (1 +
+ * P G k^4) dk, P = S T^3, ft = e J0(k) - 2 J1(k)/k, by QAG period by
+ * period out to 1400 pi, the mean of the sums to 1400 pi and 1400.5 pi
+ * (the rest falls like k^-2.5 at r = 0, oscillating) */
+struct filmax { double P, G, A, r; };
+static double filmax_f(double k, void *vp)
+{
+  struct filmax *f = vp;
+  double ft = exp(-0.5 * f->A * f->A * k * k) * gsl_sf_bessel_J0(k) - 2.0 * gsl_sf_bessel_J1(k) / k;
+  if (k < 1e-3) /* ft's cancellation: -(1/8 + A^2/2) k^2 */
+    ft = -(0.125 + 0.5 * f->A * f->A) * k * k;
+  return f->P * k * k * k * ft * gsl_sf_bessel_J0(k * f->r) / (1.0 + f->P * f->G * k * k * k * k);
+}
+static double filmax_height(double P, double G, double A, double r)
+{
+  struct filmax f = {P, G, A, r};
+  gsl_function F = {filmax_f, &f};
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+  double sum = 0.0, half = 0.0, v, e;
+  for (int n = 0; n < 1400; n++) {
+    gsl_integration_qag(&F, n * M_PI, (n + 1) * M_PI, 1e-18, 1e-13, 200, GSL_INTEG_GAUSS61, w, &v, &e);
+    sum += v;
+  }
+  gsl_integration_qag(&F, 1400.0 * M_PI, 1400.5 * M_PI, 1e-18, 1e-13, 200, GSL_INTEG_GAUSS61, w, &half, &e);
+  gsl_integration_workspace_free(w);
+  return sum + 0.5 * half;
+}
+
+static void check_hankel_thin_film(void)
+{
+  double P = 0.1, c = 0.1, G = 1.0 / c, A = 1e-2;
+  double ref0 = filmax_height(P, G, A, 0.0), ref1 = filmax_height(P, G, A, 1.0);
+  double hm = fmax(fabs(ref0), fabs(ref1));
+  printf("# axisymmetric thin-film model, S T^3 = %g, c = %g, A = %g: h(0) = %.12g, h(1) = %.12g\n", P, c, A, ref0, ref1);
+  double Ts[4] = {0.1, 0.05, 0.025, 0.0125}, e0[4], e1[4];
+  int ok = 1;
+  for (int i = 0; i < 4; i++) {
+    sd_scene s = axi_scene(P / (Ts[i] * Ts[i] * Ts[i]), c, A, Ts[i]);
+    double h0, h1, mw, md;
+    int st = sd_hankel_point_values(&s, &h0, &h1, &mw, &md);
+    ok = ok && st == SD_SUCCESS;
+    e0[i] = fabs(h0 - ref0) / hm;
+    e1[i] = fabs(h1 - ref1) / hm;
+    printf("# Hankel T = %g, S = %g: h(0) %.12g, h(1) %.12g; relative to the film model %.2e, %.2e\n",
+           Ts[i], s.softness, h0, h1, e0[i], e1[i]);
+  }
+  check_true(ok, "axisymmetric thin film: the four Hankel point values succeed");
+  for (int i = 1; i < 4; i++) {
+    check_true(e0[i - 1] / e0[i] > 3.0 && e0[i - 1] / e0[i] < 5.0,
+               "Hankel thin film h(0): error falls like T^2, T = %g -> %g: ratio %.3f", Ts[i - 1], Ts[i], e0[i - 1] / e0[i]);
+    check_true(e1[i - 1] / e1[i] > 3.0 && e1[i - 1] / e1[i] < 5.0,
+               "Hankel thin film h(1): error falls like T^2, T = %g -> %g: ratio %.3f", Ts[i - 1], Ts[i], e1[i - 1] / e1[i]);
+  }
+  check_true(e0[3] < 1e-3 && e1[3] < 1e-3, "Hankel thin film: at T = %g within 1e-3 of the film model (%.2e, %.2e)",
+             Ts[3], e0[3], e1[3]);
+}
+
+/* h(0) -> 0 as T -> 0 at fixed S (axisymmetric) */
+static void check_hankel_h0_vanishes(void)
+{
+  double prev = INFINITY, Ts[4] = {1.0, 0.1, 0.03, 0.01}, hh0, hh1, mw, md, h0 = 0.0, h1 = 0.0;
+  int mono = 1, ok = 1;
+  sd_scene sh = axi_scene(1.0, 0.1, 1e-2, INFINITY);
+  ok = sd_hankel_point_values(&sh, &hh0, &hh1, &mw, &md) == SD_SUCCESS;
+  for (int i = 0; i < 4; i++) {
+    sd_scene s = axi_scene(1.0, 0.1, 1e-2, Ts[i]);
+    int st = sd_hankel_point_values(&s, &h0, &h1, &mw, &md);
+    ok = ok && st == SD_SUCCESS;
+    printf("# Hankel S = 1: T = %g, h(0) = %.6e, h(1) = %.6e, slope at r = 1 %.6e\n", Ts[i], h0, h1, mw);
+    if (!(fabs(h0) < prev)) mono = 0;
+    prev = fabs(h0);
+  }
+  check_true(ok, "Hankel S = 1, T = 1 .. 0.01 and the half-space: status success");
+  check_true(mono, "Hankel: |h(0)| falls as T falls (S = 1, T = 1 .. 0.01; half-space %.4e)", hh0);
+  check_true(fabs(h0) < 1e-4 * fabs(hh0) && fabs(h0) < 1e-3 * fabs(h1),
+             "Hankel T = 0.01: |h(0)| = %.2e below 1e-4 of the half-space's %.2e and 1e-3 of h(1) %.2e",
+             fabs(h0), fabs(hh0), fabs(h1));
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -448,5 +594,8 @@ int main(void)
   check_profile_half_space();
   check_profile_thin_film();
   check_profile_thick(I);
+  check_hankel_thick();
+  check_hankel_thin_film();
+  check_hankel_h0_vanishes();
   return check_summary();
 }
