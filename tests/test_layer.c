@@ -178,6 +178,21 @@ static double film_height(double P, double G, double A, double x)
                (film_g1(x + 1.0, a) - film_g1(x - 1.0, a)));
 }
 
+/* the thin-film limit's order: the errors e0, e1 of h(0), h(1) at the
+ * four halvings Ts fall like T^2 (ratios 3 .. 5), and below 1e-3 at the
+ * last */
+static void check_film_order(const char *what, const double *Ts, const double *e0, const double *e1)
+{
+  for (int i = 1; i < 4; i++) {
+    check_true(e0[i - 1] / e0[i] > 3.0 && e0[i - 1] / e0[i] < 5.0,
+               "%s h(0): error falls like T^2, T = %g -> %g: ratio %.3f", what, Ts[i - 1], Ts[i], e0[i - 1] / e0[i]);
+    check_true(e1[i - 1] / e1[i] > 3.0 && e1[i - 1] / e1[i] < 5.0,
+               "%s h(1): error falls like T^2, T = %g -> %g: ratio %.3f", what, Ts[i - 1], Ts[i], e1[i - 1] / e1[i]);
+  }
+  check_true(e0[3] < 1e-3 && e1[3] < 1e-3, "%s: at T = %g within 1e-3 of the film model (%.2e, %.2e)",
+             what, Ts[3], e0[3], e1[3]);
+}
+
 static void check_thin_film(void)
 {
   /* S T^3 = P fixed, l_T = (P G)^(1/4) = 1 */
@@ -202,14 +217,7 @@ static void check_thin_film(void)
            Ts[i], s.softness, r.h0 / sn, r.h1 / sn, r.theta * 180.0 / M_PI, e0[i], e1[i], r.error_estimate);
   }
   check_true(ok, "thin film: the four FFT solves reach --tol 1e-8");
-  for (int i = 1; i < 4; i++) {
-    check_true(e0[i - 1] / e0[i] > 3.0 && e0[i - 1] / e0[i] < 5.0,
-               "thin film h(0): error falls like T^2, T = %g -> %g: ratio %.3f", Ts[i - 1], Ts[i], e0[i - 1] / e0[i]);
-    check_true(e1[i - 1] / e1[i] > 3.0 && e1[i - 1] / e1[i] < 5.0,
-               "thin film h(1): error falls like T^2, T = %g -> %g: ratio %.3f", Ts[i - 1], Ts[i], e1[i - 1] / e1[i]);
-  }
-  check_true(e0[3] < 1e-3 && e1[3] < 1e-3, "thin film: at T = %g the FFT is within 1e-3 of the film model (%.2e, %.2e)",
-             Ts[3], e0[3], e1[3]);
+  check_film_order("thin film (FFT)", Ts, e0, e1);
   /* the angles converge at the same rate: successive differences fall by 4 */
   double *ang[3] = {th, tsl, tsv};
   const char *nm[3] = {"theta", "theta_sl", "theta_sv"};
@@ -550,14 +558,7 @@ static void check_hankel_thin_film(void)
            Ts[i], s.softness, h0, h1, e0[i], e1[i]);
   }
   check_true(ok, "axisymmetric thin film: the four Hankel point values succeed");
-  for (int i = 1; i < 4; i++) {
-    check_true(e0[i - 1] / e0[i] > 3.0 && e0[i - 1] / e0[i] < 5.0,
-               "Hankel thin film h(0): error falls like T^2, T = %g -> %g: ratio %.3f", Ts[i - 1], Ts[i], e0[i - 1] / e0[i]);
-    check_true(e1[i - 1] / e1[i] > 3.0 && e1[i - 1] / e1[i] < 5.0,
-               "Hankel thin film h(1): error falls like T^2, T = %g -> %g: ratio %.3f", Ts[i - 1], Ts[i], e1[i - 1] / e1[i]);
-  }
-  check_true(e0[3] < 1e-3 && e1[3] < 1e-3, "Hankel thin film: at T = %g within 1e-3 of the film model (%.2e, %.2e)",
-             Ts[3], e0[3], e1[3]);
+  check_film_order("Hankel thin film", Ts, e0, e1);
 }
 
 /* h(0) -> 0 as T -> 0 at fixed S (axisymmetric) */
