@@ -1,7 +1,9 @@
 # figures.gp: draws the figures from the tables written by figures.sh
 # sweep table columns: 2 softness, 10 theta, 11 theta_sl, 12 theta_sv,
 # 13 theta_s (180 - theta_s = theta_sl + theta_sv), 14 epsilon, 16 h1,
-# 29-32 dF_el dF_S dF_gamma dF_total (with --fixed-volume)
+# 29-32 dF_el dF_S dF_gamma dF_total (with --fixed-volume); a table with
+# a finite thickness has it as column 10, the rest one column on (films.tsv:
+# 10 thickness, 12 theta_sl, 13 theta_sv, 17 h1)
 set terminal pngcairo size 1000,700 font ",11" noenhanced
 set datafile separator "\t"
 set datafile missing "-"
@@ -71,3 +73,40 @@ set key outside right
 Y = "60 90 120"
 plot for [i=1:3] sprintf("%s/young%s.tsv", dir, word(Y, i)) using 2:10 skip 1 with lines lw 2 lc i title sprintf("theta_Y = %s, linear", word(Y, i)), \
      for [i=1:3] sprintf("%s/young%s_nl.tsv", dir, word(Y, i)) using 2:10 skip 1 with points pt 7 ps 0.8 lc i title sprintf("theta_Y = %s, nonlinear", word(Y, i))
+
+# finite layers: theta_SL, theta_SV and h(1) against T (S = 1, c = 0.1,
+# A = 1e-3, --method fft), the half-space's values as lines, and the ridge
+# h/h(1) near the contact line for three thicknesses and the half-space
+set output dir."/films.png"
+set terminal pngcairo size 1000,1050 font ",11" noenhanced
+stats dir."/films_half.tsv" using 11 skip 1 nooutput name "SL"
+stats dir."/films_half.tsv" using 12 skip 1 nooutput name "SV"
+stats dir."/films_half.tsv" using 16 skip 1 nooutput name "H1"
+set multiplot layout 3,1 title "Finite layer on a rigid base: S = 1, c = 0.1, A = 1e-3 (Fourier method, --tol 3e-7)"
+unset title
+set key inside
+set logscale x; set format x "1e%T"; unset logscale y; set format y "%g"
+set xrange [1e-4:1e2]; set yrange [0:6.5]
+set xlabel "layer thickness T / R"; set ylabel "degrees"
+set key center right
+plot dir."/films.tsv" using 10:12 skip 1 with linespoints pt 7 ps 0.7 lc 1 title "theta_SL (wet side)", \
+     dir."/films.tsv" using 10:13 skip 1 with linespoints pt 5 ps 0.7 lc 2 title "theta_SV (dry side)", \
+     SL_max with lines dt 2 lw 2 lc 1 title sprintf("theta_SL, half-space (%.4f)", SL_max), \
+     SV_max with lines dt 2 lw 2 lc 2 title sprintf("theta_SV, half-space (%.4f)", SV_max)
+set logscale y; set format y "1e%T"; set ylabel "h(1) / R"; set autoscale y
+set key bottom right
+plot dir."/films.tsv" using 10:17 skip 1 with linespoints pt 7 ps 0.7 lc 3 title "h(1), contact-line elevation", \
+     H1_max with lines dt 2 lw 2 lc 3 title sprintf("h(1), half-space (%.3e)", H1_max)
+unset logscale; set format x "%g"; set format y "%g"
+set xrange [0.9:1.2]; set yrange [-0.6:1.1]
+set xlabel "x / R"; set ylabel "h(x) / h(1)"
+set key top right
+TT = "1e-3 1e-2 1e-1"
+# h(1) of each profile: its row at x = 1
+do for [i=1:3] {
+  stats sprintf("%s/films_T%s.prof", dir, word(TT, i)) using ($1 == 1.0 ? $2 : 1/0) nooutput name sprintf("R%d", i)
+}
+H1_of(i) = i == 1 ? R1_max : (i == 2 ? R2_max : R3_max)
+plot for [i=1:3] sprintf("%s/films_T%s.prof", dir, word(TT, i)) using 1:($2/H1_of(i)) with lines lw 2 lc i title sprintf("ridge, T = %s", word(TT, i)), \
+     dir."/films_half.prof" using 1:($2/H1_max) with lines lw 2 lc 4 dt 2 title "ridge, half-space"
+unset multiplot

@@ -31,7 +31,17 @@ for Y in 60 90 120; do
   sweep --scene "$src/young.scene" --young $Y --from 1e-6 --to 1e4 --points 21 --output "$out/young$Y.tsv"
   sweep --scene "$src/young.scene" --young $Y --nonlinear --from 1e-6 --to 1e4 --points 11 --output "$out/young${Y}_nl.tsv"
 done
+# finite layers (Fourier method): the sweep over T, the half-space's one
+# row (a one-point sweep at the scene's own softness), the ridge's profiles
+sweep --scene "$src/films.scene" --vary thickness --from 1e-4 --to 1e2 --points 25 --output "$out/films.tsv"
+sweep --scene "$src/films.scene" --vary softness --from 1 --points 1 --output "$out/films_half.tsv"
+for T in 1e-3 1e-2 1e-1; do
+  "$sd" solve --scene "$src/films.scene" --thickness $T --profile "$out/films_T$T.prof" >/dev/null
+done
+"$sd" solve --scene "$src/films.scene" --profile "$out/films_half.prof" >/dev/null
 gnuplot -e "dir='$out'" "$src/figures.gp"
 rows=$(cat "$out"/fig3*.tsv "$out"/fig4*.tsv "$out"/young*.tsv | grep -c -v '^geometry' || true)
 missed=$(cat "$out"/fig3*.tsv "$out"/fig4*.tsv "$out"/young*.tsv | grep -c "$(printf '\t')tol$" || true)
-echo "make figures: wrote $out/fig2.png fig3.png fig4a.png fig4b.png young.png ($missed of $rows rows with status tol: soft-end heights, see $out/sweeps.log)"
+frows=$(cat "$out"/films*.tsv | grep -c -v '^geometry' || true)
+fok=$(cat "$out"/films*.tsv | grep -c "$(printf '\t')ok$" || true)
+echo "make figures: wrote $out/fig2.png fig3.png fig4a.png fig4b.png young.png films.png ($missed of $rows rows with status tol: soft-end heights, see $out/sweeps.log; films: $fok of $frows rows ok)"
