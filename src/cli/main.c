@@ -9,6 +9,8 @@
 #include <unistd.h>
 #include <sys/resource.h>
 #include <malloc.h>
+#include <stdint.h>
+#include <sys/mman.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
@@ -146,6 +148,20 @@ static void keep_freed_memory(void)
     return;
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  /* and the heap's first 48 MB in transparent huge pages where the system
+   * gives them on request (Debian's default, "madvise"): a solve's
+   * matrices are then faulted in 2 MB at a time, not 4 kB (one scene at
+   * S = 1e-3: 62 -> 48 ms whole process; nothing is touched here, the
+   * block is freed and stays at the top of the heap) */
+  size_t len = (size_t)48 << 20, huge = (size_t)2 << 20;
+  char *p = malloc(len);
+  if (p) {
+    uintptr_t a = ((uintptr_t)p + huge - 1) & ~(uintptr_t)(huge - 1);
+    size_t n = (len - (size_t)(a - (uintptr_t)p)) & ~(huge - 1);
+    if (n > 0)
+      madvise((void *)a, n, MADV_HUGEPAGE);
+    free(p);
+  }
 }
 
 /* a full disk or a closed pipe must not pass for success */
