@@ -288,12 +288,19 @@ static int entry_is(const cache_entry *e, int axi, const sd_mesh *m)
   return 1;
 }
 
+/* the k of the rows' unit kernel part: k / pi multiplies the 2D kernel,
+ * G S = k / 1.5 the axisymmetric one */
+static double kernel_unit(int axi)
+{
+  return axi ? 1.5 : M_PI;
+}
+
 /* R + s K into Amat, s per row from the side of its node */
 static void rows_from_parts(const cache_entry *e, const sd_assembly_ctx *ctx,
                             const sd_mesh *m, double *Amat)
 {
   size_t N = m->n;
-  double unit = ctx->axi ? 1.5 : M_PI;
+  double unit = kernel_unit(ctx->axi);
   for (size_t i = 0; i < N; i++) {
     double s = (m->u[i] < 0.0 ? ctx->k_wet : ctx->k_dry) / unit;
     const double *r = e->R + i * N, *k = e->K + i * N;
@@ -336,7 +343,7 @@ int sd_assemble_mesh_cached(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
     entry_clear(e); /* no room to keep it: assembled as without a cache */
     return sd_assemble_mesh(ctx, mesh, Amat, NULL);
   }
-  double unit = axi ? 1.5 : M_PI;
+  double unit = kernel_unit(axi);
   int status = sd_assemble_rows(mesh, axi, unit, unit, ctx->width, ctx->sg, ctx->lens,
                                 e->R, e->K, NULL, NULL, (int)N);
   if (status) {

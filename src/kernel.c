@@ -145,21 +145,22 @@ static void near_moment_weights(const sd_rule *rule, double t0, double delta,
   double *Q = ws->Q, *mc = ws->mc, *ml = ws->ml;
   outside_q(n, delta, Q);
   double sgn = t0 < 0.0 ? -1.0 : 1.0, sk = 1.0; /* sgn^k */
+  /* only the moments asked for (the assembly asks the Cauchy ones alone) */
   for (size_t k = 0; k < n; k++) {
     /* at -tp: Int P_k/(-tp - t) = sgn^(k+1) 2 Q_k(tp), Int P_k ln = sgn^k (...) */
-    mc[k] = sgn * sk * 2.0 * Q[k];
-    if (k == 0)
-      ml[0] = xlogx(2.0 + delta) - xlogx(delta) - 2.0;
-    else
-      ml[k] = sk * 2.0 * (Q[k + 1] - Q[k - 1]) / (2.0 * k + 1.0);
+    if (c)
+      mc[k] = sgn * sk * 2.0 * Q[k];
+    if (l)
+      ml[k] = k == 0 ? xlogx(2.0 + delta) - xlogx(delta) - 2.0
+                     : sk * 2.0 * (Q[k + 1] - Q[k - 1]) / (2.0 * k + 1.0);
     sk *= sgn;
   }
   for (size_t m = 0; m < n; m++) {
     double sc = 0.0, sl = 0.0;
     for (size_t k = 0; k < n; k++) {
       double pr = rule->proj[k * n + m];
-      sc += mc[k] * pr;
-      sl += ml[k] * pr;
+      if (c) sc += mc[k] * pr;
+      if (l) sl += ml[k] * pr;
     }
     if (c) c[m] = sc;
     if (l) l[m] = sl;

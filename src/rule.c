@@ -35,7 +35,7 @@ sd_rule *sd_rule_alloc(size_t order)
   r->w = malloc(order * sizeof(double));
   r->proj = malloc(order * order * sizeof(double));
   r->bary = malloc(order * sizeof(double));
-  double *P = malloc(order * sizeof(double));
+  double *P = malloc((order + 1) * sizeof(double)); /* P_0 .. P_n */
   gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(order);
   if (!r->t || !r->w || !r->proj || !r->bary || !P || !tab) {
     free(P);
@@ -55,16 +55,11 @@ sd_rule *sd_rule_alloc(size_t order)
     t_gsl = t;
     double dp = 1.0;
     for (int it = 0; it < 3; it++) {
-      double p0 = 1.0, p1 = t;
-      for (size_t k = 1; k < order; k++) {
-        double p2 = ((2.0 * k + 1.0) * t * p1 - (double)k * p0) / (k + 1.0);
-        p0 = p1;
-        p1 = p2;
-      }
+      sd_legendre_values(order, t, P);
       /* P_n' = n (t P_n - P_{n-1}) / (t^2 - 1); (1 - t)(1 + t) keeps the
        * digits of 1 - t^2 near the ends */
-      dp = -(double)order * (t * p1 - p0) / ((1.0 - t) * (1.0 + t));
-      t -= p1 / dp;
+      dp = -(double)order * (t * P[order] - P[order - 1]) / ((1.0 - t) * (1.0 + t));
+      t -= P[order] / dp;
     }
     double wn = 2.0 / ((1.0 - t) * (1.0 + t) * dp * dp);
     if (fabs(t - t_gsl) <= 4.0 * DBL_EPSILON * fabs(t_gsl) &&

@@ -222,16 +222,20 @@ static double panel_running(const struct curv_params *cp, double u, double *p)
          sd_lens_running(&sol->lens, u) - sd_solution_forcing(sol, u);
 }
 
+/* 2D: G h1'' from the traction p1 at u */
+static double plane_curvature(const sd_solution *sol, double u, double p)
+{
+  return p + sd_lens_traction(&sol->lens, u) - sd_line_force(u, sol->width);
+}
+
 static double curvature(double u, void *vp)
 {
   struct curv_params *cp = vp;
   const sd_solution *sol = cp->sol;
   const sd_mesh *m = sol->mesh;
   double p;
-  if (sol->geometry != SD_GEOMETRY_AXI) {
-    p = sd_panel_series_eval(&cp->sp, u, NULL);
-    return p + sd_lens_traction(&sol->lens, u) - sd_line_force(u, sol->width);
-  }
+  if (sol->geometry != SD_GEOMETRY_AXI)
+    return plane_curvature(sol, u, sd_panel_series_eval(&cp->sp, u, NULL));
   double x = 1.0 + u;
   if (sol->lens.on) {
     /* the lens's traction (elliptic integrals) is not at hand: the slope's
@@ -257,7 +261,7 @@ static double slope_curvature(struct curv_params *cp, double u, double *curv)
     return panel_running(cp, u, NULL);
   }
   double p, run = panel_running(cp, u, &p);
-  *curv = p + sd_lens_traction(&sol->lens, u) - sd_line_force(u, sol->width);
+  *curv = plane_curvature(sol, u, p);
   return run;
 }
 
