@@ -159,10 +159,13 @@ for g in 2d axi; do
       bad "profile $g young $y A = 0: rc=$rc $r $(cat "$tmp/e")"
   done
 done
-# the Fourier method's profile, a layer on the grid and a thick one split off it
-for T in 0.01 100; do
+# the Fourier method's profile: the half-space, a layer on the grid and a
+# thick one split off it
+for T in half 0.01 100; do
   rm -f "$tmp/p"
-  "$SOFTDROP" solve --method fft --thickness $T --width 1e-2 --softness 0.1 --tol 1e-6 --profile "$tmp/p" >/dev/null 2>"$tmp/e"
+  layer=""
+  [ "$T" = half ] || layer="--thickness $T"
+  "$SOFTDROP" solve --method fft $layer --width 1e-2 --softness 0.1 --tol 1e-6 --profile "$tmp/p" >/dev/null 2>"$tmp/e"
   rc=$?
   { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" profile "$tmp/p") && ok "profile fft T = $T: $r" ||
     bad "profile fft T = $T: rc=$rc $r $(cat "$tmp/e")"
