@@ -71,6 +71,8 @@ typedef struct {
   const sd_lens *lens;
   double *Amat, *Kmat, *b, *scol;
   int M;
+  double thickness; /* the layer's T, INFINITY for the half-space */
+  double reach;     /* beyond it the layer's kernel is dropped */
 } rows_job;
 
 /* row i's entry of the split-off singular column (assemble: scol), if
@@ -130,7 +132,23 @@ static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void 
 
 /* 2D row i: P(x) + k Hilb[p](x) = F(x), with the even image; panel pairs
  * far from both the target and its image take a fused loop */
-static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws)
+/* The layer's kernel part of a 2D row for one target Z (the node or its
+ * image) and panel j, per unit -2k/3: the weights of the layer's whole
+ * slope kernel g_T' (layer_panel.c); nothing beyond the layer's reach,
+ * where g_T' is exponentially small */
+static int layer_target(const sd_mesh *mesh, size_t j, double Z, double T, double reach,
+                        double *wgd, sd_kernel_workspace *ws, sd_layer_panel *lw)
+{
+  if (sd_layer_panel_gap(mesh, j, Z) > reach) {
+    for (size_t m = 0; m < mesh->prule[j]->order; m++)
+      wgd[m] = 0.0;
+    return SD_SUCCESS;
+  }
+  return sd_layer_panel_weights(mesh, j, Z, T, NULL, wgd, ws, lw);
+}
+
+static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws,
+                     sd_layer_panel *lw)
 {
   const sd_mesh *mesh = job->mesh;
   const sd_singular *sg = job->sg;
@@ -148,7 +166,15 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws)
     double len = mesh->ub[j] - mesh->ua[j];
     double gap = X > mesh->ub[j] ? X - mesh->ub[j] : mesh->ua[j] - X;
     double gap_image = mesh->ua[j] - Ximg; /* the image lies at x <= 0 */
-    if (sd_kernel_far(mesh->prule[j], gap, len) && sd_kernel_far(mesh->prule[j], gap_image, len)) {
+    if (lw) {
+      /* a layer: -(2k/3) Int p(y) (g_T'(x - y) + g_T'(x + y)) dy, with
+       * x + y = -(Ximg - u) and g_T' odd */
+      if (layer_target(mesh, j, X, job->thickness, job->reach, c, ws, lw) ||
+          layer_target(mesh, j, Ximg, job->thickness, job->reach, ci, ws, lw))
+        return SD_ENOMEM;
+      for (size_t m = 0; m < n; m++)
+        a[m] = -(2.0 * k / 3.0) * (c[m] - ci[m]);
+    } else if (sd_kernel_far(mesh->prule[j], gap, len) && sd_kernel_far(mesh->prule[j], gap_image, len)) {
       /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
       for (size_t m = 0; m < n; m++)
         a[m] = k_over_pi * (w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m])));
@@ -194,12 +220,19 @@ static int team_size(void)
  * Kmat its running-integral part in scol[0..N-1], its kernel part in
  * scol[N..2N-1] */
 int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
-                     const sd_singular *sg, const sd_lens *lens, double *Amat,
-                     double *Kmat, double *b, double *scol, int M)
+                     double thickness, const sd_singular *sg, const sd_lens *lens,
+                     double *Amat, double *Kmat, double *b, double *scol, int M)
 {
-  rows_job job = {mesh, axi, k_wet, k_dry, width, sg, lens, Amat, Kmat, b, scol, M};
+  rows_job job = {mesh, axi, k_wet, k_dry, width, sg, lens, Amat, Kmat, b, scol, M,
+                  thickness, sd_layer_reach(thickness, fmax(k_wet, k_dry))};
   long N = (long)mesh->n;
   int status = SD_SUCCESS;
+  int layer = !isinf(thickness);
+  /* on a layer the right-hand side has no split-off singular part or
+   * lens (their layer transforms are not provided: sd_scene_supported
+   * keeps such scenes off), and the axisymmetric rows no layer yet */
+  if (layer && (axi || (b && (sg->alpha != 0.0 || scol || (lens && lens->on)))))
+    return SD_ENOTIMPL;
   int need_q = axi && b && (sg->alpha != 0.0 || scol);
   /* once, before the threads: failures come back as codes; the caller's
    * handler is back when the rows are done */
@@ -208,12 +241,13 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
   {
     sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
     gsl_integration_workspace *qw = need_q ? gsl_integration_workspace_alloc(1000) : NULL;
-    int mine = !ws || (need_q && !qw) ? SD_ENOMEM : SD_SUCCESS;
+    sd_layer_panel *lw = layer ? sd_layer_panel_alloc() : NULL;
+    int mine = !ws || (need_q && !qw) || (layer && !lw) ? SD_ENOMEM : SD_SUCCESS;
 #pragma omp for schedule(dynamic, 16)
     for (long i = 0; i < N; i++) {
       if (mine)
         continue;
-      int st = axi ? axi_row(&job, (size_t)i, ws, qw) : plane_row(&job, (size_t)i, ws);
+      int st = axi ? axi_row(&job, (size_t)i, ws, qw) : plane_row(&job, (size_t)i, ws, lw);
       if (st)
         mine = st;
     }
@@ -223,6 +257,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
     }
     if (qw)
       gsl_integration_workspace_free(qw);
+    sd_layer_panel_free(lw);
     sd_kernel_workspace_free(ws);
   }
   sd_gsl_quiet_end(old);
@@ -236,8 +271,9 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
 int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
                      double *Amat, double *b)
 {
-  return sd_assemble_rows(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
-                  ctx->lens, Amat, NULL, b, NULL, (int)mesh->n);
+  return sd_assemble_rows(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width,
+                          ctx->thickness, ctx->sg, ctx->lens, Amat, NULL, b, NULL,
+                          (int)mesh->n);
 }
 
 /* ---- the cache of rows apart from the scene (assemble.h) */
@@ -313,7 +349,8 @@ static void rows_from_parts(const cache_entry *e, const sd_assembly_ctx *ctx,
 int sd_assemble_mesh_cached(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
                             double *Amat, sd_assembly_cache *cache)
 {
-  if (!cache)
+  /* (a layer's rows are truncated at a reach that depends on k: not kept) */
+  if (!cache || !isinf(ctx->thickness))
     return sd_assemble_mesh(ctx, mesh, Amat, NULL);
   int axi = ctx->axi;
   cache->clock++;
@@ -344,8 +381,8 @@ int sd_assemble_mesh_cached(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
     return sd_assemble_mesh(ctx, mesh, Amat, NULL);
   }
   double unit = kernel_unit(axi);
-  int status = sd_assemble_rows(mesh, axi, unit, unit, ctx->width, ctx->sg, ctx->lens,
-                                e->R, e->K, NULL, NULL, (int)N);
+  int status = sd_assemble_rows(mesh, axi, unit, unit, ctx->width, ctx->thickness, ctx->sg,
+                                ctx->lens, e->R, e->K, NULL, NULL, (int)N);
   if (status) {
     entry_clear(e);
     return status;
@@ -368,8 +405,9 @@ int sd_assemble_mesh_cached(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
 int sd_assemble_rhs(const sd_assembly_ctx *ctx, const sd_mesh *mesh, double *b,
                     double *scol)
 {
-  return sd_assemble_rows(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width, ctx->sg,
-                  ctx->lens, NULL, NULL, b, scol, (int)mesh->n);
+  return sd_assemble_rows(mesh, ctx->axi, ctx->k_wet, ctx->k_dry, ctx->width,
+                          ctx->thickness, ctx->sg, ctx->lens, NULL, NULL, b, scol,
+                          (int)mesh->n);
 }
 
 /* Between unequal tensions k jumps at the contact line, and so does
@@ -399,6 +437,7 @@ void sd_solution_set_scene(const sd_scene *scene, sd_solution *sol)
   sol->geometry = scene->geometry;
   sol->gamma_ratio = scene->gamma_ratio;
   sol->width = scene->width;
+  sol->thickness = scene->thickness;
   sd_singular_set(&sol->sing, scene->softness, scene->gamma_ratio, scene->width);
   sd_lens_free(&sol->lens);
   sd_lens_set(&sol->lens, scene, 1.0 + sol->mesh->ub[sol->mesh->npanels - 1]);
@@ -434,8 +473,8 @@ int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
   if (scol)
     sol->sing.alpha = 0.0; /* F without the singular part; alpha is solved */
   return sd_assemble_rows(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
-                  1.5 * S * sol->G_dry, scene->width, &sol->sing, &sol->lens, R, K, F,
-                  scol, (int)mesh->n);
+                          1.5 * S * sol->G_dry, scene->width, scene->thickness, &sol->sing,
+                          &sol->lens, R, K, F, scol, (int)mesh->n);
 }
 
 /* The continuity row of the bordered system: p_r(0-) = p_r(0+), the

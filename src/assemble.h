@@ -14,8 +14,8 @@ void sd_solution_set_scene(const sd_scene *scene, sd_solution *sol);
  * part apart), the right-hand side b and the singular column scol (each
  * may be NULL) */
 int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, double width,
-                     const sd_singular *sg, const sd_lens *lens, double *Amat, double *Kmat,
-                     double *b, double *scol, int M);
+                     double thickness, const sd_singular *sg, const sd_lens *lens,
+                     double *Amat, double *Kmat, double *b, double *scol, int M);
 int sd_assemble_parts(const sd_scene *scene, sd_solution *sol, double *R,
                       double *K, double *F, double *scol);
 /* the row p_r(0-) - p_r(0+) = 0 of a bordered system (N entries) */
@@ -28,6 +28,7 @@ typedef struct {
   double k_wet, k_dry, width;
   const sd_singular *sg;
   const sd_lens *lens;
+  double thickness; /* the layer's T, INFINITY for the half-space */
 } sd_assembly_ctx;
 int sd_assemble_mesh(const sd_assembly_ctx *ctx, const sd_mesh *mesh,
                      double *Amat, double *b);

@@ -92,7 +92,7 @@ double sd_rounding_error(const sd_scene *scene, sd_solution *sol,
   sol->sing.alpha = alpha;
   sd_solution_running_ends(sol);
   sd_kernel_workspace_free(ws);
-  double e = status ? 1.0 : sd_result_distance(res, &r0);
+  double e = status ? 1.0 : sd_result_distance(res, &r0, scene->thickness);
   return isfinite(e) ? e : 1.0;
 }
 
@@ -176,24 +176,28 @@ static void quantities(const sd_result *r, double *q)
   q[3] = r->theta_sl; q[4] = r->theta_sv; q[5] = r->epsilon;
 }
 
-static double qdiff(const double *a, const double *b, int i)
+/* (a layer: h(0) relative to the larger height, since a thin film's h(0)
+ * vanishes exponentially, doc/model.md) */
+static double qdiff(const double *a, const double *b, int i, int layer)
 {
   double d = fabs(a[i] - b[i]);
   if (i < 2) {
     double s = fmax(fabs(a[i]), fabs(b[i]));
+    if (i == 0 && layer)
+      s = fmax(s, fmax(fabs(a[1]), fabs(b[1])));
     return s > 0.0 ? d / s : d;
   }
   return d;
 }
 
 /* largest difference among h0, h1 and the angles */
-double sd_result_distance(const sd_result *a, const sd_result *b)
+double sd_result_distance(const sd_result *a, const sd_result *b, double thickness)
 {
   double qa[NQ], qb[NQ], e = 0.0;
   quantities(a, qa);
   quantities(b, qb);
   for (int i = 0; i < NQ; i++) {
-    double d = qdiff(qa, qb, i);
+    double d = qdiff(qa, qb, i, !isinf(thickness));
     if (d > e || isnan(d))
       e = d;
   }
@@ -210,10 +214,11 @@ double sd_result_distance(const sd_result *a, const sd_result *b)
  * estimate left it more than ten times above the true error in 146 of the
  * 217 scenes with a true error above 1e-13 at tol 1e-8.  Geometric
  * extrapolation from a third order was optimistic in 81 of them. */
-static double order_difference(const sd_result *reported, const sd_result *check)
+static double order_difference(const sd_scene *scene, const sd_result *reported,
+                               const sd_result *check)
 {
   /* rounding: a few ulps of the O(1) running force, amplified by ln L */
-  return fmax(sd_result_distance(reported, check), 1e-15);
+  return fmax(sd_result_distance(reported, check, scene->thickness), 1e-15);
 }
 
 /* The estimate of the reported solve from its order difference d (and the
@@ -231,7 +236,7 @@ static double order_difference(const sd_result *reported, const sd_result *check
 static double order_estimate(const sd_scene *scene, const sd_result *reported,
                              const sd_result *check)
 {
-  double e = order_difference(reported, check) * (scene->width == 0.0 ? 3.0 : 1.5);
+  double e = order_difference(scene, reported, check) * (scene->width == 0.0 ? 3.0 : 1.5);
   /* (A = 0: the first panel's grading, mesh.c's inner, leaves about 1e-10
    * of h(0) on stiff solids at every tol from 1e-6 to 1e-10, which the
    * order difference alone missed at loose tolerances, 2.7e-11 against
@@ -368,7 +373,7 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
     sd_mesh_free(ms);
     if (status)
       goto done;
-    double e = 0.1 * sd_result_distance(&r[0], &rs);
+    double e = 0.1 * sd_result_distance(&r[0], &rs, scene->thickness);
     if (e > res->error_estimate)
       res->error_estimate = e;
   }

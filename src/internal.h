@@ -45,6 +45,7 @@ typedef struct {
   double extent;    /* truncation, in units of max(1, 3 S G / 2) */
   double step_panel; /* smallest core panel at the pressure step (A > 0) */
   double young_inner; /* grading depth at the contact line, unequal tensions */
+  double layer_decays; /* a layer's extent, in its traction's decay lengths */
 } sd_mesh_params;
 
 #define SD_MAX_ORDER 40
@@ -128,6 +129,7 @@ typedef struct {
   const sd_mesh *mesh; /* not owned */
   sd_geometry geometry; /* axisymmetric: P holds Q = Int_0^r p s ds */
   double softness, gamma_ratio, width;
+  double thickness;     /* the layer's T (INFINITY: the half-space) */
   double G_wet, G_dry;  /* solid tensions over gamma under the drop and outside */
   sd_singular sing;    /* p1 = sing.alpha sigma + (smooth part at the nodes) */
   sd_lens lens;        /* when on, p1 = p0 (the lens) + sing.alpha sigma + smooth part */
@@ -207,7 +209,8 @@ int sd_solve_fixed_volume_keep(const sd_scene *scene, sd_result *result,
 /* largest difference between two results among h0, h1 (relative) and the
  * angles theta, theta_SL, theta_SV, epsilon (absolute, radians): the measure
  * of error_estimate (doc/interface.md) */
-double sd_result_distance(const sd_result *a, const sd_result *b);
+/* thickness finite: h0 relative to the larger height (a layer) */
+double sd_result_distance(const sd_result *a, const sd_result *b, double thickness);
 
 /* The same, keeping the reported solution, its mesh and rule for profiles
  * (the caller frees both; NULL for a rigid solid); SD_ENOTIMPL for
@@ -271,10 +274,31 @@ double sd_layer_sigma_slope(double xi);
 /* g_1(xi) = -(3/2pi) ln|xi| + sigma(xi), the layer's Green's function at
  * T = 1 (+inf at 0) */
 double sd_layer_green(double xi);
+/* g_1'(xi), odd (infinite at 0) */
+double sd_layer_green_slope(double xi);
 /* r_T(x), 0 for T infinite, NaN for T <= 0 */
 double sd_layer_remainder(double x, double thickness);
 /* r_T'(x) = d r_T / dx, odd in x, 0 for T infinite */
 double sd_layer_remainder_slope(double x, double thickness);
+/* The layer's whole kernel against a panel (layer_panel.c): for the
+ * Lagrange basis l_m of panel j and a target offset Z,
+ *     wg[m] = Int l_m(u) g_T(Z - u) du,  wgd[m] = Int l_m(u) g_T'(Z - u) du
+ * (either may be NULL; g_T' the Cauchy principal value at u = Z), without
+ * cancellation between the half-space's part and the remainder; SD_EINVAL
+ * unless T > 0 finite and Z finite.  The workspace holds the pieces' rule;
+ * ws is the half-space kernel's. */
+typedef struct sd_layer_panel sd_layer_panel;
+sd_layer_panel *sd_layer_panel_alloc(void);
+void sd_layer_panel_free(sd_layer_panel *w);
+int sd_layer_panel_weights(const sd_mesh *mesh, size_t panel, double Z, double thickness,
+                           double *wg, double *wgd, sd_kernel_workspace *ws,
+                           sd_layer_panel *w);
+/* the distance from a target beyond which the layer's whole kernel
+ * (half-space plus remainder) is dropped, for k = 3 S G / 2: below 1e-17
+ * of a row or a height */
+double sd_layer_reach(double thickness, double k);
+/* the distance from Z to panel j (0 inside) */
+double sd_layer_panel_gap(const sd_mesh *mesh, size_t panel, double Z);
 /* The axisymmetric ring kernel on a layer (ring.c's G = (3 s/(pi (r+s)))
  * K(m) per unit ring load and unit S, = (3/2) s Int_0^inf J0(kr) J0(ks) dk):
  *     G_T(r, s) = (3/2) s Int_0^inf R(kT) J0(kr) J0(ks) dk = G(r, s) + D_T(r, s),

@@ -110,6 +110,18 @@ double sd_layer_sigma_slope(double xi)
   return xi < 0.0 ? -d : d;
 }
 
+double sd_layer_green_slope(double xi)
+{
+  double a = fabs(xi), d;
+  if (a < 2.0)
+    d = -SD_3_2PI / a + sd_layer_sigma_slope(a);
+  else if (a <= INFINITY)
+    d = green_far(a, 1);
+  else
+    return NAN;
+  return xi < 0.0 ? -d : d;
+}
+
 double sd_layer_green(double xi)
 {
   xi = fabs(xi);

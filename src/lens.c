@@ -245,7 +245,9 @@ void sd_lens_set(sd_lens *lens, const sd_scene *scene, double x_trunc)
    * split: at k = 1.5, A = 1e-2 it left 2e-9 in h(1) against 1e-12), and
    * not with --nonlinear (whose Newton rows take the lens apart, nonlinear.c,
    * but not that fixed log) */
-  lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K &&
+  /* (a layer's lens would need the layer's transforms of it: not split
+   * off there) */
+  lens->on = S > 0.0 && 1.5 * S * Gw >= SD_LENS_MIN_K && isinf(scene->thickness) &&
              (!lens->axi || scene->width == 0.0 ||
               (1.5 * S * Gw >= SD_LENS_OFFSET_K && !scene->nonlinear));
   lens->c_wet = 1.0 / Gw;

@@ -62,6 +62,10 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
    * it: grade the force core toward it down to sqrt(tol)/2 (4e4 times
    * below tol, under the estimate's floor; for tol >= 1e-8 to 5e-5) */
   p->step_panel = 0.5 * sqrt(t < 1e-8 ? t : 1e-8);
+  /* a layer: its traction decays exponentially beyond the drop; the line
+   * ends where that has brought it to a ten-thousandth of tol, with half
+   * as much again in reserve (layer_extent) */
+  p->layer_decays = 1.5 * log(1e4 / t);
 }
 
 /* a soft solid's panels between x = 30 and 10 k, where what the solve
@@ -248,12 +252,31 @@ static int panel_order(const sd_mesh_params *par, double d0, double d1,
   return o < lo ? lo : o;
 }
 
+/* The dry side's extent on a layer, whose traction decays exponentially
+ * beyond the drop (doc/model.md): over T / y0 (the layer's own kernel,
+ * cos y0 = y0), or over sqrt 2 l_T, l_T = (S G T^3)^(1/4) (the thin film's
+ * ridge, its roots 1 + l_T^4 q^4 = 0), whichever is longer; the line is
+ * cut where that decay has brought the traction to tol times 1e-4 (times
+ * 1.5), beyond the force's core */
+static double layer_extent(const sd_scene *scene, const sd_mesh_params *par)
+{
+  double T = scene->thickness, G = 1.0 / scene->gamma_ratio;
+  double Gw, Gd;
+  sd_scene_tensions(scene, &Gw, &Gd);
+  G = fmax(G, fmax(Gw, Gd));
+  double lt = pow(scene->softness * G * T * T * T, 0.25);
+  double decay = fmax(T / 0.7390851332151607, M_SQRT2 * lt);
+  return par->layer_decays * decay + 12.0 * scene->width;
+}
+
 sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
 {
   double S = scene->softness, G = 1.0 / scene->gamma_ratio, A = scene->width;
   double k = 1.5 * S * G;
   double big = k > 1.0 ? k : 1.0;
   double dmax = par->extent * big;
+  if (!isinf(scene->thickness))
+    dmax = fmin(dmax, layer_extent(scene, par));
   double *dl = malloc(MAX_BREAKS * sizeof(double));
   double *dr = malloc(MAX_BREAKS * sizeof(double));
   double *ua = malloc(2 * MAX_BREAKS * sizeof(double));
@@ -264,7 +287,8 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
     goto done;
   size_t nl, nr;
   double core = 0.0;
-  double dsoft = soft_start(10.0 * big);
+  /* (a layer has no lens split off: no soft middle panels) */
+  double dsoft = isinf(scene->thickness) ? soft_start(10.0 * big) : INFINITY;
   if (A > 0.0) {
     core = 8.0 * A;
     size_t ncore = 3;

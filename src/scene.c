@@ -81,13 +81,24 @@ int sd_scene_supported(const sd_scene *s, char *msg, size_t msglen)
   const char *what = NULL;
   if (isfinite(s->thickness) && s->geometry == SD_GEOMETRY_AXI) {
     if (msg)
-      snprintf(msg, msglen, "--thickness with --geometry axi is not available in this version of softdrop (the finite layer is provided for the 2D drop with --method fft)");
+      snprintf(msg, msglen, "--thickness with --geometry axi is not available in this version of softdrop (the finite layer is provided for the 2D drop)");
     return SD_ENOTIMPL;
   }
   if (isfinite(s->thickness) && s->method != SD_METHOD_FFT) {
-    if (msg)
-      snprintf(msg, msglen, "--thickness currently needs --method fft (the real-space method does not take a finite layer yet)");
-    return SD_ENOTIMPL;
+    /* the real-space layer: the split-off log of Dirac line forces, and
+     * of unequal tensions on soft solids, would need its layer transforms */
+    double Gw, Gd;
+    sd_scene_tensions(s, &Gw, &Gd);
+    const char *no = NULL;
+    if (s->width == 0.0)
+      no = "--thickness with --width 0 (Dirac line forces)";
+    else if (Gw != Gd && 1.5 * s->softness * Gw >= 1.0)
+      no = "--thickness with --young other than 90 on a soft solid (3 S G_wet / 2 >= 1)";
+    if (no) {
+      if (msg)
+        snprintf(msg, msglen, "%s is not available for the real-space method in this version of softdrop (use --method fft, or --width > 0 and --young 90)", no);
+      return SD_ENOTIMPL;
+    }
   }
   if (s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT)
     what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";

@@ -161,6 +161,35 @@ void sd_solution_far_offset(sd_solution *sol)
   sd_solution_far_offset_at(sol, SD_FAR_MATCH);
 }
 
+/* On a layer: h1 = S Int p1(y) (g_T(x - y) + g_T(x + y)) dy, g_T the
+ * layer's whole Green's function (layer_panel.c), the panels beyond its
+ * reach from u and from its image dropped (no
+ * lens, no split-off singular part there: assemble.c).  NaN if the
+ * workspace cannot be had. */
+static double layer_height(const sd_solution *sol, double u, sd_kernel_workspace *ws)
+{
+  const sd_mesh *m = sol->mesh;
+  double T = sol->thickness, Z[2] = {u, -2.0 - u};
+  double reach = sd_layer_reach(T, 1.5 * sol->softness * fmax(sol->G_wet, sol->G_dry));
+  double wg[SD_MAX_ORDER], s = 0.0;
+  sd_layer_panel *lw = sd_layer_panel_alloc();
+  if (!lw)
+    return NAN;
+  for (size_t j = 0; j < m->npanels; j++)
+    for (int side = 0; side < 2; side++) {
+      if (sd_layer_panel_gap(m, j, Z[side]) > reach)
+        continue;
+      if (sd_layer_panel_weights(m, j, Z[side], T, wg, NULL, ws, lw)) {
+        sd_layer_panel_free(lw);
+        return NAN;
+      }
+      for (size_t q = 0; q < m->prule[j]->order; q++)
+        s += wg[q] * sol->p[m->start[j] + q];
+    }
+  sd_layer_panel_free(lw);
+  return sol->softness * s;
+}
+
 static double height_potential(const sd_solution *sol, double u,
                                sd_kernel_workspace *ws)
 {
@@ -186,6 +215,8 @@ static double height_potential(const sd_solution *sol, double u,
     }
     return sol->softness * s + sd_lens_height(&sol->lens, u);
   }
+  if (!isinf(sol->thickness))
+    return layer_height(sol, u, ws);
   for (size_t j = 0; j < m->npanels; j++) {
     sd_kernel_panel_weights(m, j, u, NULL, l, ws);
     sd_kernel_panel_weights(m, j, Ximg, NULL, limg, ws);

@@ -2,6 +2,7 @@
  * allocation, and the running integrals at the panel ends that every
  * evaluation of solution.c reads once a solve has filled the traction.
  */
+#include <math.h>
 #include <stdlib.h>
 #include "softdrop.h"
 #include "internal.h"
@@ -13,6 +14,7 @@ sd_solution *sd_solution_alloc(const sd_mesh *mesh)
     return NULL;
   s->mesh = mesh;
   s->sin_theta = 1.0;
+  s->thickness = INFINITY; /* the half-space, until a scene says otherwise */
   s->unknowns = mesh->n;
   s->p = calloc(mesh->n, sizeof(double));
   s->P = calloc(mesh->npanels + 1, sizeof(double));

@@ -926,7 +926,7 @@ static int fft_scene(const sd_scene *sc, int far_field, size_t n, double L,
       q.epsilon = 0.5 * (q.theta_sl - q.theta_sv);
       q.h0 = layer ? r->h0 : s * (rd.h0 + copysign(e[0], rd.h0));
       q.h1 = s * (rd.h1 + copysign(e[1], rd.h1));
-      est = fmax(est, sd_result_distance(r, &q));
+      est = fmax(est, sd_result_distance(r, &q, INFINITY));
     }
   /* a layer: h(0) -> 0 as T -> 0 (a thin film does not answer the uniform
    * pressure), so its error counts relative to the larger height */

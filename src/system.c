@@ -47,7 +47,10 @@ int sd_assembly_choice(const sd_scene *scene, size_t N)
  * mesh, or NULL: the fine system is solved */
 static sd_compress *compression_for(const sd_scene *scene, const sd_mesh *mesh)
 {
+  /* (a layer's kernel is not scale-invariant: its levels are not
+   * compressed) */
   if (scene->nonlinear || scene->compression != SD_COMPRESSION_AUTO ||
+      !isinf(scene->thickness) ||
       sd_assembly_choice(scene, mesh->n) != SD_ASSEMBLY_DENSE)
     return NULL;
   return sd_compress_alloc(mesh, sd_border_alpha(scene));
@@ -96,7 +99,8 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
     /* the graded levels compressed; the traction comes back on the fine
      * nodes (bordered: alpha from the continuity of two solutions) */
     sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
-                           1.5 * S * sol->G_dry, scene->width, &sol->sing, &sol->lens};
+                           1.5 * S * sol->G_dry, scene->width, &sol->sing, &sol->lens,
+                           scene->thickness};
     double alpha = 0.0;
     sol->last_correction[N] = 0.0;
     status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->last_correction, &alpha, &sol->rcond,
@@ -111,8 +115,9 @@ int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
   }
   double *Amat = sws->Amat, *b = sws->b;
   sd_stats_begin(stats);
-  status = sd_assemble_rows(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet, 1.5 * S * sol->G_dry, scene->width,
-                    &sol->sing, &sol->lens, Amat, NULL, b, sing_col, M);
+  status = sd_assemble_rows(mesh, sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
+                            1.5 * S * sol->G_dry, scene->width, scene->thickness, &sol->sing,
+                            &sol->lens, Amat, NULL, b, sing_col, M);
   if (!status && bordered) {
     for (size_t i = 0; i < N; i++)
       Amat[Nb * i + N] = sing_col[i];

@@ -58,11 +58,12 @@ expect_bad "--thickness must be in \[1e-4, 1e3\]" --thickness 1e-5 --method fft 
 expect_bad "--thickness must be in \[1e-4, 1e3\]" --thickness 2e3 --method fft $P
 expect_bad "--thickness must be a finite number" --thickness nan --method fft $P
 expect_bad "--thickness must be a finite number" --thickness inf --method fft $P
-expect_bad "--thickness currently needs --method fft" --thickness 0.1 $P
+expect_bad "--thickness with --width 0 (Dirac line forces) is not available for the real-space method" --thickness 0.1 --width 0 $P
+expect_bad "--thickness with --young other than 90 on a soft solid" --thickness 0.1 --young 60 --softness 10 $P
 expect_bad "--thickness with --geometry axi" --thickness 0.1 --method fft --geometry axi $P
 expect_bad "--thickness is not available with validate" validate --thickness 0.1 --method fft
 expect_bad "--thickness is not available with bench" bench --thickness 0.1 --method fft
-expect_bad "sweep point 1 (--thickness 0.1.*): --thickness currently needs --method fft" sweep --vary thickness --from 0.1 --to 1 --points 2
+expect_bad "sweep point 1 (--thickness 0.1.*): --thickness with --width 0" sweep --vary thickness --from 0.1 --to 1 --points 2 --width 0
 printf 'method = fft\nthickness = 1e-6\n' >"$tmp/thick.scene"
 expect_bad "thick.scene:2: --thickness" --scene "$tmp/thick.scene" $P
 

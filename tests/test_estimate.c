@@ -94,7 +94,7 @@ static void finer(sd_scene sc, double ref_tol, const char *label)
            sc.geometry ? "axi" : "2D", sc.softness, sc.gamma_ratio, sc.width, sc.tol, ref_tol, f.error_estimate);
   check_true(sr == SD_SUCCESS && f.error_estimate < 1e-2 * r.error_estimate,
              "%s: the reference solve succeeds, 100 times finer than the estimate checked", what);
-  judge(what, st, &r, sd_result_distance(&r, &f), f.error_estimate);
+  judge(what, st, &r, sd_result_distance(&r, &f, INFINITY), f.error_estimate);
 }
 
 int main(void)

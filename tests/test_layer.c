@@ -416,7 +416,7 @@ static void check_thick(double *Iout)
       sd_result r6, q6;
       fft_solve(&s6, &r6);
       fft_solve(&h6, &q6);
-      double dist = sd_result_distance(&r6, &q6), allow = 1e-6 + r6.error_estimate + q6.error_estimate;
+      double dist = sd_result_distance(&r6, &q6, INFINITY), allow = 1e-6 + r6.error_estimate + q6.error_estimate;
       check_true(dist <= allow, "T = 1e3, --tol 1e-6: the half-space's numbers to --tol and the two estimates (distance %.2e, allowed %.2e)",
                  dist, allow);
     }

@@ -189,8 +189,8 @@ int main(void)
                n, rf.theta, rd.theta);
     good(sb, &rb, "--method bie, the same scene");
     double e = rf.error_estimate + rb.error_estimate;
-    check_true(sd_result_distance(&rf, &rb) <= e,
-               "fft and bie agree within their summed estimates: %.2e <= %.2e", sd_result_distance(&rf, &rb), e);
+    check_true(sd_result_distance(&rf, &rb, INFINITY) <= e,
+               "fft and bie agree within their summed estimates: %.2e <= %.2e", sd_result_distance(&rf, &rb, INFINITY), e);
     sd_result rg;
     poison(&rg);
     int sg = sd_fft_solve_grid(&sf, 1 << 14, 16.0, 1, &rg);

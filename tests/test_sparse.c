@@ -36,7 +36,7 @@ static void rounding_agrees(double S, double c, double A, double young, double t
     p.ferr = sd_rounding_error(&s, sol, &p);
     sd_solution_free(sol);
   }
-  double dist = sd_result_distance(&d, &p), bound = 10.0 * (d.ferr + p.ferr) + 4e-16;
+  double dist = sd_result_distance(&d, &p, INFINITY), bound = 10.0 * (d.ferr + p.ferr) + 4e-16;
   check_true(sd == SD_SUCCESS && sp == SD_SUCCESS && dist <= bound && d.ferr <= tol && p.ferr <= tol,
              "S = %g c = %g A = %g Y = %g, one mesh of %zu (rcond %.1e): dense and sparse differ "
              "by %.2e, within 10 (ferr %.1e + %.1e)", S, c, A, young, m->n, d.rcond, dist, d.ferr, p.ferr);
@@ -105,7 +105,7 @@ int main(void)
                  g, s.softness, s.gamma_ratio, s.width, s.young_deg, s.tol, sd, sp);
       if (!ok)
         continue;
-      check_close(sd_result_distance(&p, &d), 0.0, 0.0, s.tol,
+      check_close(sd_result_distance(&p, &d, INFINITY), 0.0, 0.0, s.tol,
                   "%s S = %g A = %g tol %g: sparse within tol of dense (%.0f%% of %zu^2 entries kept)",
                   g, s.softness, s.width, s.tol, 100.0 * p.nonzeros / ((double)p.unknowns * p.unknowns), p.unknowns);
       check_true(p.nonzeros < p.unknowns * p.unknowns, "nonzeros: sparse %zu < N^2", p.nonzeros);

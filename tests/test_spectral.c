@@ -131,7 +131,7 @@ int main(void)
       t.epsilon = 0.5 * (v.theta_sl - v.theta_sv);
       t.h0 = v.h0;
       t.h1 = v.h1;
-      double e = r.error_estimate, te = sd_result_distance(&r, &t);
+      double e = r.error_estimate, te = sd_result_distance(&r, &t, INFINITY);
       check_true(e >= te, "FFT S=%g A=%g N=%zu L=%g: estimate %.2e >= true error %.2e",
                  sc[i].S, sc[i].A, n, L, e, te);
       check_true(e <= 10.0 * te, "FFT S=%g A=%g N=%zu L=%g: estimate %.2e <= 10 x true error %.2e",

@@ -153,7 +153,7 @@ int main(void)
     check_true(stb == SD_SUCCESS && (stf == SD_SUCCESS || stf == SD_ETOL),
                "axi A = 0, S = 1, theta_Y = 45: status %d, %d, estimates %.2e, %.2e", stb, stf,
                rb.error_estimate, rf.error_estimate);
-    check_close(sd_result_distance(&rb, &rf), 0.0, 0.0, 1e-6,
+    check_close(sd_result_distance(&rb, &rf, INFINITY), 0.0, 0.0, 1e-6,
                 "axi A = 0, theta_Y = 45: the tol 1e-6 answer within 1e-6 of the tol 1e-8 one");
   }
   /* A soft solid between unequal tensions with A > 0 (k_wet >= 1: the log

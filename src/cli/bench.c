@@ -47,7 +47,7 @@ int cli_bench(int argc, char **argv, int first)
     sd_solve_scene(&sc, &r);
     /* memory: the dense matrix and the copy its refinement keeps */
     printf("bie\ttol %g, N %zu\t%.4f\t%.1f\t%.2e\n", tols[i], r.unknowns, r.seconds,
-           16e-6 * r.unknowns * r.unknowns, sd_result_distance(&r, &ref));
+           16e-6 * r.unknowns * r.unknowns, sd_result_distance(&r, &ref, INFINITY));
     /* the sparse path on the same scene: entries kept, factor time */
     sd_scene sp = sc;
     sp.assembly = SD_ASSEMBLY_SPARSE;
@@ -56,7 +56,7 @@ int cli_bench(int argc, char **argv, int first)
       printf("bie-sparse\ttol %g, N %zu, %.0f%% kept\t%.4f\t%.1f\t%.2e\n", tols[i], q.unknowns,
              100.0 * q.nonzeros / ((double)q.unknowns * q.unknowns), q.seconds,
              12e-6 * q.nonzeros + 8e-6 * q.unknowns * q.unknowns, /* factors + full matrix */
-             sd_result_distance(&q, &ref));
+             sd_result_distance(&q, &ref, INFINITY));
     fflush(stdout);
   }
   if (sc.young_deg != 90.0 || sc.nonlinear) {
@@ -87,7 +87,7 @@ int cli_bench(int argc, char **argv, int first)
     sd_result r;
     sd_fft_solve_grid(&sc, n, Lx, 1, &r);
     printf("fft\tN 2^%.0f, L %g\t%.4f\t%.1f\t%.2e\n", log2((double)n), Lx, r.seconds,
-           (sd_fft_memory(n) + 16.0 * n) / 1e6, sd_result_distance(&r, &ref));
+           (sd_fft_memory(n) + 16.0 * n) / 1e6, sd_result_distance(&r, &ref, INFINITY));
     fflush(stdout);
   }
   return EXIT_OK;
