@@ -1,0 +1,147 @@
+/* test_layer_real: the real-space solve on a finite layer (2D, A > 0)
+ * against independent sources:
+ * 1. h1(0) and h1(1) (per unit sin theta, which the linear model makes
+ *    independent of theta) against the oscillatory quadrature of the
+ *    inverse Fourier transform with the layer's symbol
+ *    (sd_fourier_point_values, QAWF), at --tol 1e-10, over thin and thick
+ *    layers, stiff and soft solids; the estimate must cover the
+ *    difference, and the scenes the solve calls converged must be within
+ *    their tolerance;
+ * 2. the angles against the Fourier method (FFT grid, its own estimate)
+ *    where it reaches 1e-10 in a second or two;
+ * 3. the thick-layer limit: at T = 1e3 the angles are the half-space's and
+ *    the heights shift by (3 S (A^2 + 2/3) / (2 pi T^2)) Int_0^inf u (1 -
+ *    R(u)) du (doc/model.md), from the real-space half-space solve;
+ * 4. the thin film: h(0) -> 0 (it does not answer a uniform pressure);
+ * 5. the truncation: the same scene on the line cut twice as far gives
+ *    the same numbers to 1e-12.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include "softdrop.h"
+#include "internal.h"
+#include "check.h"
+
+static sd_scene scene(double S, double c, double A, double T, double tol)
+{
+  sd_scene s = test_scene(SD_GEOMETRY_2D, S, c, A, tol);
+  s.thickness = T;
+  return s;
+}
+
+/* 1. heights against QAWF */
+static void heights_against_quadrature(void)
+{
+  struct { double S, c, A, T; } sc[] = {
+    {1e-4, 0.1, 1e-3, 1e-3}, {1e-4, 0.1, 1e-3, 0.1}, {1e-4, 0.1, 1e-3, 10.0},
+    {1e-2, 0.1, 1e-2, 1e-4}, {1e-2, 0.1, 1e-2, 1e-2}, {1e-2, 0.5, 1e-4, 0.3},
+    {1.0, 0.1, 1e-3, 0.1}, {1.0, 0.1, 1e-3, 10.0}, {1.0, 0.1, 1e-3, 1e-3},
+    {100.0, 0.1, 1e-3, 0.1}, {100.0, 0.1, 1e-3, 1e-3}, {1e-3, 0.1, 1e-2, 1e3}};
+  for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
+    sd_scene s = scene(sc[i].S, sc[i].c, sc[i].A, sc[i].T, 1e-10);
+    double h0, h1, mw, md;
+    sd_scene q = s;
+    q.method = SD_METHOD_FFT;
+    int ps = sd_fourier_point_values(&q, &h0, &h1, &mw, &md);
+    sd_result r;
+    int st = sd_solve_scene(&s, &r);
+    double sn = sin(r.theta), hm = fmax(fabs(h0), fabs(h1));
+    double d0 = fabs(r.h0 / sn - h0) / hm, d1 = fabs(r.h1 / sn - h1) / fabs(h1);
+    check_true(ps == SD_SUCCESS && (st == SD_SUCCESS || st == SD_ETOL),
+               "S %g, c %g, A %g, T %g: quadrature status %d, real-space status %d (%s)",
+               sc[i].S, sc[i].c, sc[i].A, sc[i].T, ps, st, r.message);
+    check_true(fmax(d0, d1) <= fmax(r.error_estimate, 1e-13),
+               "S %g, T %g: the estimate %.2e covers the heights' difference from the quadrature "
+               "(h(0) %.2e of max |h|, h(1) %.2e)", sc[i].S, sc[i].T, r.error_estimate, d0, d1);
+    if (st == SD_SUCCESS)
+      check_true(fmax(d0, d1) <= 1e-10, "S %g, T %g: converged, so within --tol 1e-10 of the quadrature "
+                 "(%.2e, %.2e; %zu unknowns, %.3f s)", sc[i].S, sc[i].T, d0, d1, r.unknowns, r.seconds);
+  }
+}
+
+/* 2. the angles against the Fourier method */
+static void angles_against_fft(void)
+{
+  struct { double S, c, A, T; } sc[] = {
+    {1e-2, 0.1, 1e-2, 0.1}, {1.0, 0.1, 1e-2, 1e-2}, {1e-4, 0.1, 1e-2, 1.0}};
+  for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
+    sd_scene s = scene(sc[i].S, sc[i].c, sc[i].A, sc[i].T, 1e-10), f = s;
+    f.method = SD_METHOD_FFT;
+    sd_result r, q;
+    int st = sd_solve_scene(&s, &r), sf = sd_solve_scene(&f, &q);
+    check_true(st == SD_SUCCESS && sf == SD_SUCCESS, "S %g, T %g: real space %d, Fourier %d",
+               sc[i].S, sc[i].T, st, sf);
+    double allowed = r.error_estimate + q.error_estimate;
+    double dsl = fabs(r.theta_sl - q.theta_sl);
+    double dsv = fabs(r.theta_sv - q.theta_sv);
+    double dt = fabs(r.theta - q.theta);
+    check_true(fmax(dsl, fmax(dsv, dt)) <= allowed && allowed <= 2e-10,
+               "S %g, T %g: theta, theta_SL, theta_SV within the two estimates (%.2e, %.2e, %.2e rad; "
+               "allowed %.2e)", sc[i].S, sc[i].T, dt, dsl, dsv, allowed);
+  }
+}
+
+/* 3. the thick layer against the half-space */
+static void thick_limit(void)
+{
+  const double S = 1e-3, c = 0.1, A = 1e-2, T = 1e3;
+  sd_scene s = scene(S, c, A, T, 1e-10), h = scene(S, c, A, INFINITY, 1e-10);
+  sd_result r, rh;
+  int st = sd_solve_scene(&s, &r), sh = sd_solve_scene(&h, &rh);
+  check_true(st == SD_SUCCESS && sh == SD_SUCCESS, "T = 1e3 and the half-space: status %d, %d", st, sh);
+  /* the shift per unit sin theta (units of h1: S (3/2pi) ...), doc/model.md */
+  double D = 3.0 * S * (A * A + 2.0 / 3.0) / (2.0 * M_PI * T * T) * 2.0472;
+  double sn = sin(r.theta), snh = sin(rh.theta);
+  check_close(r.h1 / sn - rh.h1 / snh, D, 0.01, 1e-14, "T = 1e3: h(1) less the half-space's is the uniform shift");
+  check_close(r.h0 / sn - rh.h0 / snh, D, 0.01, 1e-14, "T = 1e3: h(0) less the half-space's is the uniform shift");
+  check_close(r.theta_sl, rh.theta_sl, 0.0, 1e-8, "T = 1e3: theta_SL the half-space's");
+  check_close(r.theta, rh.theta, 0.0, 1e-8, "T = 1e3: theta the half-space's");
+}
+
+/* 4. the thin film does not answer a uniform pressure: h(0) -> 0
+ * (exponentially in 1/l_T, l_T = (S G T^3)^(1/4) = 3e-3 here, so 0 to
+ * the solve's tolerance relative to h(1)) */
+static void thin_limit(void)
+{
+  const double S = 1e-2, c = 0.1, A = 0.05;
+  double Ts[3] = {4e-3, 2e-3, 1e-3};
+  for (int i = 0; i < 3; i++) {
+    sd_scene s = scene(S, c, A, Ts[i], 1e-10);
+    sd_result r;
+    int st = sd_solve_scene(&s, &r);
+    check_true(st == SD_SUCCESS && fabs(r.h0 / r.h1) <= 1e-10,
+               "thin film T = %g: status %d, h(0)/h(1) = %.2e vanishes to --tol", Ts[i], st,
+               r.h0 / r.h1);
+  }
+}
+
+/* 5. the truncation of the line */
+static void truncation(void)
+{
+  sd_scene s = scene(1e-2, 0.1, 1e-3, 0.05, 1e-10);
+  sd_mesh_params p;
+  sd_mesh_params_for_tol(s.tol, &p);
+  sd_result r[2];
+  for (int i = 0; i < 2; i++) {
+    sd_mesh_params pi = p;
+    pi.layer_decays *= 1.0 + i;
+    sd_mesh *m = sd_mesh_alloc(&s, &pi);
+    int st = m ? sd_solve_on_mesh(&s, m, &r[i], NULL, NULL) : SD_ENOMEM;
+    check_true(st == SD_SUCCESS, "truncation %d: status %d", i, st);
+    sd_mesh_free(m);
+  }
+  check_true(sd_result_distance(&r[0], &r[1], s.thickness) <= 1e-12,
+             "the line cut twice as far: the same numbers (distance %.2e)",
+             sd_result_distance(&r[0], &r[1], s.thickness));
+}
+
+int main(void)
+{
+  heights_against_quadrature();
+  angles_against_fft();
+  thick_limit();
+  thin_limit();
+  truncation();
+  return check_summary();
+}
