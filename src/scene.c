@@ -96,7 +96,7 @@ int sd_scene_supported(const sd_scene *s, char *msg, size_t msglen)
       no = "--thickness with --young other than 90 on a soft solid (3 S G_wet / 2 >= 1)";
     if (no) {
       if (msg)
-        snprintf(msg, msglen, "%s is not available for the real-space method in this version of softdrop (use --method fft, or --width > 0 and --young 90)", no);
+        snprintf(msg, msglen, "%s is not available for the real-space method in this version of softdrop (allowed: --width > 0, and --young 90 or 3 S G_wet / 2 < 1)", no);
       return SD_ENOTIMPL;
     }
   }

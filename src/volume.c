@@ -1,6 +1,7 @@
 /* volume.c: the drop at fixed volume (doc/model.md, Energies, fixed volume).
  *
- * The scene's softness and width are then S0 = gamma/(E R0) and a/R0,
+ * The scene's softness, width and thickness are then S0 = gamma/(E R0),
+ * a/R0 and the layer's thickness over R0,
  * with R0 the half-width of the drop of the same area on a rigid solid
  * (V = pi R0^2 / 2).  The half-width R follows from
  *     (R/R0)^2 area(S0 R0/R, c, A0 R0/R) = pi / 2,
@@ -29,6 +30,7 @@ static sd_scene scaled(const sd_scene *s0, double rho)
   sd_scene s = *s0;
   s.softness = s0->softness / rho;
   s.width = s0->width / rho;
+  s.thickness = s0->thickness / rho; /* a layer: T over R0 (INFINITY stays) */
   s.fixed_volume = 0;
   return s;
 }

@@ -126,16 +126,25 @@ if [ $rc -eq 0 ] && r=$("$READ" json "$tmp/j" thickness theta h0 h1) && grep -q 
 else bad "solve --thickness 0.1: rc=$rc $r $(head -c 200 "$tmp/e")"; fi
 "$SOFTDROP" solve --method fft --softness 1 --width 1e-2 --tol 1e-4 --format json >"$tmp/j" 2>"$tmp/e"
 grep -q thickness "$tmp/j" && bad "solve without --thickness writes the key" || ok "solve without --thickness: no thickness key"
-for t in tsv csv jsonl; do
-  "$SOFTDROP" sweep --method fft --softness 1 --width 1e-2 --tol 1e-4 --vary thickness --from 0.01 --to 10 --points 4 --table $t >"$tmp/s" 2>"$tmp/e"
+# the real-space method on a layer, with the options it takes there
+for extra in "" "--young 60" "--nonlinear" "--fixed-volume" "--assembly sparse"; do
+  "$SOFTDROP" solve --thickness 0.1 --softness 1e-2 --width 1e-2 --tol 1e-6 $extra --format json >"$tmp/j" 2>"$tmp/e"
+  rc=$?
+  if { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" json "$tmp/j" thickness theta h0 h1 error_estimate) &&
+     grep -q '"method": "bie"' "$tmp/j"; then
+    ok "solve --method bie --thickness 0.1 $extra: $r"
+  else bad "solve --method bie --thickness 0.1 $extra: rc=$rc $r $(head -c 200 "$tmp/e")"; fi
+done
+for m in fft bie; do for t in tsv csv jsonl; do
+  "$SOFTDROP" sweep --method $m --softness 1 --width 1e-2 --tol 1e-4 --vary thickness --from 0.01 --to 10 --points 4 --table $t >"$tmp/s" 2>"$tmp/e"
   rc=$?
   if [ $rc -eq 0 ] && r=$("$READ" $t "$tmp/s" thickness theta status); then
     if [ $t = jsonl ]; then ts=$(grep -o '"thickness": [0-9.e-]*' "$tmp/s" | cut -d' ' -f2 | tr '\n' ' ')
     else ts=$(awk -F'[\t,]' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "thickness") c = i; next } { printf "%s ", $c }' "$tmp/s"); fi
-    [ "$ts" = "0.01 0.10000000000000001 1 10 " ] && ok "sweep --vary thickness --table $t: thickness column $ts" ||
-      bad "sweep --vary thickness --table $t: thickness column '$ts'"
-  else bad "sweep --vary thickness --table $t: rc=$rc $r $(head -c 200 "$tmp/e")"; fi
-done
+    [ "$ts" = "0.01 0.10000000000000001 1 10 " ] && ok "sweep --method $m --vary thickness --table $t: thickness column $ts" ||
+      bad "sweep --method $m --vary thickness --table $t: thickness column '$ts'"
+  else bad "sweep --method $m --vary thickness --table $t: rc=$rc $r $(head -c 200 "$tmp/e")"; fi
+done; done
 
 # failed rows (inputs and status only) still read strictly and keep every
 # input: a sweep under an address-space limit its solves do not fit in
@@ -160,15 +169,15 @@ for g in 2d axi; do
   done
 done
 # the Fourier method's profile: the half-space, a layer on the grid and a
-# thick one split off it
-for T in half 0.01 100; do
+# thick one split off it; the real-space one on thin and thick layers
+for m in fft bie; do for T in half 0.01 100; do
   rm -f "$tmp/p"
   layer=""
   [ "$T" = half ] || layer="--thickness $T"
-  "$SOFTDROP" solve --method fft $layer --width 1e-2 --softness 0.1 --tol 1e-6 --profile "$tmp/p" >/dev/null 2>"$tmp/e"
+  "$SOFTDROP" solve --method $m $layer --width 1e-2 --softness 0.1 --tol 1e-6 --profile "$tmp/p" >/dev/null 2>"$tmp/e"
   rc=$?
-  { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" profile "$tmp/p") && ok "profile fft T = $T: $r" ||
-    bad "profile fft T = $T: rc=$rc $r $(cat "$tmp/e")"
-done
+  { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" profile "$tmp/p") && ok "profile $m T = $T: $r" ||
+    bad "profile $m T = $T: rc=$rc $r $(cat "$tmp/e")"
+done; done
 echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]

@@ -481,8 +481,8 @@ int cli_check_scene(const cli_options *o, const char *command, char *err, size_t
   char msg[1024];
   const sd_scene *s = &o->scene;
   int both = command && (!strcmp(command, "validate") || !strcmp(command, "bench"));
-  if (both && isfinite(s->thickness)) {
-    snprintf(err, len, "--thickness is not available with %s in this version (it runs the real-space method, which has no finite layer yet; use solve or sweep with --method fft)", command);
+  if (command && !strcmp(command, "bench") && isfinite(s->thickness)) {
+    snprintf(err, len, "--thickness is not available with bench in this version (its table is the half-space's; bench/layer measures the layer)");
     return EXIT_INPUT;
   }
   if (sd_scene_check(s, msg, sizeof msg) || cli_not_yet(o, msg, sizeof msg)) {

@@ -235,6 +235,10 @@ int cli_validate(int argc, char **argv, int first)
   double qest = axi ? 1e-12 : (A > 0 ? 1e-8 : 1e-11);
   printf("# softdrop validate: %s, S = %g, c = %g, A = %g, tol = %g\n", axi ? "axisymmetric" : "2D",
          sc.softness, sc.gamma_ratio, sc.width, sc.tol);
+  int layer = isfinite(sc.thickness);
+  if (layer)
+    printf("# layer of thickness %.17g on a rigid base: h0 compared relative to the larger height\n",
+           sc.thickness);
   if (fft_ok && (sf == SD_SUCCESS || sf == SD_ETOL))
     printf("# bie: %zu unknowns, %.3f s, estimate %.2e | fft: N = 2^%.0f, L = %g, far field %s, %.3f s, estimate %.2e | quadrature (QAWF), estimate %.0e\n",
            b.unknowns, b.seconds, b.error_estimate, log2((double)n), L, o.fft_far_field, f.seconds, f.error_estimate, qest);
@@ -257,6 +261,13 @@ int cli_validate(int argc, char **argv, int first)
     double k = rows[i].angle ? DEG : 1.0;
     double df = have_f ? (rows[i].angle ? fabs(rows[i].vb - rows[i].vf) : rel(rows[i].vb, rows[i].vf)) : NAN;
     double dq = rows[i].hasq && sq == 0 ? (rows[i].angle ? fabs(rows[i].vb - rows[i].vq) : rel(rows[i].vb, rows[i].vq)) : NAN;
+    if (layer && !strcmp(rows[i].name, "h0")) {
+      /* a thin film's h(0) vanishes: relative to the larger height, as
+       * the estimates count it */
+      double hm = fmax(fabs(b.h0), fabs(b.h1));
+      df = have_f ? fabs(b.h0 - f.h0) / hm : NAN;
+      dq = sq == 0 ? fabs(b.h0 - s * q0) / hm : NAN;
+    }
     char bf[32] = "-", bq[32] = "-", vf[32] = "-", vq[32] = "-";
     if (have_f) { snprintf(bf, sizeof bf, "%.2e", df); snprintf(vf, sizeof vf, "%.15g", rows[i].vf * k); }
     if (isfinite(dq)) { snprintf(bq, sizeof bq, "%.2e", dq); snprintf(vq, sizeof vq, "%.15g", rows[i].vq * k); }
