@@ -102,7 +102,7 @@ tests_fuzz_regress_LDADD = $(SD_LIBS)
 
 TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
 TESTS_ENVIRONMENT = top_builddir=$(top_builddir); PYTHON='$(PYTHON)'; PACKAGE_VERSION='$(PACKAGE_VERSION)'; export PYTHON PACKAGE_VERSION; top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
-EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_docs.sh python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/films.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/fftbase.c bench/fft.sh bench/layer.c bench/single.c bench/sweep.sh bench/speed.gp
+EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_docs.sh python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/films.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/fftbase.c bench/fft.sh bench/layer.c bench/layer_real.c bench/single.c bench/sweep.sh bench/speed.gp
 
 # the Python module softdrop (ctypes over libsoftdrop.so): the installed
 # libdir written into it, so that it finds the library it came with
@@ -144,7 +144,7 @@ softdrop.1: src/softdrop$(EXEEXT) $(srcdir)/man/gen.sh
 # bench/fft.tsv (bench/fft.sh: softdrop's FFT against bench/fftbase) and
 # bench/single.tsv (one scene, whole process against whole process) and
 # bench/sweep.tsv (the sweep of Fig. 3, whole process, scenes per second)
-EXTRA_PROGRAMS = bench/accuracy bench/speed bench/sparsity bench/coverage bench/fftbase bench/single bench/layer tools/gen_layer_green
+EXTRA_PROGRAMS = bench/accuracy bench/speed bench/sparsity bench/coverage bench/fftbase bench/single bench/layer bench/layer_real tools/gen_layer_green
 # the generator of src/layer_table.h (make tools/gen_layer_green): the
 # table is in the tree, the generator kept to remake and check it
 tools_gen_layer_green_SOURCES = tools/gen_layer_green.c
@@ -165,6 +165,9 @@ bench_speed_LDADD = $(SD_LIBS)
 bench_layer_SOURCES = bench/layer.c
 bench_layer_CPPFLAGS = -I$(srcdir)/src
 bench_layer_LDADD = $(SD_LIBS)
+bench_layer_real_SOURCES = bench/layer_real.c
+bench_layer_real_CPPFLAGS = -I$(srcdir)/src
+bench_layer_real_LDADD = $(SD_LIBS)
 bench_sparsity_SOURCES = bench/sparsity.c
 bench_sparsity_CPPFLAGS = -I$(srcdir)/src
 bench_sparsity_LDADD = $(SD_LIBS)
@@ -173,7 +176,7 @@ bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_accuracy_LDADD = $(SD_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS) softdrop.1 $(CLEANFILES_PY)
 
-bench: src/softdrop$(EXEEXT) bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/sparsity$(EXEEXT) bench/coverage$(EXEEXT) bench/fftbase$(EXEEXT) bench/single$(EXEEXT) bench/layer$(EXEEXT)
+bench: src/softdrop$(EXEEXT) bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/sparsity$(EXEEXT) bench/coverage$(EXEEXT) bench/fftbase$(EXEEXT) bench/single$(EXEEXT) bench/layer$(EXEEXT) bench/layer_real$(EXEEXT)
 	@mkdir -p bench
 	./bench/single$(EXEEXT) ./src/softdrop$(EXEEXT) ./bench/fftbase$(EXEEXT) | tee bench/single.tsv
 	$(SHELL) $(srcdir)/bench/sweep.sh ./src/softdrop$(EXEEXT) 3 | tee bench/sweep.tsv
@@ -184,6 +187,7 @@ bench: src/softdrop$(EXEEXT) bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/
 	./bench/sparsity$(EXEEXT) | tee bench/sparsity.tsv
 	$(SHELL) $(srcdir)/bench/fft.sh ./src/softdrop$(EXEEXT) ./bench/fftbase$(EXEEXT) | tee bench/fft.tsv
 	./bench/layer$(EXEEXT) | tee bench/layer.tsv
+	./bench/layer_real$(EXEEXT) | tee bench/layer_real.tsv
 	if command -v gnuplot >/dev/null; then gnuplot -e "tsv='bench/speed.tsv'; out='bench/speed.png'" $(srcdir)/bench/speed.gp; else echo "gnuplot not installed: no plot"; fi
 
 figures: src/softdrop$(EXEEXT)

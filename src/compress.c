@@ -370,7 +370,8 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
         !l->Pcb || !l->S)
       goto done;
     double *Sm = l->S->a;
-    if (H && d_in == 0.5 * d && d_out == 2.0 * d) {
+    /* (a layer's kernel has the scale T: its levels are assembled each) */
+    if (H && d_in == 0.5 * d && d_out == 2.0 * d && isinf(ctx->thickness)) {
       status = plane_level_rows(lm, ctx, d, !cached, H, Rn, A);
       cached = 1;
     } else {

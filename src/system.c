@@ -47,10 +47,7 @@ int sd_assembly_choice(const sd_scene *scene, size_t N)
  * mesh, or NULL: the fine system is solved */
 static sd_compress *compression_for(const sd_scene *scene, const sd_mesh *mesh)
 {
-  /* (a layer's kernel is not scale-invariant: its levels are not
-   * compressed) */
   if (scene->nonlinear || scene->compression != SD_COMPRESSION_AUTO ||
-      !isinf(scene->thickness) ||
       sd_assembly_choice(scene, mesh->n) != SD_ASSEMBLY_DENSE)
     return NULL;
   return sd_compress_alloc(mesh, sd_border_alpha(scene));
