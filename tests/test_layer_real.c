@@ -51,8 +51,11 @@ static void heights_against_quadrature(void)
     check_true(ps == SD_SUCCESS && (st == SD_SUCCESS || st == SD_ETOL),
                "S %g, c %g, A %g, T %g: quadrature status %d, real-space status %d (%s)",
                sc[i].S, sc[i].c, sc[i].A, sc[i].T, ps, st, r.message);
-    check_true(fmax(d0, d1) <= fmax(r.error_estimate, 1e-13),
-               "S %g, T %g: the estimate %.2e covers the heights' difference from the quadrature "
+    /* (the quadrature's own error: about 1e-13 .. 1e-12 relative, the
+     * Gaussian's cut-off of the transform, measured against the FFT at
+     * its finest grids in test_layer) */
+    check_true(fmax(d0, d1) <= r.error_estimate + 1e-12,
+               "S %g, T %g: the estimate %.2e (+ the quadrature's 1e-12) covers the heights' difference from the quadrature "
                "(h(0) %.2e of max |h|, h(1) %.2e)", sc[i].S, sc[i].T, r.error_estimate, d0, d1);
     if (st == SD_SUCCESS)
       check_true(fmax(d0, d1) <= 1e-10, "S %g, T %g: converged, so within --tol 1e-10 of the quadrature "

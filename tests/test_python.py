@@ -88,6 +88,7 @@ scenes = [
     {"nonlinear": True, "softness": 0.3, "width": 1e-3},
     {"gamma_ratio": 0.5, "softness": 100, "width": 0.01, "assembly": "sparse", "tol": 1e-6},
     {"method": "fft", "thickness": 0.1, "softness": 1, "width": 0.01, "tol": 1e-6},
+    {"thickness": 0.1, "softness": 1e-2, "width": 0.01, "tol": 1e-6},
 ]
 
 if "PACKAGE_VERSION" in os.environ:
@@ -155,7 +156,7 @@ bad = [({"softness": -1}, ["solve"]), ({"softness": "abc"}, ["solve"]),
        ({"geometry": "3d"}, ["solve"]), ({"assembly": "fast"}, ["solve"]),
        ({"method": "fft", "geometry": "axi"}, ["solve"]),
        ({"nonlinear": True, "method": "fft"}, ["solve"]),
-       ({"thickness": 1e-5, "method": "fft"}, ["solve"]), ({"thickness": 0.1}, ["solve"]),
+       ({"thickness": 1e-5, "method": "fft"}, ["solve"]), ({"thickness": 0.1, "width": 0}, ["solve"]),
        ({"thickness": 0.1, "method": "fft", "geometry": "axi"}, ["solve"]),
        ({"nonlinear": "maybe"}, None), ({"colour": 1}, ["solve"])]
 for kw, cmd in bad:
