@@ -18,7 +18,7 @@ src_libsoftdrop_la_LIBADD = src/libsdcore.la $(DEP_LIBS)
 noinst_LTLIBRARIES = src/libsdcore.la
 src_libsdcore_la_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
-	src/profile.c src/solve.c src/singular.c src/spectral.c src/volume.c src/ring.c src/hankel.c src/nonlinear.c src/sparse.c src/compress.c src/lens.c src/force.c src/memory.c src/layer.c \
+	src/profile.c src/solve.c src/singular.c src/spectral.c src/volume.c src/ring.c src/hankel.c src/nonlinear.c src/sparse.c src/compress.c src/lens.c src/force.c src/memory.c src/layer.c src/layer_ring.c \
 	src/util.c src/dense.c src/assemble.c src/solution_alloc.c src/result.c \
 	src/internal.h src/layer_table.h src/lapack.h src/util.h src/dense.h src/assemble.h src/compress.h
 

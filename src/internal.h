@@ -289,6 +289,37 @@ void sd_layer_ring_free(sd_layer_ring *w);
  * SD_EINVAL unless r, s >= 0 finite and T > 0 */
 int sd_layer_ring_remainder(const sd_layer_ring *w, double r, double s, double thickness,
                             double *D, double *dD);
+/* sum c_k T_k(z) of a Chebyshev table (Clenshaw), |z| <= 1 */
+double sd_layer_chebyshev(const double *c, int n, double z);
+
+/* The same fast (layer_ring.c), from the layer's point load: D_T is the
+ * ring integral (s/T) Int_0^2pi gamma(d/T) dphi, d^2 = r^2 + s^2 - 2 r s
+ * cos phi, of the change of the half-space's point kernel (3/4pi)/xi,
+ *     gamma(xi) = -(3/4pi) Int_0^inf (1 - R(u)) J0(u xi) du,
+ * even, gamma(0) = -0.1803, gamma + (3/4pi)/xi -> -0.04656 K0(0.7391 xi)
+ * for large xi.  About 1e-16 absolute. */
+double sd_layer_point(double xi);
+/* gamma'(xi), odd */
+double sd_layer_point_slope(double xi);
+/* the workspace of the fast ring kernel and its panel weights */
+typedef struct sd_layer_ring_panel sd_layer_ring_panel;
+sd_layer_ring_panel *sd_layer_ring_panel_alloc(void);
+void sd_layer_ring_panel_free(sd_layer_ring_panel *w);
+/* D_T(r, s) and dD_T/dr (either may be NULL) with d = r - s given (from
+ * offsets, to keep its digits); 0 for T infinite, -G and -dG/dr exactly
+ * where |d| >= 50 T; SD_EINVAL unless r, s >= 0 finite and T > 0 */
+int sd_layer_ring_point(const sd_layer_ring_panel *w, double r, double s, double d,
+                        double thickness, double *D, double *dD);
+/* Weights of panel j for the target r = 1 + X:
+ *     Int_panel D_T(r, y) p(y) dy = sum wD[m] p[m],
+ *     Int_panel dD_T/dr(r, y) p(y) dy = sum wdD[m] p[m]  (wdD may be NULL).
+ * vanish (may be NULL) is set to 1 when the panel is at least 50 T from the
+ * target: there G_T = 0 to e^-40, wD and wdD are minus ring.c's weights of
+ * G, and the caller may drop the panel's G and D_T together.  SD_EINVAL
+ * for T <= 0 or X < -1, SD_ENOMEM */
+int sd_layer_ring_panel_weights(const sd_mesh *mesh, size_t j, double X, double thickness,
+                                double *wD, double *wdD, int *vanish,
+                                sd_layer_ring_panel *w);
 
 /* ---- spectral: the Fourier reference (spectral.c) */
 /* bytes the FFT of n points needs */

@@ -55,8 +55,7 @@ double sd_layer_factor(double q, double thickness)
   return isinf(thickness) ? 1.0 : sd_layer_symbol(fabs(q) * thickness);
 }
 
-/* sum c_k T_k(z), |z| <= 1 (Clenshaw) */
-static double chebyshev(const double *c, int n, double z)
+double sd_layer_chebyshev(const double *c, int n, double z)
 {
   double b1 = 0.0, b2 = 0.0;
   for (int k = n - 1; k >= 1; k--) {
@@ -79,20 +78,20 @@ static double green_far(double xi, int slope)
     return slope ? -SD_LAYER_Y0 * e : e;
   }
   if (xi < 4.0)
-    return slope ? chebyshev(dg_2, NTERMS(dg_2), xi - 3.0)
-                 : chebyshev(g_2, NTERMS(g_2), xi - 3.0);
+    return slope ? sd_layer_chebyshev(dg_2, NTERMS(dg_2), xi - 3.0)
+                 : sd_layer_chebyshev(g_2, NTERMS(g_2), xi - 3.0);
   if (xi < 8.0)
-    return slope ? chebyshev(dg_4, NTERMS(dg_4), 0.5 * xi - 3.0)
-                 : chebyshev(g_4, NTERMS(g_4), 0.5 * xi - 3.0);
-  return slope ? chebyshev(dg_8, NTERMS(dg_8), 0.25 * xi - 3.0)
-               : chebyshev(g_8, NTERMS(g_8), 0.25 * xi - 3.0);
+    return slope ? sd_layer_chebyshev(dg_4, NTERMS(dg_4), 0.5 * xi - 3.0)
+                 : sd_layer_chebyshev(g_4, NTERMS(g_4), 0.5 * xi - 3.0);
+  return slope ? sd_layer_chebyshev(dg_8, NTERMS(dg_8), 0.25 * xi - 3.0)
+               : sd_layer_chebyshev(g_8, NTERMS(g_8), 0.25 * xi - 3.0);
 }
 
 double sd_layer_sigma(double xi)
 {
   xi = fabs(xi);
   if (xi < 2.0)
-    return chebyshev(sigma_t, NTERMS(sigma_t), 0.5 * xi * xi - 1.0);
+    return sd_layer_chebyshev(sigma_t, NTERMS(sigma_t), 0.5 * xi * xi - 1.0);
   if (!(xi <= INFINITY))
     return NAN;
   return SD_3_2PI * log(xi) + green_far(xi, 0);
@@ -102,7 +101,7 @@ double sd_layer_sigma_slope(double xi)
 {
   double a = fabs(xi), d;
   if (a < 2.0)
-    d = a * chebyshev(dsigma_t, NTERMS(dsigma_t), 0.5 * a * a - 1.0);
+    d = a * sd_layer_chebyshev(dsigma_t, NTERMS(dsigma_t), 0.5 * a * a - 1.0);
   else if (a <= INFINITY)
     d = SD_3_2PI / a + green_far(a, 1);
   else

@@ -22,12 +22,27 @@
  *    radius R0 >> T tends to the line's g_T at order 1 in T/R0 (2 once
  *    extrapolated), and the Hankel moments Int G_T r dr = 0, Int G_T r^3 dr
  *    = -4 s T^3.
+ * The fast ring kernel (layer_ring.c), from the layer's point load
+ * gamma(xi) = -(3/4pi) Int_0^inf (1 - R(u)) J0(u xi) du:
+ *  - gamma and gamma' against GSL's QAG of the defining integral (J0 and J1
+ *    by GSL) at xi from 0 to 40, and the point kernel gamma + (3/4pi)/xi
+ *    against its pole term k0 K0(y0 xi), k0 from the residue at s = i y0;
+ *  - D_T and dD_T/dr against the slow quadrature over J0 J0 (layer.c) at
+ *    points with (r + s)/T up to 120, T = 1e-3 .. 10, the diagonal r = s and
+ *    d = r - s from 1e-12 T to 50 T, both sides of the method's seams;
+ *  - the line limit at R0 up to 1e7 T (order 1 in T/R0) and the Hankel
+ *    moments Int G_T r dr = 0, Int G_T r^3 dr = -4 s T^3 at T = 0.05 .. 5;
+ *  - the panel weights against GSL's QAGP of a polynomial of the panel's
+ *    degree times the point kernel (the slow one where it is affordable,
+ *    (r + s)/T < 100; the fast one, checked above, elsewhere), on panels short,
+ *    long, near, far, holding the target and touching the axis.
  * Timing of the solver's calls printed. */
 #include <complex.h>
 #include <stdlib.h>
 #include <time.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_expint.h>
+#include <gsl/gsl_sf_bessel.h>
 #include <gsl/gsl_errno.h>
 #include <fftw3.h>
 #include "softdrop.h"
@@ -454,6 +469,291 @@ static void check_ring(void)
                "D_T: SD_EINVAL for T <= 0 or r < 0, 0 on the half-space");
 }
 
+/* ---- the layer's point load and the fast ring kernel (layer_ring.c) */
+static sd_layer_ring_panel *fast;
+
+typedef struct { double xi; int slope; } point_par;
+
+static double point_integrand(double u, void *p)
+{
+  point_par *pp = p;
+  return pp->slope ? one_minus_r(u) * u * gsl_sf_bessel_J1(u * pp->xi)
+                   : one_minus_r(u) * gsl_sf_bessel_J0(u * pp->xi);
+}
+
+static void check_point(void)
+{
+  double xs[] = {0.0, 1e-3, 0.3, 1.0, 1.7, 2.0, 2.5, 3.9, 4.1, 6.0, 8.0, 11.0, 15.9, 16.1, 24.0, 40.0};
+  double worst = 0.0, worstd = 0.0;
+  for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
+    point_par p = {xs[i], 0};
+    gsl_function F = {point_integrand, &p};
+    double v, dv, e;
+    /* 1 - R < 1e-30 beyond u = 40 */
+    gsl_integration_qag(&F, 0.0, 40.0, 1e-17, 1e-14, 1000, GSL_INTEG_GAUSS61, ws, &v, &e);
+    p.slope = 1;
+    gsl_integration_qag(&F, 0.0, 40.0, 1e-17, 1e-14, 1000, GSL_INTEG_GAUSS61, ws, &dv, &e);
+    worst = fmax(worst, fabs(sd_layer_point(xs[i]) + 0.75 / M_PI * v));
+    worstd = fmax(worstd, fabs(sd_layer_point_slope(xs[i]) - 0.75 / M_PI * dv));
+  }
+  check_close(worst, 0.0, 0.0, 2e-16, "gamma(xi) against QAG of -(3/4pi) Int (1 - R) J0(u xi), xi = 0 .. 40 (largest difference)");
+  check_close(worstd, 0.0, 0.0, 2e-16, "gamma'(xi) against QAG of (3/4pi) Int (1 - R) u J1(u xi) (largest difference)");
+  check_sanity(sd_layer_point(-1.3) == sd_layer_point(1.3) && sd_layer_point_slope(-1.3) == -sd_layer_point_slope(1.3) &&
+               isnan(sd_layer_point(NAN)), "gamma even, gamma' odd, NaN for NaN");
+  /* the pole s = i y0 of R (cos y0 = y0): the point kernel p = gamma +
+   * (3/4pi)/xi -> k0 K0(y0 xi), k0 = (3/4pi) 2 Res_{i y0} R / i
+   * = -(3/4pi) (1 - sin y0)/(1 + sin y0); the next poles (imaginary part
+   * 2.487) leave e^-(2.487 - y0) xi of it */
+  double y = 0.74;
+  for (int it = 0; it < 50; it++)
+    y -= (cos(y) - y) / (-sin(y) - 1.0);
+  double k0 = -0.75 / M_PI * (1.0 - sin(y)) / (1.0 + sin(y));
+  for (int i = 0; i < 2; i++) {
+    double xi = i ? 15.0 : 11.0, p = sd_layer_point(xi) + 0.75 / M_PI / xi;
+    double dp = sd_layer_point_slope(xi) - 0.75 / M_PI / (xi * xi);
+    double rel = 10.0 * exp(-(2.4869 - y) * xi);
+    check_close(p, k0 * gsl_sf_bessel_K0(y * xi), rel, 0.0, "point kernel at xi = %g: the pole's k0 K0(y0 xi)", xi);
+    /* the next poles' share of the slope is larger by |s_1| / y0 = 4.2 */
+    check_close(dp, -k0 * y * gsl_sf_bessel_K1(y * xi), 5.0 * rel, 0.0, "its slope at xi = %g: -k0 y0 K1(y0 xi)", xi);
+  }
+}
+
+static double fast_total(double r, double s, double T, double *dG)
+{
+  double G, g, D, dD;
+  sd_ring_kernel(r, s, r - s, &G, &g);
+  sd_layer_ring_point(fast, r, s, r - s, T, &D, &dD);
+  if (dG)
+    *dG = g + dD;
+  return G + D;
+}
+
+static double fast_moment_integrand(double r, void *p)
+{
+  ring_par *rp = p;
+  return pow(r, rp->n) * fast_total(r, rp->s, rp->T, NULL);
+}
+
+static void check_ring_fast(void)
+{
+  /* against the slow quadrature: errors relative to max(|G|, |G_T|), and
+   * for the slope to max(|dG/dr|, |dG_T/dr|, max(|G|, |G_T|)/(r + s)) */
+  double Ts[] = {1e-3, 10.0};
+  double offs[] = {0.0, 1e-12, 1e-8, 1e-5, 0.3, 1.0, 1.9, 2.1, 5.0, 20.0, 49.0, 51.0, -1e-3, -2.0, -10.0};
+  int count = 0;
+  for (int it = 0; it < 2; it++) {
+    double T = Ts[it], worst = 0.0, worstd = 0.0;
+    for (int i = 0; i < 12; i++) {
+      /* r/T from 0 to 50, and r of order 1 */
+      double r = i < 10 ? T * (i == 0 ? 0.0 : 0.02 * pow(1.8, i - 1) * (i + 1)) : (i == 10 ? 0.4 : 1.0);
+      for (size_t k = 0; k < sizeof offs / sizeof *offs; k++) {
+        double d = offs[k] * T, s = r - d;
+        if (s <= 0.0 || (r + s) / T > 120.0)
+          continue;
+        double D, dD, D0, dD0, G = 0.0, dG = 0.0;
+        sd_layer_ring_point(fast, r, s, d, T, &D, &dD);
+        sd_layer_ring_remainder(ring, r, s, T, &D0, &dD0);
+        if (d != 0.0)
+          sd_ring_kernel(r, s, d, &G, &dG);
+        double sc = fmax(fabs(G), fabs(G + D0)), scd;
+        if (d == 0.0) /* G infinite: D_T itself */
+          sc = fabs(D0), scd = fmax(fabs(dD0), sc / (r + s));
+        else
+          scd = fmax(fmax(fabs(dG), fabs(dG + dD0)), sc / (r + s));
+        worst = fmax(worst, fabs(D - D0) / sc);
+        worstd = fmax(worstd, fabs(dD - dD0) / scd);
+        count++;
+      }
+    }
+    check_close(worst, 0.0, 0.0, 1e-13, "fast D_T against the J0 J0 quadrature at T = %g (largest error relative to max(|G|, |G_T|))", T);
+    check_close(worstd, 0.0, 0.0, 1e-13, "fast dD_T/dr against the quadrature at T = %g (relative to the slopes' scale)", T);
+  }
+  printf("# %d points compared\n", count);
+  /* the line limit at large R0/T: G_T(R0 + x, R0) - g_T(x) = c T/R0 +
+   * O((T/R0)^2): (R0/T) times the difference the same at R0 = 1e5, 1e6
+   * and 1e7 T (r - s = x given exactly) */
+  double T = 1e-4, x = 0.6 * T, prev = 0.0, prevd = 0.0, G, dG, D, dD;
+  for (int i = 0; i < 3; i++) {
+    double R0 = T * 1e5 * pow(10.0, i), q = R0 / T;
+    sd_ring_kernel(R0 + x, R0, x, &G, &dG);
+    sd_layer_ring_point(fast, R0 + x, R0, x, T, &D, &dD);
+    double err = q * (G + D - sd_layer_green(x / T));
+    double errd = q * T * (dG + dD - sd_layer_sigma_slope(x / T) / T + K32PI / x);
+    if (i > 0) {
+      check_close(err, prev, 3e-4, 0.0, "fast ring kernel -> the line's g_T: (R0/T) (G_T - g_T) at R0 = %g T as at %g T", q, q / 10.0);
+      check_close(errd, prevd, 3e-4, 0.0, "its slope: (R0/T) T (G_T' - g_T') at R0 = %g T as at %g T", q, q / 10.0);
+    }
+    prev = err;
+    prevd = errd;
+  }
+  /* the far zone: G_T vanishes beyond 50 T, D_T = -G to all digits */
+  sd_ring_kernel(1.0, 0.9, 0.1, &G, &dG);
+  sd_layer_ring_point(fast, 1.0, 0.9, 0.1, 1e-3, &D, &dD);
+  check_sanity(D == -G && dD == -dG, "D_T = -G exactly at |r - s| = 100 T");
+  check_sanity(sd_layer_ring_point(fast, 1.0, 1.0, 0.0, 0.0, &D, NULL) == SD_EINVAL &&
+               sd_layer_ring_point(fast, -1.0, 1.0, -2.0, 1.0, &D, NULL) == SD_EINVAL &&
+               sd_layer_ring_point(fast, 1.0, 1.0, 0.0, INFINITY, &D, &dD) == SD_SUCCESS && D == 0.0 && dD == 0.0,
+               "fast D_T: SD_EINVAL for T <= 0 or r < 0, 0 on the half-space");
+  /* r, s up to 1e7, T down to 1e-4: finite, and the slope of the seam
+   * between the methods (strip half-width 0.9) continuous */
+  int finite = 1;
+  for (int i = 0; i < 8; i++)
+    for (int k = 0; k < 8; k++) {
+      double r = pow(10.0, i) - 0.5, s = pow(10.0, k) - 0.5 + 1e-4 * k;
+      sd_layer_ring_point(fast, r, s, r - s, 1e-4, &D, &dD);
+      finite = finite && isfinite(D) && isfinite(dD);
+    }
+  check_true(finite, "fast D_T finite for r, s from 0.5 to 1e7 at T = 1e-4");
+  /* the Hankel moments with the fast kernel */
+  for (int it = 0; it < 4; it++) {
+    double Tms[] = {0.05, 0.2, 1.0, 5.0}, Tm = Tms[it], s = 1.0;
+    double refs[2] = {0.0, -4.0 * s * Tm * Tm * Tm};
+    for (int m = 0; m < 2; m++) {
+      ring_par p = {s, Tm, 1 + 2 * m};
+      gsl_function F = {fast_moment_integrand, &p};
+      double in, out, far, e;
+      gsl_integration_qags(&F, 0.0, s, 1e-14, 1e-13, 1000, ws, &in, &e);
+      gsl_integration_qags(&F, s, 2.0 * s, 1e-14, 1e-13, 1000, ws, &out, &e);
+      gsl_integration_qag(&F, 2.0 * s, 2.0 * s + 60.0 * Tm, 1e-14, 1e-13, 1000, GSL_INTEG_GAUSS61, ws, &far, &e);
+      /* the inner and outer parts cancel: relative to their size */
+      check_close(in + out + far, refs[m], 0.0, 1e-11 * (fabs(in) + fabs(out) + fabs(far)),
+                  "fast: Int_0^inf G_T(r, %g) r^%d dr at T = %g from the Hankel transform", s, 1 + 2 * m, Tm);
+    }
+  }
+}
+
+/* ---- panel weights against adaptive quadrature */
+typedef struct {
+  const sd_mesh *mesh;
+  size_t j;
+  double X, T;
+  int slope, slow;
+  const double *c;
+} panel_par;
+
+static double panel_integrand(double u, void *v)
+{
+  panel_par *p = v;
+  const sd_rule *rule = p->mesh->prule[p->j];
+  double L[SD_MAX_ORDER], half = 0.5 * (p->mesh->ub[p->j] - p->mesh->ua[p->j]);
+  double mid = 0.5 * (p->mesh->ub[p->j] + p->mesh->ua[p->j]), poly = 0.0, D, dD;
+  sd_rule_lagrange(rule, (u - mid) / half, L);
+  for (size_t m = 0; m < rule->order; m++)
+    poly += p->c[m] * L[m];
+  if (p->slow)
+    sd_layer_ring_remainder(ring, 1.0 + p->X, 1.0 + u, p->T, &D, &dD);
+  else
+    sd_layer_ring_point(fast, 1.0 + p->X, 1.0 + u, p->X - u, p->T, &D, &dD);
+  return poly * (p->slope ? dD : D);
+}
+
+static void check_panels(void)
+{
+  double ua[] = {-1.0, -0.9, -0.2, -0.01, -1e-3, 0.0, 1e-3, 0.05, 1.0, 5.0};
+  double ub[] = {-0.9, -0.2, -0.01, -1e-3, 0.0, 1e-3, 0.05, 1.0, 5.0, 40.0};
+  int order[10] = {16, 16, 20, 16, 14, 14, 16, 24, 16, 16};
+  sd_mesh *mesh = sd_mesh_alloc_panels(10, ua, ub, order);
+  double Ts[] = {1e-3, 1.0, 100.0}, Xs[] = {-1.0, -0.95, -0.5, -5e-4, 0.0, 3e-4, 0.02, 0.7, 3.0};
+  double c[SD_MAX_ORDER], wD[SD_MAX_ORDER], wdD[SD_MAX_ORDER];
+  for (int m = 0; m < SD_MAX_ORDER; m++)
+    c[m] = cos(1.3 * m + 0.4);
+  for (int it = 0; it < 3; it++) {
+    double T = Ts[it], worst = 0.0, worstd = 0.0;
+    int nvanish = 0, bad = 0;
+    for (int ix = 0; ix < 9; ix++)
+      for (size_t j = 0; j < 10; j++) {
+        double X = Xs[ix];
+        int vanish, n = order[j];
+        bad |= sd_layer_ring_panel_weights(mesh, j, X, T, wD, wdD, &vanish, fast) != SD_SUCCESS;
+        nvanish += vanish;
+        double a = 0.0, b = 0.0, sa = 0.0, sb = 0.0;
+        for (int m = 0; m < n; m++) {
+          a += wD[m] * c[m], b += wdD[m] * c[m];
+          sa += fabs(wD[m] * c[m]), sb += fabs(wdD[m] * c[m]);
+        }
+        /* the slow point where it is affordable ((r + s)/T < 100; at T = 1
+     * for every third target) */
+        panel_par p = {mesh, j, X, T, 0, (2.0 + X + ub[j]) / T < 100.0 && (T > 10.0 || ix % 3 == 1), c};
+        gsl_function F = {panel_integrand, &p};
+        double pts[3] = {ua[j], X, ub[j]}, r0, r1, e;
+        size_t np = X > ua[j] && X < ub[j] ? 3 : 2;
+        if (np == 2)
+          pts[1] = ub[j];
+        gsl_integration_qagp(&F, pts, np, 1e-16, 1e-14, 1000, ws, &r0, &e);
+        p.slope = 1;
+        gsl_integration_qagp(&F, pts, np, 1e-16, 1e-14, 1000, ws, &r1, &e);
+        /* relative to the sum of the terms' sizes (a row's scale) */
+        worst = fmax(worst, fabs(a - r0) / fmax(sa, 1e-300));
+        if (X > -1.0) /* on the axis dD/dr = 0: both are rounding */
+          worstd = fmax(worstd, fabs(b - r1) / sb);
+      }
+    check_true(!bad, "panel weights at T = %g: every call SD_SUCCESS", T);
+    check_close(worst, 0.0, 0.0, 1e-13, "panel weights of D_T at T = %g against QAGP (%d of 90 panel-targets beyond 50 T)",
+                T, nvanish);
+    check_close(worstd, 0.0, 0.0, 3e-13, "panel weights of dD_T/dr at T = %g against QAGP", T);
+  }
+  int vanish;
+  check_sanity(sd_layer_ring_panel_weights(mesh, 3, 0.0, 0.0, wD, wdD, &vanish, fast) == SD_EINVAL &&
+               sd_layer_ring_panel_weights(mesh, 3, -1.5, 1.0, wD, wdD, &vanish, fast) == SD_EINVAL,
+               "panel weights: SD_EINVAL for T <= 0 or X < -1");
+  sd_mesh_free(mesh);
+}
+
+/* us a point (D_T and its slope) at T, r of order 1, s over [0.02, 2] and
+ * within 50 T of r = 1; ms a row of panel weights on a graded mesh of 40
+ * panels of 16 points (640 nodes) */
+static void time_fast(double T, double *checksum)
+{
+  struct timespec t0, t1;
+  double D, dD;
+  enum { N = 20000 };
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  for (int i = 0; i < N; i++) {
+    double r = 1.0 + 0.4 * sin(i), s = 0.02 + 1.98 * (i % 1000) / 1000.0;
+    sd_layer_ring_point(fast, r, s, r - s, T, &D, &dD);
+    *checksum += D + dD;
+  }
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  double tp = ((t1.tv_sec - t0.tv_sec) * 1e6 + (t1.tv_nsec - t0.tv_nsec) * 1e-3) / N;
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  for (int i = 0; i < N; i++) {
+    double s = 1.0 + 50.0 * T * ((i % 1000) - 500) / 500.0;
+    sd_layer_ring_point(fast, 1.0, s, 1.0 - s, T, &D, &dD);
+    *checksum += D + dD;
+  }
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  double tn = ((t1.tv_sec - t0.tv_sec) * 1e6 + (t1.tv_nsec - t0.tv_nsec) * 1e-3) / N;
+  /* the mesh: 20 panels graded geometrically (ratio 2) toward u = 0 from
+   * each side, from 1e-6, out to u = 40 */
+  double ua[40], ub[40];
+  int order[40];
+  size_t np = 0;
+  for (int i = 0; i < 20; i++) { /* wet side: [-1, -1e-6] */
+    ua[np] = i == 0 ? -1.0 : -pow(2.0, -i);
+    ub[np] = i == 19 ? 0.0 : -pow(2.0, -(i + 1));
+    order[np++] = 16;
+  }
+  for (int i = 0; i < 20; i++) { /* dry side: [0, 40] */
+    ua[np] = i == 0 ? 0.0 : 40.0 * pow(2.0, i - 19) * 0.5;
+    ub[np] = 40.0 * pow(2.0, i - 19);
+    order[np++] = 16;
+  }
+  sd_mesh *mesh = sd_mesh_alloc_panels(np, ua, ub, order);
+  double wD[SD_MAX_ORDER], wdD[SD_MAX_ORDER];
+  size_t rows = 0;
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  for (size_t i = 0; i < mesh->n; i += 16, rows++)
+    for (size_t j = 0; j < mesh->npanels; j++) {
+      sd_layer_ring_panel_weights(mesh, j, mesh->u[i + 7], T, wD, wdD, NULL, fast);
+      *checksum += wD[0] + wdD[0];
+    }
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  double trow = ((t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) * 1e-6) / rows;
+  printf("# fast ring kernel at T = %g: %.2f us a point (r ~ 1, s in [0.02, 2]), %.2f us within 50 T; "
+         "a row of panel weights (%zu nodes) %.2f ms\n", T, tp, tn, mesh->n, trow);
+  sd_mesh_free(mesh);
+}
+
 /* ns a call of r_T (slope 0) or r_T' (slope 1), xi = x/T spread over
  * 0 .. 27 (every interval), the best of three passes */
 static double time_ring(double *checksum)
@@ -501,9 +801,17 @@ int main(void)
   check_thin_film();
   ring = sd_layer_ring_alloc();
   check_ring();
+  fast = sd_layer_ring_panel_alloc();
+  check_point();
+  check_ring_fast();
+  check_panels();
   double sum = 0.0, t = time_calls(0, &sum), ts = time_calls(1, &sum);
   double tr = time_ring(&sum);
   printf("# one call: r_T %.1f ns, r_T' %.1f ns; D_T and D_T' at r + s = 4 T %.0f us (checksum %g)\n", t, ts, tr, sum);
+  time_fast(1e-3, &sum);
+  time_fast(1e-1, &sum);
+  time_fast(10.0, &sum);
+  sd_layer_ring_panel_free(fast);
   sd_layer_ring_free(ring);
   gsl_integration_qawo_table_free(qawo);
   gsl_integration_workspace_free(ws);

@@ -25,7 +25,20 @@
  * symbol nearest the real axis, s = i y0, cos y0 = y0: g_1 = c0 exp(-y0 xi)
  * with c0 = -(3/4) (1 - sin y0) / (y0 (1 + sin y0)); the next poles,
  * s = +-1.809 + 2.487 i, add less than 1e-17 there.
+ *
+ * The axisymmetric point load (layer_ring.c): the layer's change of the
+ * half-space's point kernel (3/4pi)/xi,
+ *     gamma(xi)  = -(3/4pi) Int_0^inf (1 - R(s)) J0(s xi) ds,
+ *     gamma'(xi) =  (3/4pi) Int_0^inf (1 - R(s)) s J1(s xi) ds,
+ * by the same panels with glibc's long double Bessel functions (j0l, j1l),
+ * tabulated in t = xi^2 on [0, 4] (gamma, and gamma'/xi: even and analytic
+ * off the cut t <= -4), and the layer's whole point kernel p = gamma +
+ * (3/4pi)/xi and p' on [2,4], [4,8], [8,16].  Beyond 16 layer_ring.c uses
+ * the pole s = i y0 again: p = k0 K0(y0 xi), k0 = -(3/4pi) (1 - sin y0) /
+ * (1 + sin y0) (half the residue of R J0 at i y0, J0 = Re H0 and H0(i y0
+ * xi) = (2/(i pi)) K0(y0 xi); the next poles add below 1e-17).
  */
+#define _GNU_SOURCE
 #include <math.h>
 #include <stdio.h>
 
@@ -67,7 +80,8 @@ static long double one_minus_r(long double s)
 }
 
 /* which: 0 the constant C0 (on [0, 2 SMAX]: its e^-s decays only at half
- * the rate, E1(32) = 4e-16), 1 the sigma integral at xi, 2 the sigma' one */
+ * the rate, E1(32) = 4e-16), 1 the sigma integral at xi, 2 the sigma' one,
+ * 3 the point load's Int (1 - R) J0(s xi), 4 its Int (1 - R) s J1(s xi) / xi */
 static long double integral(int which, long double xi)
 {
   long double sum = 0.0L, h = SMAX / NPANEL;
@@ -81,8 +95,12 @@ static long double integral(int which, long double xi)
       else if (which == 1) {
         long double sn = sinl(0.5L * s * xi);
         f = q * 2.0L * sn * sn / s;
-      } else
+      } else if (which == 2)
         f = q * sinl(s * xi);
+      else if (which == 3)
+        f = q * j0l(s * xi);
+      else
+        f = q * s * j1l(s * xi) / xi;
       sum += w * f;
     }
   return sum;
@@ -92,7 +110,8 @@ static const long double k3pi = 1.5L / 3.141592653589793238462643383279502884L;
 static long double C0;
 
 /* the tabulated functions: kind 0 sigma(sqrt t), 1 sigma'(sqrt t)/sqrt t,
- * 2 g_1(xi), 3 g_1'(xi) */
+ * 2 g_1(xi), 3 g_1'(xi); the point load's 4 gamma(sqrt t), 5 gamma'(sqrt
+ * t)/sqrt t, 6 p(xi) = gamma(xi) + (3/4pi)/xi, 7 p'(xi) */
 static long double value(int kind, long double v)
 {
   if (kind == 0)
@@ -101,7 +120,16 @@ static long double value(int kind, long double v)
     return k3pi * integral(2, sqrtl(v)) / sqrtl(v);
   if (kind == 2)
     return k3pi * (C0 + integral(1, v) - logl(v));
-  return k3pi * (integral(2, v) - 1.0L / v);
+  if (kind == 3)
+    return k3pi * (integral(2, v) - 1.0L / v);
+  /* (3/4pi) = k3pi / 2 */
+  if (kind == 4)
+    return -0.5L * k3pi * integral(3, sqrtl(v));
+  if (kind == 5)
+    return 0.5L * k3pi * integral(4, sqrtl(v)); /* already over xi */
+  if (kind == 6)
+    return 0.5L * k3pi * (1.0L / v - integral(3, v));
+  return 0.5L * k3pi * (v * integral(4, v) - 1.0L / (v * v));
 }
 
 /* Chebyshev coefficients of kind on [a, b] (c_0 halved: f = sum c_k T_k) */
@@ -160,6 +188,17 @@ int main(void)
     long double a = 2.0L * (1 << i);
     print_table(gname[i], 2, a, 2.0L * a, "g_1(xi)");
     print_table(dname[i], 3, a, 2.0L * a, "g_1'(xi)");
+  }
+  printf("/* the axisymmetric point load (layer_ring.c) */\n");
+  printf("#define SD_LAYER_K0 %.20Le /* p -> k0 K0(y0 xi) */\n",
+         -0.5L * k3pi * (1.0L - sinl(y)) / (1.0L + sinl(y)));
+  print_table("gamma_t", 4, 0.0L, 4.0L, "gamma(xi), t = xi^2,");
+  print_table("dgamma_t", 5, 0.0L, 4.0L, "gamma'(xi)/xi, t = xi^2,");
+  const char *pname[] = {"p_2", "p_4", "p_8"}, *dpname[] = {"dp_2", "dp_4", "dp_8"};
+  for (int i = 0; i < 3; i++) {
+    long double a = 2.0L * (1 << i);
+    print_table(pname[i], 6, a, 2.0L * a, "p(xi) = gamma(xi) + (3/4pi)/xi");
+    print_table(dpname[i], 7, a, 2.0L * a, "p'(xi)");
   }
   return 0;
 }
