@@ -291,12 +291,15 @@ int sd_layer_ring_remainder(const sd_layer_ring *w, double r, double s, double t
                             double *D, double *dD);
 /* sum c_k T_k(z) of a Chebyshev table (Clenshaw), |z| <= 1 */
 double sd_layer_chebyshev(const double *c, int n, double z);
+/* two such sums at the same z at once */
+void sd_layer_chebyshev2(const double *a, int na, const double *b, int nb, double z,
+                         double *va, double *vb);
 
 /* The same fast (layer_ring.c), from the layer's point load: D_T is the
  * ring integral (s/T) Int_0^2pi gamma(d/T) dphi, d^2 = r^2 + s^2 - 2 r s
  * cos phi, of the change of the half-space's point kernel (3/4pi)/xi,
  *     gamma(xi) = -(3/4pi) Int_0^inf (1 - R(u)) J0(u xi) du,
- * even, gamma(0) = -0.1803, gamma + (3/4pi)/xi -> -0.04656 K0(0.7391 xi)
+ * even, gamma(0) = -0.4226, gamma + (3/4pi)/xi -> -0.04656 K0(0.7391 xi)
  * for large xi.  About 1e-16 absolute. */
 double sd_layer_point(double xi);
 /* gamma'(xi), odd */

@@ -66,6 +66,20 @@ double sd_layer_chebyshev(const double *c, int n, double z)
   return z * b1 - b2 + c[0];
 }
 
+void sd_layer_chebyshev2(const double *a, int na, const double *b, int nb, double z,
+                         double *va, double *vb)
+{
+  /* the two recurrences interleaved: their latencies overlap */
+  double a1 = 0.0, a2 = 0.0, b1 = 0.0, b2 = 0.0, z2 = 2.0 * z;
+  for (int k = (na > nb ? na : nb) - 1; k >= 1; k--) {
+    double a0 = z2 * a1 - a2 + (k < na ? a[k] : 0.0);
+    double b0 = z2 * b1 - b2 + (k < nb ? b[k] : 0.0);
+    a2 = a1, a1 = a0, b2 = b1, b1 = b0;
+  }
+  *va = z * a1 - a2 + a[0];
+  *vb = z * b1 - b2 + b[0];
+}
+
 #define NTERMS(c) ((int)(sizeof c / sizeof *c))
 #define SD_3_2PI (1.5 / M_PI)
 

@@ -29,10 +29,12 @@
  * The slope dD_T/dr the same way, from gamma'(xi) (rho - sigma cos phi)/xi.
  *
  * Panel weights (sd_layer_ring_panel_weights): Int l_m(s) D_T(r, s) ds on a
- * panel.  D_T is smooth on the scale T: a panel within 50 T of the target
- * is cut into pieces of 2 T around it and pieces graded geometrically
- * beyond (each at least its own length away), Gauss-Legendre of order
- * n/2 + 16 on each and the panel's Lagrange basis evaluated there; a panel
+ * panel.  D_T(r, s) is analytic in s but at s = +-r +- 2 i T: a panel
+ * short next to its distance from r + 2 i T takes its own rule; a longer
+ * one within 50 T of the target is cut into pieces of 2 T around it and
+ * pieces graded geometrically beyond (each at least its own length away),
+ * Gauss-Legendre of order n/2 + 12 on each and the panel's Lagrange basis
+ * evaluated there; a panel
  * at least 50 T from the target has G_T = 0 to e^-40, so its weights are
  * minus ring.c's weights of G, and the caller may drop the panel's G and
  * D_T together.
@@ -47,8 +49,8 @@
 #define NTERMS(c) ((int)(sizeof c / sizeof *c))
 #define SD_3_4PI (0.75 / M_PI)
 #define RING_FAR 50.0     /* p(50) = 8e-19, 1.6e-16 of (3/4pi)/50 */
-#define RING_ARC_ORDER 32 /* Gauss points on the arc xi < 2 */
-#define RING_P_ORDER 20   /* Gauss points on each piece of the arc of p */
+#define RING_ARC_ORDER 20 /* Gauss points on the arc xi < 2 */
+#define RING_P_ORDER 12   /* Gauss points on each piece of the arc of p */
 #define RING_STRIP 0.9    /* the trapezoidal rule's least strip half-width */
 #define PANEL_CORE 4.0    /* the pieces of 2 T cover |s - r| < 4 T */
 
@@ -107,18 +109,22 @@ static double total(double xi, double *dp)
   } else {
     c = p_8, n = NTERMS(p_8), dc = dp_8, dn = NTERMS(dp_8), z = 0.25 * xi - 3.0;
   }
-  if (dp)
-    *dp = sd_layer_chebyshev(dc, dn, z);
-  return sd_layer_chebyshev(c, n, z);
+  double v, dv;
+  if (!dp)
+    return sd_layer_chebyshev(c, n, z);
+  sd_layer_chebyshev2(c, n, dc, dn, z, &v, &dv);
+  *dp = dv;
+  return v;
 }
 
 /* gamma(xi) and gamma'(xi)/xi at xi^2 = t, 0 <= t <= 4 */
 static double near(double t, double *g1)
 {
-  double z = 0.5 * t - 1.0;
-  if (g1)
-    *g1 = sd_layer_chebyshev(dgamma_t, NTERMS(dgamma_t), z);
-  return sd_layer_chebyshev(gamma_t, NTERMS(gamma_t), z);
+  double z = 0.5 * t - 1.0, v;
+  if (!g1)
+    return sd_layer_chebyshev(gamma_t, NTERMS(gamma_t), z);
+  sd_layer_chebyshev2(gamma_t, NTERMS(gamma_t), dgamma_t, NTERMS(dgamma_t), z, &v, g1);
+  return v;
 }
 
 /* gamma(xi) and gamma'(xi)/xi at xi^2 = t, any t >= 0 */
@@ -319,9 +325,11 @@ int sd_layer_ring_panel_weights(const sd_mesh *mesh, size_t j, double X, double 
       *vanish = 1;
     return SD_SUCCESS;
   }
-  if (dist >= 2.0 * len && dist >= 2.0 * PANEL_CORE * T) {
-    /* the panel's own rule: D_T's nearest singularity at least 5
-     * half-lengths off */
+  if ((dist >= 2.0 * len && dist >= 2.0 * PANEL_CORE * T) || hypot(dist, 2.0 * T) >= 3.0 * len) {
+    /* the panel's own rule: D_T(r, s) is analytic in s but for s = +-r +-
+     * 2 i T (where the ring's arc reaches xi = +-2i), so its nearest
+     * singularity is at least 5 half-lengths off, or 6 half-lengths off
+     * the line: the basis times D_T to rho^-n, below 1e-15 from n = 14 */
     const double *u = mesh->u + o, *wt = mesh->w + o;
     for (size_t m = 0; m < n; m++) {
       double D, dD;
@@ -334,10 +342,10 @@ int sd_layer_ring_panel_weights(const sd_mesh *mesh, size_t j, double X, double 
     }
     return SD_SUCCESS;
   }
-  /* pieces: the basis (degree n - 1) times D_T, whose singularities are
-   * about 2 T off the real line near the target, and at least a piece's
-   * length from the graded ones: order n/2 + 16 leaves below 1e-16 */
-  size_t nq = n / 2 + 16;
+  /* pieces: the basis (degree n - 1) times D_T, whose singularity is 2 T
+   * off the real line at the target, and at least a piece's length from
+   * the graded ones: order n/2 + 12 leaves rho^-24, below 1e-16 */
+  size_t nq = n / 2 + 12;
   if (nq > SD_MAX_ORDER)
     nq = SD_MAX_ORDER;
   if (!w->rules[nq] && !(w->rules[nq] = sd_rule_alloc(nq)))

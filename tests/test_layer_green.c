@@ -569,6 +569,24 @@ static void check_ring_fast(void)
     check_close(worstd, 0.0, 0.0, 1e-13, "fast dD_T/dr against the quadrature at T = %g (relative to the slopes' scale)", T);
   }
   printf("# %d points compared\n", count);
+  /* r s >> T^2 (the arcs and the closed form): r = 1 at T = 2e-3, where
+   * the slow quadrature takes about 0.1 s a point */
+  double worst = 0.0, worstd = 0.0, dT[] = {0.0, 0.5, 1.9, 2.5, 10.0, -45.0};
+  for (int k = 0; k < 6; k++) {
+    double Tb = 2e-3, r = 1.0, d = dT[k] * Tb, s = r - d, D, dD, D0, dD0, G = 0.0, dG = 0.0;
+    sd_layer_ring_point(fast, r, s, d, Tb, &D, &dD);
+    sd_layer_ring_remainder(ring, r, s, Tb, &D0, &dD0);
+    if (d != 0.0)
+      sd_ring_kernel(r, s, d, &G, &dG);
+    double sc = d == 0.0 ? fabs(D0) : fmax(fabs(G), fabs(G + D0));
+    double scd = fmax(fmax(fabs(dG), fabs(dG + dD0)), sc / (r + s));
+    worst = fmax(worst, fabs(D - D0) / sc);
+    worstd = fmax(worstd, fabs(dD - dD0) / scd);
+  }
+  /* the slow sum of 80000 oscillating terms is good to about 1e-13 here
+   * (the fast values move by 1e-15 with twice the Gauss points) */
+  check_close(worst, 0.0, 0.0, 2e-13, "fast D_T against the quadrature at r = 1, T = 2e-3, |r - s| = 0 .. 45 T");
+  check_close(worstd, 0.0, 0.0, 2e-13, "fast dD_T/dr against the quadrature at r = 1, T = 2e-3");
   /* the line limit at large R0/T: G_T(R0 + x, R0) - g_T(x) = c T/R0 +
    * O((T/R0)^2): (R0/T) times the difference the same at R0 = 1e5, 1e6
    * and 1e7 T (r - s = x given exactly) */
@@ -700,8 +718,7 @@ static void check_panels(void)
 }
 
 /* us a point (D_T and its slope) at T, r of order 1, s over [0.02, 2] and
- * within 50 T of r = 1; ms a row of panel weights on a graded mesh of 40
- * panels of 16 points (640 nodes) */
+ * within 50 T of r = 1; ms a row of panel weights on the solver's mesh */
 static void time_fast(double T, double *checksum)
 {
   struct timespec t0, t1;
@@ -723,34 +740,30 @@ static void time_fast(double T, double *checksum)
   }
   clock_gettime(CLOCK_MONOTONIC, &t1);
   double tn = ((t1.tv_sec - t0.tv_sec) * 1e6 + (t1.tv_nsec - t0.tv_nsec) * 1e-3) / N;
-  /* the mesh: 20 panels graded geometrically (ratio 2) toward u = 0 from
-   * each side, from 1e-6, out to u = 40 */
-  double ua[40], ub[40];
-  int order[40];
-  size_t np = 0;
-  for (int i = 0; i < 20; i++) { /* wet side: [-1, -1e-6] */
-    ua[np] = i == 0 ? -1.0 : -pow(2.0, -i);
-    ub[np] = i == 19 ? 0.0 : -pow(2.0, -(i + 1));
-    order[np++] = 16;
-  }
-  for (int i = 0; i < 20; i++) { /* dry side: [0, 40] */
-    ua[np] = i == 0 ? 0.0 : 40.0 * pow(2.0, i - 19) * 0.5;
-    ub[np] = 40.0 * pow(2.0, i - 19);
-    order[np++] = 16;
-  }
-  sd_mesh *mesh = sd_mesh_alloc_panels(np, ua, ub, order);
+  /* the solver's mesh of an axisymmetric scene (S = 1e-2, c = 0.1,
+   * A = 1e-3, tol 1e-8), every 8th node a target */
+  sd_scene sc;
+  sd_scene_set_default(&sc);
+  sc.geometry = SD_GEOMETRY_AXI;
+  sc.softness = 1e-2;
+  sc.gamma_ratio = 0.1;
+  sc.width = 1e-3;
+  sc.tol = 1e-8;
+  sd_mesh_params par;
+  sd_mesh_params_for_tol(sc.tol, &par);
+  sd_mesh *mesh = sd_mesh_alloc(&sc, &par);
   double wD[SD_MAX_ORDER], wdD[SD_MAX_ORDER];
   size_t rows = 0;
   clock_gettime(CLOCK_MONOTONIC, &t0);
-  for (size_t i = 0; i < mesh->n; i += 16, rows++)
+  for (size_t i = 0; i < mesh->n; i += 8, rows++)
     for (size_t j = 0; j < mesh->npanels; j++) {
-      sd_layer_ring_panel_weights(mesh, j, mesh->u[i + 7], T, wD, wdD, NULL, fast);
+      sd_layer_ring_panel_weights(mesh, j, mesh->u[i], T, wD, wdD, NULL, fast);
       *checksum += wD[0] + wdD[0];
     }
   clock_gettime(CLOCK_MONOTONIC, &t1);
   double trow = ((t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) * 1e-6) / rows;
   printf("# fast ring kernel at T = %g: %.2f us a point (r ~ 1, s in [0.02, 2]), %.2f us within 50 T; "
-         "a row of panel weights (%zu nodes) %.2f ms\n", T, tp, tn, mesh->n, trow);
+         "a row of panel weights (%zu nodes, %zu panels) %.2f ms\n", T, tp, tn, mesh->n, mesh->npanels, trow);
   sd_mesh_free(mesh);
 }
 
