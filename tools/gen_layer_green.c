@@ -166,6 +166,20 @@ static void print_table(const char *name, int kind, long double a, long double b
   printf("};\n");
 }
 
+/* kind and kind + 1 (a function and its slope) on [2, 4], [4, 8], [8, 16] */
+static void print_octaves(const char *name, const char *dname, int kind,
+                          const char *what, const char *dwhat)
+{
+  char n[16], dn[16];
+  for (int i = 0; i < 3; i++) {
+    long double a = 2.0L * (1 << i);
+    snprintf(n, sizeof n, "%s_%d", name, 2 << i);
+    snprintf(dn, sizeof dn, "%s_%d", dname, 2 << i);
+    print_table(n, kind, a, 2.0L * a, what);
+    print_table(dn, kind + 1, a, 2.0L * a, dwhat);
+  }
+}
+
 int main(void)
 {
   gauss_legendre();
@@ -183,22 +197,12 @@ int main(void)
   printf("#define SD_LAYER_C0 %.20Le /* g_1 -> c0 exp(-y0 xi) */\n", c0);
   print_table("sigma_t", 0, 0.0L, 4.0L, "sigma(xi), t = xi^2,");
   print_table("dsigma_t", 1, 0.0L, 4.0L, "sigma'(xi)/xi, t = xi^2,");
-  const char *gname[] = {"g_2", "g_4", "g_8"}, *dname[] = {"dg_2", "dg_4", "dg_8"};
-  for (int i = 0; i < 3; i++) {
-    long double a = 2.0L * (1 << i);
-    print_table(gname[i], 2, a, 2.0L * a, "g_1(xi)");
-    print_table(dname[i], 3, a, 2.0L * a, "g_1'(xi)");
-  }
+  print_octaves("g", "dg", 2, "g_1(xi)", "g_1'(xi)");
   printf("/* the axisymmetric point load (layer_ring.c) */\n");
   printf("#define SD_LAYER_K0 %.20Le /* p -> k0 K0(y0 xi) */\n",
          -0.5L * k3pi * (1.0L - sinl(y)) / (1.0L + sinl(y)));
   print_table("gamma_t", 4, 0.0L, 4.0L, "gamma(xi), t = xi^2,");
   print_table("dgamma_t", 5, 0.0L, 4.0L, "gamma'(xi)/xi, t = xi^2,");
-  const char *pname[] = {"p_2", "p_4", "p_8"}, *dpname[] = {"dp_2", "dp_4", "dp_8"};
-  for (int i = 0; i < 3; i++) {
-    long double a = 2.0L * (1 << i);
-    print_table(pname[i], 6, a, 2.0L * a, "p(xi) = gamma(xi) + (3/4pi)/xi");
-    print_table(dpname[i], 7, a, 2.0L * a, "p'(xi)");
-  }
+  print_octaves("p", "dp", 6, "p(xi) = gamma(xi) + (3/4pi)/xi", "p'(xi)");
   return 0;
 }
