@@ -92,7 +92,8 @@ static void singular_column(const rows_job *job, size_t i, double run, double ke
 
 /* Axisymmetric row i: Q(r) - G r S Int dG/dr(r, s) p(s) ds = F(r), with
  * Q = Int_0^r p s ds; gs = G S of the side (k = 3 G S / 2 passed in). */
-static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void *qw)
+static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void *qw,
+                   sd_layer_ring_panel *rw)
 {
   const sd_mesh *mesh = job->mesh;
   const sd_singular *sg = job->sg;
@@ -105,9 +106,26 @@ static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void 
   for (size_t j = 0; job->Amat && j < np; j++) {
     size_t n = mesh->prule[j]->order, o = mesh->start[j];
     double *a = row + o;
-    sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
-    for (size_t m = 0; m < n; m++)
-      a[m] = -gs * (x * dg[m]); /* the cache's K times gs, to the bit */
+    if (rw) {
+      /* a layer: G_T = G + D_T, nothing where the panel is 50 T off the
+       * target (G_T vanishes there to e^-40, layer_ring.c) */
+      double wD[SD_MAX_ORDER], wdD[SD_MAX_ORDER];
+      int vanish = 0;
+      if (sd_layer_ring_panel_weights(mesh, j, X, job->thickness, wD, wdD, &vanish, rw))
+        return SD_ENOMEM;
+      if (vanish) {
+        for (size_t m = 0; m < n; m++)
+          a[m] = 0.0;
+      } else {
+        sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
+        for (size_t m = 0; m < n; m++)
+          a[m] = -gs * (x * (dg[m] + wdD[m]));
+      }
+    } else {
+      sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
+      for (size_t m = 0; m < n; m++)
+        a[m] = -gs * (x * dg[m]); /* the cache's K times gs, to the bit */
+    }
     split_kernel_part(job->Kmat, (size_t)M * i + o, a, n);
     add_running(mesh, j, own_panel, X, 1, a, r, ws);
   }
@@ -231,23 +249,27 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
   /* on a layer the right-hand side has no split-off singular part or
    * lens (their layer transforms are not provided: sd_scene_supported
    * keeps such scenes off), and the axisymmetric rows no layer yet */
-  if (layer && (axi || (b && (sg->alpha != 0.0 || scol || (lens && lens->on)))))
+  if (layer && b && (sg->alpha != 0.0 || scol || (lens && lens->on)))
     return SD_ENOTIMPL;
   int need_q = axi && b && (sg->alpha != 0.0 || scol);
   /* once, before the threads: failures come back as codes; the caller's
    * handler is back when the rows are done */
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
-#pragma omp parallel if (N >= SD_PARALLEL_ROWS && sd_threads_fit(team_size()))
+  /* (an axisymmetric layer's row costs 1 to 4 ms: in parallel from 100
+   * rows on) */
+  long parallel_rows = layer && axi ? 100 : SD_PARALLEL_ROWS;
+#pragma omp parallel if (N >= parallel_rows && sd_threads_fit(team_size()))
   {
     sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
     gsl_integration_workspace *qw = need_q ? gsl_integration_workspace_alloc(1000) : NULL;
-    sd_layer_panel *lw = layer ? sd_layer_panel_alloc() : NULL;
-    int mine = !ws || (need_q && !qw) || (layer && !lw) ? SD_ENOMEM : SD_SUCCESS;
+    sd_layer_panel *lw = layer && !axi ? sd_layer_panel_alloc() : NULL;
+    sd_layer_ring_panel *rw = layer && axi ? sd_layer_ring_panel_alloc() : NULL;
+    int mine = !ws || (need_q && !qw) || (layer && !lw && !rw) ? SD_ENOMEM : SD_SUCCESS;
 #pragma omp for schedule(dynamic, 16)
     for (long i = 0; i < N; i++) {
       if (mine)
         continue;
-      int st = axi ? axi_row(&job, (size_t)i, ws, qw) : plane_row(&job, (size_t)i, ws, lw);
+      int st = axi ? axi_row(&job, (size_t)i, ws, qw, rw) : plane_row(&job, (size_t)i, ws, lw);
       if (st)
         mine = st;
     }
@@ -258,6 +280,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
     if (qw)
       gsl_integration_workspace_free(qw);
     sd_layer_panel_free(lw);
+    sd_layer_ring_panel_free(rw);
     sd_kernel_workspace_free(ws);
   }
   sd_gsl_quiet_end(old);

@@ -79,9 +79,9 @@ int sd_scene_check(const sd_scene *s, char *msg, size_t msglen)
 int sd_scene_supported(const sd_scene *s, char *msg, size_t msglen)
 {
   const char *what = NULL;
-  if (isfinite(s->thickness) && s->geometry == SD_GEOMETRY_AXI) {
+  if (isfinite(s->thickness) && s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT) {
     if (msg)
-      snprintf(msg, msglen, "--thickness with --geometry axi is not available in this version of softdrop (the finite layer is provided for the 2D drop)");
+      snprintf(msg, msglen, "--thickness with --geometry axi needs the real-space method (--method bie; the Fourier method is 2D)");
     return SD_ENOTIMPL;
   }
   if (isfinite(s->thickness) && s->method != SD_METHOD_FFT) {

@@ -197,11 +197,24 @@ static double height_potential(const sd_solution *sol, double u,
   double l[SD_MAX_ORDER], limg[SD_MAX_ORDER];
   double s = 0.0, Ximg = -2.0 - u;
   if (sol->geometry == SD_GEOMETRY_AXI) {
+    /* a layer: G_T = G + D_T (layer_ring.c), nothing from panels 50 T off */
+    sd_layer_ring_panel *rw = isinf(sol->thickness) ? NULL : sd_layer_ring_panel_alloc();
+    if (!isinf(sol->thickness) && !rw)
+      return NAN;
     for (size_t j = 0; j < m->npanels; j++) {
+      double wD[SD_MAX_ORDER];
+      int vanish = 0;
+      if (rw && sd_layer_ring_panel_weights(m, j, u, sol->thickness, wD, NULL, &vanish, rw)) {
+        sd_layer_ring_panel_free(rw);
+        return NAN;
+      }
+      if (vanish)
+        continue;
       sd_ring_panel_weights(m, j, u, NULL, l, ws);
       for (size_t q = 0; q < m->prule[j]->order; q++)
-        s += l[q] * sol->p[m->start[j] + q];
+        s += (l[q] + (rw ? wD[q] : 0.0)) * sol->p[m->start[j] + q];
     }
+    sd_layer_ring_panel_free(rw);
     if (sol->sing.alpha != 0.0) {
       double G = NAN;
       gsl_error_handler_t *old = sd_gsl_quiet_begin();
@@ -334,6 +347,8 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
     for (int s = 0; s <= ns; s++) {
       double us = s == ns ? b : a + (b - a) * s / ns;
       double gs, run = slope_curvature(&cp, us, &gs);
+      if (axi && 1.0 + us == 0.0)
+        gs = 0.0; /* on the axis the curvature's Q/r^2 is 0/0: no sign there */
       /* on the axis (r = 0) the slope is zero by symmetry: G r h1' = Q - F
        * is 0/0 there, and its rounding gave +-inf (A = 0.1) */
       double val = axi && 1.0 + us == 0.0 ? 0.0 : sign * c * run / (axi ? 1.0 + us : 1.0);
@@ -347,7 +362,13 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
       }
       /* a maximum of sign*h1' where sign*h1'' goes from + to - */
       if (sign * gprev > 0.0 && sign * gs < 0.0) {
-        gsl_root_fsolver_set(rs, &F, uprev, us);
+        /* (a bracket whose ends the curvature cannot take is skipped: its
+         * root would be the solver's garbage) */
+        if (gsl_root_fsolver_set(rs, &F, uprev, us) != GSL_SUCCESS) {
+          uprev = us;
+          gprev = gs;
+          continue;
+        }
         double root = 0.5 * (uprev + us);
         for (int it = 0; it < 100; it++) {
           gsl_root_fsolver_iterate(rs);
