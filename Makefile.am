@@ -1,7 +1,8 @@
 # Makefile.am: softdrop library, command-line program, tests and benchmarks
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -Wall -Wextra $(SD_FP_CFLAGS) $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS) $(OPENMP_CFLAGS)
-DEP_LIBS = $(GSL_LIBS) $(FFTW_LIBS) $(SUITESPARSE_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
+# FFTW and UMFPACK are not linked: dynload.c loads them on first use
+DEP_LIBS = $(GSL_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
 # the program and the tests link the library's objects themselves (the
 # convenience library libsdcore: every internal name, no run-time search)
 SD_LIBS = src/libsdcore.la $(DEP_LIBS)
@@ -19,8 +20,8 @@ noinst_LTLIBRARIES = src/libsdcore.la
 src_libsdcore_la_SOURCES = src/rule.c src/kernel.c src/mesh.c src/system.c \
 	src/solution.c src/angles.c src/energy.c src/scene.c src/driver.c \
 	src/profile.c src/solve.c src/singular.c src/spectral.c src/volume.c src/ring.c src/hankel.c src/nonlinear.c src/sparse.c src/compress.c src/lens.c src/force.c src/memory.c src/layer.c \
-	src/util.c src/dense.c src/assemble.c src/solution_alloc.c src/result.c \
-	src/internal.h src/layer_table.h src/lapack.h src/util.h src/dense.h src/assemble.h src/compress.h
+	src/util.c src/dynload.c src/dense.c src/assemble.c src/solution_alloc.c src/result.c \
+	src/internal.h src/dynload.h src/layer_table.h src/lapack.h src/util.h src/dense.h src/assemble.h src/compress.h
 
 bin_PROGRAMS = src/softdrop
 src_softdrop_SOURCES = src/cli/main.c src/cli/options.c src/cli/output.c src/cli/validate.c src/cli/bench.c src/cli/sweep.c src/cli/usage.c src/cli/profile_file.c \
@@ -29,7 +30,7 @@ src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
-check_PROGRAMS = tests/example tests/test_public tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/test_layer tests/test_layer_green tests/fuzz_regress tests/strict_read
+check_PROGRAMS = tests/example tests/test_public tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/test_layer tests/test_layer_green tests/test_dynload tests/fuzz_regress tests/strict_read
 tests_test_soft_SOURCES = tests/test_soft.c tests/reference.c tests/soft_reference.c tests/quad_reference.c tests/reference.h tests/check.h
 tests_test_soft_CPPFLAGS = -I$(srcdir)/src
 tests_test_soft_LDADD = $(SD_LIBS) -lquadmath
@@ -50,7 +51,11 @@ tests_test_layer_CPPFLAGS = -I$(srcdir)/src
 tests_test_layer_LDADD = $(SD_LIBS)
 tests_test_layer_green_SOURCES = tests/test_layer_green.c tests/check.h
 tests_test_layer_green_CPPFLAGS = -I$(srcdir)/src
-tests_test_layer_green_LDADD = $(SD_LIBS)
+tests_test_layer_green_LDADD = $(SD_LIBS) $(FFTW_LIBS)
+# dynload.c compiled into the test with sonames that do not exist
+tests_test_dynload_SOURCES = tests/test_dynload.c tests/check.h
+tests_test_dynload_CPPFLAGS = -I$(srcdir)/src
+tests_test_dynload_LDADD = $(SD_LIBS) -lpthread
 tests_test_energy_SOURCES = tests/test_energy.c tests/reference.c tests/reference.h tests/check.h
 tests_test_energy_CPPFLAGS = -I$(srcdir)/src
 tests_test_energy_LDADD = $(SD_LIBS)
@@ -94,7 +99,7 @@ tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usag
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_layer tests/test_layer_green tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
+TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_layer tests/test_layer_green tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_dynload tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
 TESTS_ENVIRONMENT = top_builddir=$(top_builddir); PYTHON='$(PYTHON)'; PACKAGE_VERSION='$(PACKAGE_VERSION)'; export PYTHON PACKAGE_VERSION; top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
 EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_docs.sh python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/films.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/fftbase.c bench/fft.sh bench/layer.c bench/single.c bench/sweep.sh bench/speed.gp
 
@@ -149,7 +154,7 @@ bench_single_LDADD = $(GSL_LIBS) -lm
 # the yardstick of the Fourier reference: FFTW directly, none of spectral.c
 bench_fftbase_SOURCES = bench/fftbase.c tests/reference.c tests/reference.h
 bench_fftbase_CPPFLAGS = -I$(srcdir)/tests
-bench_fftbase_LDADD = $(DEP_LIBS)
+bench_fftbase_LDADD = $(DEP_LIBS) $(FFTW_LIBS)
 bench_coverage_SOURCES = bench/coverage.c tests/reference.c tests/soft_reference.c tests/reference.h
 bench_coverage_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_coverage_LDADD = $(SD_LIBS)

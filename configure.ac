@@ -15,8 +15,9 @@ dnl change it by libtool's rules on every release that changes the API)
 dnl (2:0:0: sd_scene grew by thickness, a struct the caller allocates, so
 dnl old binaries are not compatible: current + 1, age 0; 3:0:1: the
 dnl workspace a series of solves shares, sd_workspace_alloc, _free and
-dnl sd_solve_scene_ws, added: current + 1, age + 1, the soname stays .so.2)
-AC_SUBST([SD_LT_VERSION], [3:0:1])
+dnl sd_solve_scene_ws, added: current + 1, age + 1, the soname stays .so.2;
+dnl 4:0:2: the status SD_ENOLIB added, current + 1, age + 1)
+AC_SUBST([SD_LT_VERSION], [4:0:2])
 PKG_PROG_PKG_CONFIG
 
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
@@ -64,6 +65,47 @@ AC_CHECK_LIB([fftw3_omp], [fftw_init_threads],
    AC_DEFINE([HAVE_FFTW3_OMP], [1], [FFTW's OpenMP threads])],
   [], [$FFTW_LIBS $OPENMP_CFLAGS])
 AC_SUBST([FFTW_OMP_LIBS])
+
+dnl FFTW and UMFPACK are loaded on first use (src/dynload.c), not linked:
+dnl only the Fourier method and the sparse path call them.  Their sonames
+dnl are those of the files the linker resolves: read from the NEEDED
+dnl entries of a program linked against them, then checked to load.
+AC_SEARCH_LIBS([dlopen], [dl], [],
+  [AC_MSG_ERROR([dlopen not found (the C library or libdl provides it)])])
+AC_SEARCH_LIBS([pthread_once], [pthread], [],
+  [AC_MSG_ERROR([pthread_once not found (the C library or libpthread provides it)])])
+dnl what a static link of libsoftdrop.a needs for the two (softdrop.pc)
+SD_DL_LIBS=
+AS_CASE([$ac_cv_search_dlopen], [-l*], [SD_DL_LIBS=$ac_cv_search_dlopen])
+AS_CASE([$ac_cv_search_pthread_once], [-l*], [SD_DL_LIBS="$SD_DL_LIBS $ac_cv_search_pthread_once"])
+AC_SUBST([SD_DL_LIBS])
+AC_CHECK_TOOL([OBJDUMP], [objdump], [false])
+dnl SD_SONAME(VAR, NAME, LIBS, FUNCTION, REQUIRED): VAR to the soname of
+dnl libNAME that a program calling FUNCTION, linked with LIBS, needs
+AC_DEFUN([SD_SONAME], [
+  AC_MSG_CHECKING([the soname of lib$2])
+  sd_save_LIBS=$LIBS; LIBS="-Wl,--no-as-needed $3 $LIBS"
+  sd_soname=
+  AC_LINK_IFELSE([AC_LANG_CALL([], [$4])],
+    [sd_soname=`$OBJDUMP -p conftest$EXEEXT 2>/dev/null | sed -n 's/^ *NEEDED *\(lib$2\.so[[.0-9]]*\) *$/\1/p' | sed 1q`])
+  LIBS=$sd_save_LIBS
+  AS_IF([test -z "$sd_soname"],
+    [AC_MSG_RESULT([not found])
+     AS_IF([test "$5" = yes],
+       [AC_MSG_ERROR([no soname of lib$2 found in the NEEDED entries of a program linked with $3 ($OBJDUMP -p)])])],
+    [AC_MSG_RESULT([$sd_soname])
+     AC_MSG_CHECKING([whether dlopen loads $sd_soname])
+     AC_RUN_IFELSE([AC_LANG_PROGRAM([[#include <dlfcn.h>
+#include <stddef.h>]], [[return dlopen("$sd_soname", RTLD_NOW | RTLD_LOCAL) == NULL;]])],
+       [AC_MSG_RESULT([yes])], [AC_MSG_RESULT([no])
+        AC_MSG_ERROR([dlopen cannot load $sd_soname, the library -l$2 links])],
+       [AC_MSG_RESULT([cross-compiling: assumed])])
+     AC_DEFINE_UNQUOTED([$1], ["$sd_soname"], [the soname of lib$2, loaded on first use])])
+])
+SD_SONAME([SD_FFTW_SONAME], [fftw3], [$FFTW_LIBS], [fftw_execute], [yes])
+AS_IF([test -n "$FFTW_OMP_LIBS"],
+  [SD_SONAME([SD_FFTW_OMP_SONAME], [fftw3_omp], [$FFTW_LIBS $OPENMP_CFLAGS], [fftw_init_threads], [no])])
+SD_SONAME([SD_UMFPACK_SONAME], [umfpack], [$SUITESPARSE_LIBS $LAPACK_LIBS $BLAS_LIBS], [umfpack_di_symbolic], [yes])
 AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 

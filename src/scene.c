@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include "softdrop.h"
 #include "internal.h"
+#include "dynload.h"
 
 const char *sd_strerror(int status)
 {
@@ -16,6 +17,10 @@ const char *sd_strerror(int status)
   case SD_ENOTIMPL: return "not implemented";
   case SD_ENAN: return "NaN or infinity in the solve";
   case SD_EMAXITER: return "iteration did not converge";
+  case SD_ENOLIB: {
+    const char *why = sd_dynload_error(); /* the library and the reason */
+    return why ? why : "a library loaded on first use cannot be loaded";
+  }
   default: return "unknown error";
   }
 }

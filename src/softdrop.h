@@ -63,7 +63,10 @@ enum {
   SD_ESING = 4,    /* singular or hopelessly ill-conditioned system */
   SD_ENOTIMPL = 5, /* scene option not implemented yet */
   SD_ENAN = 6,     /* NaN or infinity met inside a solve */
-  SD_EMAXITER = 7  /* iteration did not converge */
+  SD_EMAXITER = 7, /* iteration did not converge */
+  SD_ENOLIB = 8    /* a library loaded on first use (FFTW for the Fourier
+                      method, UMFPACK for the sparse path) cannot be
+                      loaded: sd_strerror names it and says why */
 };
 
 const char *sd_strerror(int status);

@@ -3,8 +3,9 @@
  * The rows are assembled as for the dense path, then equilibrated (row and
  * column scaling to entries of at most 1, LAPACK dgeequ), and the entries
  * of the scaled matrix below the drop tolerance delta are left out; the
- * rest is stored compressed-column and factored by UMFPACK.  The bound that
- * keeps the answers within --tol is not an a priori one: perturbation
+ * rest is stored compressed-column and factored by UMFPACK (loaded on
+ * first use, dynload.c).  The bound that keeps the answers within --tol
+ * is not an a priori one: perturbation
  * theory would ask for delta below tol / cond (about 1e-16 at the measured
  * condition numbers 1e5 .. 1e8), which drops nothing.  Instead the sparse
  * factors only precondition: iterative refinement against the full scaled
@@ -33,10 +34,11 @@
 #include <umfpack.h>
 #include "softdrop.h"
 #include "internal.h"
+#include "dynload.h"
 
 /* one attempt at drop tolerance delta on the scaled matrix A~ and the
  * scaled right-hand side bs; x = rs y goes to b on success */
-static int attempt(const double *Amat, const double *bs, double *b, size_t N,
+static int attempt(const sd_umfpack_api *um, const double *Amat, const double *bs, double *b, size_t N,
                    double delta, const double *rs, double *rcond,
                    double *corr, size_t *nonzeros, int *refinements)
 {
@@ -66,11 +68,11 @@ static int attempt(const double *Amat, const double *bs, double *b, size_t N,
   Ap[N] = (int)k;
   *nonzeros = nnz;
   double Control[UMFPACK_CONTROL], Info[UMFPACK_INFO];
-  umfpack_di_defaults(Control);
+  um->defaults(Control);
   status = SD_ESING;
-  if (umfpack_di_symbolic(M, M, Ap, Ai, Ax, &Symbolic, Control, Info) != UMFPACK_OK)
+  if (um->symbolic(M, M, Ap, Ai, Ax, &Symbolic, Control, Info) != UMFPACK_OK)
     goto done;
-  if (umfpack_di_numeric(Ap, Ai, Ax, Symbolic, &Numeric, Control, Info) != UMFPACK_OK)
+  if (um->numeric(Ap, Ai, Ax, Symbolic, &Numeric, Control, Info) != UMFPACK_OK)
     goto done;
   *rcond = Info[UMFPACK_RCOND];
   for (size_t i = 0; i < N; i++)
@@ -88,7 +90,7 @@ static int attempt(const double *Amat, const double *bs, double *b, size_t N,
   status = SD_EMAXITER;
   double last = INFINITY;
   for (int it = 0; it < 30; it++) {
-    if (umfpack_di_solve(UMFPACK_A, Ap, Ai, Ax, dx, r, Numeric, Control, Info) != UMFPACK_OK) {
+    if (um->solve(UMFPACK_A, Ap, Ai, Ax, dx, r, Numeric, Control, Info) != UMFPACK_OK) {
       status = SD_ESING;
       break;
     }
@@ -130,7 +132,7 @@ static int attempt(const double *Amat, const double *bs, double *b, size_t N,
   /* one more correction from the converged residual: what the rounding
    * of the answer costs, as in sd_dense_solve */
   if (status == SD_SUCCESS) {
-    if (umfpack_di_solve(UMFPACK_A, Ap, Ai, Ax, dx, r, Numeric, Control, Info) != UMFPACK_OK)
+    if (um->solve(UMFPACK_A, Ap, Ai, Ax, dx, r, Numeric, Control, Info) != UMFPACK_OK)
       status = SD_ESING;
     else
       for (size_t i = 0; i < N; i++)
@@ -143,8 +145,8 @@ static int attempt(const double *Amat, const double *bs, double *b, size_t N,
         corr[i] = rs[i] * dx[i]; /* the last correction, as in sd_dense_solve */
     }
 done:
-  if (Symbolic) umfpack_di_free_symbolic(&Symbolic);
-  if (Numeric) umfpack_di_free_numeric(&Numeric);
+  if (Symbolic) um->free_symbolic(&Symbolic);
+  if (Numeric) um->free_numeric(&Numeric);
   free(Ap); free(Ai); free(Ax); free(x); free(r); free(dx);
   return status;
 }
@@ -154,6 +156,9 @@ int sd_sparse_solve(double *Amat, double *b, int M, double tol,
                     size_t *nonzeros, int *refinements)
 {
   double *rs = sws->rs, *cs = sws->cs, *bs = sws->bcopy;
+  const sd_umfpack_api *um = sd_umfpack(); /* UMFPACK, loaded on first use */
+  if (!um)
+    return SD_ENOLIB;
   if (sd_equilibrate(Amat, M, rs, cs))
     return SD_ESING;
   size_t N = (size_t)M;
@@ -163,7 +168,7 @@ int sd_sparse_solve(double *Amat, double *b, int M, double tol,
    * times smaller (the jump of the solid tension, --young, needs it) */
   int status = SD_EMAXITER;
   for (double delta = 0.01 * sqrt(tol); delta > 1e-17; delta *= 1e-3) {
-    status = attempt(Amat, bs, b, N, delta, rs, rcond, corr, nonzeros, refinements);
+    status = attempt(um, Amat, bs, b, N, delta, rs, rcond, corr, nonzeros, refinements);
     if (status != SD_EMAXITER)
       break;
   }

@@ -60,6 +60,7 @@
 #include <gsl/gsl_sf_expint.h>
 #include "softdrop.h"
 #include "internal.h"
+#include "dynload.h"
 
 /* F(q) per unit sin(theta), q > 0; T the layer's thickness (INFINITY:
  * the half-space, R = 1) */
@@ -333,6 +334,11 @@ static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
   fftw_iodim64 dim = {(ptrdiff_t)n, 1, 1};
   fftw_plan plan = NULL;
   int threads = fft_threads();
+  const sd_fftw_api *fw = sd_fftw(); /* FFTW, loaded on first use */
+  if (!fw) {
+    free(buf);
+    return SD_ENOLIB;
+  }
   /* FFTW's planner is not thread-safe: plans are made and destroyed one at
    * a time, whoever the threads (the execution itself is safe).  Estimate
    * plans: most of their cost is FFTW's twiddle tables, which measuring
@@ -340,14 +346,13 @@ static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
   if (n <= (size_t)PTRDIFF_MAX) {
 #pragma omp critical (sd_fftw_planner)
     {
-#ifdef HAVE_FFTW3_OMP
-      if (fftw_init_threads())
-        fftw_plan_with_nthreads(threads);
-#endif
-      plan = fftw_plan_guru64_dft_c2r(1, &dim, 0, NULL, in, buf, FFTW_ESTIMATE);
-#ifdef HAVE_FFTW3_OMP
-      fftw_plan_with_nthreads(1);
-#endif
+      /* FFTW's threads where libfftw3_omp loaded */
+      int mt = fw->init_threads && fw->init_threads();
+      if (mt)
+        fw->plan_with_nthreads(threads);
+      plan = fw->plan_guru64_dft_c2r(1, &dim, 0, NULL, in, buf, FFTW_ESTIMATE);
+      if (mt)
+        fw->plan_with_nthreads(1);
     }
   }
   if (!plan) {
@@ -357,9 +362,9 @@ static int grid_solve(const sd_scene *sc, size_t n, double L, int far_field,
   struct far_model fm;
   far_model_set(&fm, S, k, A);
   grid_fill(in, n, L, S, k, A, grid_thickness(sc, L), far_field, &fm, threads);
-  fftw_execute(plan);
+  fw->execute(plan);
 #pragma omp critical (sd_fftw_planner)
-  fftw_destroy_plan(plan);
+  fw->destroy_plan(plan);
   size_t half = n / 2;
   double dx = 2.0 * L / n, norm = 1.0 / (4.0 * L);
   /* h_j to buf[j], h'_j to buf[n - j] */
