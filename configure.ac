@@ -22,10 +22,27 @@ PKG_PROG_PKG_CONFIG
 
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
   [AC_MSG_ERROR([GSL not found: install the Debian package libgsl-dev])])
-PKG_CHECK_MODULES([LAPACK], [lapack], [],
-  [AC_MSG_ERROR([LAPACK not found: install the Debian packages liblapack-dev libblas-dev (or libopenblas-dev)])])
-PKG_CHECK_MODULES([BLAS], [blas], [],
-  [AC_MSG_ERROR([BLAS not found: install the Debian package libblas-dev (or libopenblas-dev)])])
+dnl LAPACK and BLAS: OpenBLAS itself where it is installed (Debian's
+dnl libopenblas-dev: libopenblas.so, openblas.pc), one shared object
+dnl instead of the liblapack.so.3 and libblas.so.3 that Debian's
+dnl alternatives point at the same OpenBLAS (fewer objects for the
+dnl dynamic loader at every start); otherwise the generic lapack and blas
+AS_IF([test -n "$LAPACK_LIBS"], [SD_BLAS_REQUIRES=; SD_BLAS_PRIVATE=$LAPACK_LIBS],
+  [PKG_CHECK_MODULES([OPENBLAS], [openblas],
+    [sd_save_LIBS=$LIBS; LIBS="$OPENBLAS_LIBS $LIBS"
+     AC_MSG_CHECKING([whether OpenBLAS provides LAPACK (dgetrf_)])
+     AC_LINK_IFELSE([AC_LANG_CALL([], [dgetrf_])],
+       [AC_MSG_RESULT([yes]); LAPACK_LIBS=$OPENBLAS_LIBS; SD_BLAS_REQUIRES=openblas; SD_BLAS_PRIVATE=],
+       [AC_MSG_RESULT([no])])
+     LIBS=$sd_save_LIBS], [:])
+   AS_IF([test -z "$LAPACK_LIBS"],
+     [PKG_CHECK_MODULES([LAPACK], [lapack], [],
+        [AC_MSG_ERROR([LAPACK not found: install the Debian packages liblapack-dev libblas-dev (or libopenblas-dev)])])
+      PKG_CHECK_MODULES([BLAS], [blas], [],
+        [AC_MSG_ERROR([BLAS not found: install the Debian package libblas-dev (or libopenblas-dev)])])
+      SD_BLAS_REQUIRES="lapack blas"; SD_BLAS_PRIVATE=])])
+AC_SUBST([SD_BLAS_REQUIRES])
+AC_SUBST([SD_BLAS_PRIVATE])
 PKG_CHECK_MODULES([FFTW], [fftw3 >= 3.3], [],
   [AC_MSG_ERROR([FFTW3 not found: install the Debian package libfftw3-dev])])
 
