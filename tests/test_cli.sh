@@ -563,5 +563,23 @@ expect_bad "--threads has an empty value" solve --threads=
 expect_bad "--threads must be a whole number" sweep --threads 0 --from 1e-3 --points 1
 printf 'threads = 2\n' >"$tmp/th.scene"
 expect_bad "threads is not a scene key" solve --scene "$tmp/th.scene"
+# FFTW and UMFPACK are loaded on first use (dynload.c): a dense real-space
+# solve maps neither, a Fourier solve FFTW and a sparse one UMFPACK
+# (glibc's loader names each object it opens under LD_DEBUG=files)
+loads() { want=$1; shift
+          LD_DEBUG=files "$SOFTDROP" solve --softness 1e-3 --tol 1e-6 "$@" 2>&1 >/dev/null |
+            grep -c "file=$want"; }
+if [ "$(LD_DEBUG=files "$SOFTDROP" --help 2>&1 >/dev/null | grep -c 'file=libc\.so')" -eq 0 ]; then
+  skipped "the loader does not report what it opens (LD_DEBUG=files): first-use loading not checked"
+else
+  for lib in libfftw3 libumfpack; do
+    n=$(loads $lib)
+    [ "$n" -eq 0 ] && ok "a dense solve does not load $lib" || bad "a dense solve loads $lib ($n)"
+  done
+  n=$(loads libfftw3 --method fft)
+  [ "$n" -gt 0 ] && ok "--method fft loads libfftw3 on first use" || bad "--method fft does not load libfftw3"
+  n=$(loads libumfpack --assembly sparse)
+  [ "$n" -gt 0 ] && ok "--assembly sparse loads libumfpack on first use" || bad "--assembly sparse does not load libumfpack"
+fi
 echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]
