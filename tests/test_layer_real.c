@@ -14,7 +14,9 @@
  *    R(u)) du (doc/model.md), from the real-space half-space solve;
  * 4. the thin film: h(0) -> 0 (it does not answer a uniform pressure);
  * 5. the truncation: the same scene on the line cut twice as far gives
- *    the same numbers to 1e-12.
+ *    the same numbers to 1e-12;
+ * 6. the axisymmetric drop: heights against the Hankel quadrature with the
+ *    layer, and the thick layer's shift (its T^-3 law).
  */
 #include <math.h>
 #include <stdio.h>
@@ -139,6 +141,52 @@ static void truncation(void)
              sd_result_distance(&r[0], &r[1], s.thickness));
 }
 
+/* 6. the axisymmetric drop on a layer: heights against the Hankel
+ * transform's quadrature with the layer's symbol (hankel.c), and the thick
+ * layer against the half-space's real-space solve shifted by (3 S / 2)
+ * (1/8 + A^2/2) T^-3 Int_0^inf u^2 (1 - R(u)) du (doc/model.md; the
+ * integral 3.8311) */
+static void axisymmetric(void)
+{
+  struct { double S, c, A, T; } sc[] = {
+    {1e-2, 0.1, 1e-2, 0.1}, {1e-2, 0.1, 1e-2, 10.0}, {1.0, 0.1, 1e-2, 0.03}, {1e-3, 0.5, 1e-3, 1.0}};
+  for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
+    sd_scene s = scene(sc[i].S, sc[i].c, sc[i].A, sc[i].T, 1e-8);
+    s.geometry = SD_GEOMETRY_AXI;
+    double h0, h1, mw, md;
+    int ps = sd_hankel_point_values(&s, &h0, &h1, &mw, &md);
+    sd_result r;
+    int st = sd_solve_scene(&s, &r);
+    double sn = sin(r.theta), hm = fmax(fabs(h0), fabs(h1));
+    double d0 = fabs(r.h0 / sn - h0) / hm, d1 = fabs(r.h1 / sn - h1) / fabs(h1);
+    check_true(ps == SD_SUCCESS && st == SD_SUCCESS, "axi S %g, T %g: Hankel status %d, real-space status %d (%s)",
+               sc[i].S, sc[i].T, ps, st, r.message);
+    check_true(fmax(d0, d1) <= 1e-8 && fmax(d0, d1) <= r.error_estimate + 1e-12,
+               "axi S %g, c %g, A %g, T %g: heights within --tol 1e-8 and the estimate %.2e of the Hankel quadrature "
+               "(h(0) %.2e of max |h|, h(1) %.2e; %zu unknowns, %.2f s)", sc[i].S, sc[i].c, sc[i].A, sc[i].T,
+               r.error_estimate, d0, d1, r.unknowns, r.seconds);
+  }
+  const double S = 1e-2, c = 0.1, A = 1e-2, T = 100.0;
+  sd_scene s = scene(S, c, A, T, 1e-10), h = scene(S, c, A, INFINITY, 1e-10);
+  s.geometry = h.geometry = SD_GEOMETRY_AXI;
+  sd_result r, rh;
+  int st = sd_solve_scene(&s, &r), sh = sd_solve_scene(&h, &rh);
+  check_true(st == SD_SUCCESS && sh == SD_SUCCESS, "axi T = 100 and the half-space: status %d, %d", st, sh);
+  double D = 1.5 * S * (0.125 + 0.5 * A * A) / (T * T * T) * 3.8311;
+  /* and the same difference from the Hankel quadrature, to 1e-4 of it
+   * (the formula is the leading term: 0.7 % off at this T) */
+  double a0, a1, b0, b1, mw, md;
+  int qa = sd_hankel_point_values(&s, &a0, &a1, &mw, &md), qb = sd_hankel_point_values(&h, &b0, &b1, &mw, &md);
+  check_true(qa == SD_SUCCESS && qb == SD_SUCCESS, "axi T = 100: Hankel status %d, %d", qa, qb);
+  check_close(r.h1 / sin(r.theta) - rh.h1 / sin(rh.theta), a1 - b1, 1e-4, 0.0,
+              "axi T = 100: the shift of h(1) against the Hankel quadrature's");
+  check_close(r.h1 / sin(r.theta) - rh.h1 / sin(rh.theta), D, 0.01, 0.0,
+              "axi T = 100: h(1) less the half-space's is the thick layer's uniform shift");
+  check_close(r.h0 / sin(r.theta) - rh.h0 / sin(rh.theta), D, 0.01, 0.0,
+              "axi T = 100: h(0) less the half-space's is the thick layer's uniform shift");
+  check_close(r.theta_sl, rh.theta_sl, 0.0, 1e-9, "axi T = 100: theta_SL the half-space's");
+}
+
 int main(void)
 {
   heights_against_quadrature();
@@ -146,5 +194,6 @@ int main(void)
   thick_limit();
   thin_limit();
   truncation();
+  axisymmetric();
   return check_summary();
 }
