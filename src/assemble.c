@@ -166,7 +166,7 @@ static int layer_target(const sd_mesh *mesh, size_t j, double Z, double T, doubl
 }
 
 static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws,
-                     sd_layer_panel *lw)
+                     sd_layer_panel *lw, void *qw)
 {
   const sd_mesh *mesh = job->mesh;
   const sd_singular *sg = job->sg;
@@ -211,6 +211,15 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws,
   int sing = sg->alpha != 0.0 || job->scol;
   double run = sing ? sd_singular_running(sg, X) : 0.0;
   double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
+  if (sing && lw) {
+    /* a layer: the split-off traction's remainder transform too; a
+     * quadrature that misses fails the solve (the right-hand side would be
+     * wrong, not just less accurate) */
+    double rs = 0.0;
+    if (sd_layer_singular(sg, X, job->thickness, NULL, &rs, qw))
+      return SD_EMAXITER;
+    ker -= (2.0 * k / 3.0) * rs;
+  }
   job->b[i] = sd_line_force_cumulative(X, job->width) - sg->alpha * (run + ker);
   if (job->lens && job->lens->on) /* the lens traction, cut at the mesh's end */
     job->b[i] -= sd_lens_forcing(job->lens, X, k) - k * sd_lens_tail_hilbert(job->lens, X);
@@ -246,12 +255,12 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
   long N = (long)mesh->n;
   int status = SD_SUCCESS;
   int layer = !isinf(thickness);
-  /* on a layer the right-hand side has no split-off singular part or
-   * lens (their layer transforms are not provided: sd_scene_supported
-   * keeps such scenes off), and the axisymmetric rows no layer yet */
-  if (layer && b && (sg->alpha != 0.0 || scol || (lens && lens->on)))
+  /* on a layer the right-hand side has no lens, nor, axisymmetric, a
+   * split-off singular part (their layer transforms are not provided:
+   * sd_scene_supported keeps such scenes off) */
+  if (layer && b && ((axi && (sg->alpha != 0.0 || scol)) || (lens && lens->on)))
     return SD_ENOTIMPL;
-  int need_q = axi && b && (sg->alpha != 0.0 || scol);
+  int need_q = (axi || layer) && b && (sg->alpha != 0.0 || scol);
   /* once, before the threads: failures come back as codes; the caller's
    * handler is back when the rows are done */
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
@@ -269,7 +278,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
     for (long i = 0; i < N; i++) {
       if (mine)
         continue;
-      int st = axi ? axi_row(&job, (size_t)i, ws, qw, rw) : plane_row(&job, (size_t)i, ws, lw);
+      int st = axi ? axi_row(&job, (size_t)i, ws, qw, rw) : plane_row(&job, (size_t)i, ws, lw, qw);
       if (st)
         mine = st;
     }

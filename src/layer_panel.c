@@ -234,3 +234,68 @@ int sd_layer_panel_weights(const sd_mesh *mesh, size_t j, double Z, double thick
     add_interval(mesh, j, fmax(a, d), b, Z, T, 0, wg, wgd, ws);
   return SD_SUCCESS;
 }
+
+/* ---- the split-off singular traction on a layer (A = 0, or the log of
+ * unequal tensions): its transforms by the remainder r_T, per unit alpha
+ * (the half-space's are closed forms, singular.c),
+ *     value(X) = Int_0^inf sigma(y) (r_T(x - y) + r_T(x + y)) dy,
+ *     slope(X) = Int_0^inf sigma(y) (r_T'(x - y) + r_T'(x + y)) dy,
+ * sigma(1 + v) = s(v) + s(v + 2) (singular.c), y = 1 + v, v in [-1, V],
+ * V = 1e6 max(1, T) + |X|: beyond, sigma = -b^4/(2 v^4) against r_T ~
+ * (3/2pi) ln v leaves b^4 ln V / V^3 / 10, below 1e-19 (cut at 1e3, it
+ * left 3e-13, 1e-9 of a thin film's heights).
+ * A deterministic composite Gauss rule (GSL's adaptive QAGS and QAGP were
+ * fooled by the long range with a log at one end: 1e-3 off, with a
+ * success status, at X = -1e-3): pieces bisected until the 20-point rule
+ * converges to e^-46 for each singularity it must see (converges(),
+ * above): the log of s at 0 (the pieces next to it shrink geometrically
+ * down to 1e-18, below which its share is 1e-16), the poles of s at +-ib,
+ * and r_T's at X + 2iT and, for the image, -2 - X + 2iT. */
+#define SINGULAR_ORDER 20
+
+static void singular_pieces(const sd_singular *sg, double X, double T, double a, double c,
+                            const sd_rule *rule, double *value, double *slope, int depth)
+{
+  size_t m = 2 * SINGULAR_ORDER - 1; /* the rule's degree for a smooth integrand */
+  /* r_T(X - v) and, for the image, r_T(X + v + 2) (singular at v = -2 - X
+   * +- 2iT, left of the line), s's poles, and its log at 0 */
+  int ok = converges(a, c, X, 2.0 * T, m) && converges(a, c, -2.0 - X, 2.0 * T, m) &&
+           converges(a, c, 0.0, sg->b, m) && converges(a, c, 0.0, 0.0, m);
+  /* next to a log the pieces stop at 1e-18: its share below is 1e-16 */
+  if (!ok && depth < 200 && c - a > 1e-18) {
+    double mid = 0.5 * (a + c);
+    singular_pieces(sg, X, T, a, mid, rule, value, slope, depth + 1);
+    singular_pieces(sg, X, T, mid, c, rule, value, slope, depth + 1);
+    return;
+  }
+  double pm = 0.5 * (a + c), ph = 0.5 * (c - a);
+  for (size_t q = 0; q < rule->order; q++) {
+    double v = pm + ph * rule->t[q], w = ph * rule->w[q];
+    double sv = w * sd_singular_value(sg, v);
+    if (value)
+      *value += sv * (sd_layer_remainder(X - v, T) + sd_layer_remainder(X + v + 2.0, T));
+    if (slope)
+      *slope += sv * (sd_layer_remainder_slope(X - v, T) +
+                      sd_layer_remainder_slope(X + v + 2.0, T));
+  }
+}
+
+int sd_layer_singular(const sd_singular *sg, double X, double thickness, double *value,
+                      double *slope, void *qw)
+{
+  (void)qw;
+  double T = thickness, V = 1e6 * fmax(1.0, T) + fabs(X);
+  sd_rule *rule = sd_rule_alloc(SINGULAR_ORDER);
+  if (!rule)
+    return SD_ENOMEM;
+  double v = 0.0, d = 0.0;
+  /* the log at 0 an end of two pieces */
+  singular_pieces(sg, X, T, -1.0, 0.0, rule, value ? &v : NULL, slope ? &d : NULL, 0);
+  singular_pieces(sg, X, T, 0.0, V, rule, value ? &v : NULL, slope ? &d : NULL, 0);
+  sd_rule_free(rule);
+  if (value)
+    *value = v;
+  if (slope)
+    *slope = d;
+  return isfinite(v) && isfinite(d) ? SD_SUCCESS : SD_ENAN;
+}

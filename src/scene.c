@@ -90,18 +90,19 @@ int sd_scene_supported(const sd_scene *s, char *msg, size_t msglen)
     return SD_ENOTIMPL;
   }
   if (isfinite(s->thickness) && s->method != SD_METHOD_FFT) {
-    /* the real-space layer: the split-off log of Dirac line forces, and
-     * of unequal tensions on soft solids, would need its layer transforms */
+    /* the axisymmetric real-space layer: the split-off log of Dirac line
+     * forces, and of unequal tensions on soft solids, would need its ring
+     * transforms on the layer */
     double Gw, Gd;
     sd_scene_tensions(s, &Gw, &Gd);
     const char *no = NULL;
-    if (s->width == 0.0)
-      no = "--thickness with --width 0 (Dirac line forces)";
-    else if (Gw != Gd && 1.5 * s->softness * Gw >= 1.0)
-      no = "--thickness with --young other than 90 on a soft solid (3 S G_wet / 2 >= 1)";
+    if (s->width == 0.0 && s->geometry == SD_GEOMETRY_AXI)
+      no = "--thickness with --width 0 (Dirac line forces) and --geometry axi";
+    else if (Gw != Gd && 1.5 * s->softness * Gw >= 1.0 && s->geometry == SD_GEOMETRY_AXI)
+      no = "--thickness with --young other than 90 on a soft solid (3 S G_wet / 2 >= 1) and --geometry axi";
     if (no) {
       if (msg)
-        snprintf(msg, msglen, "%s is not available for the real-space method in this version of softdrop (allowed: --width > 0, and --young 90 or 3 S G_wet / 2 < 1)", no);
+        snprintf(msg, msglen, "%s is not available for the real-space method in this version of softdrop (the axisymmetric layer needs --width > 0, and --young 90 or 3 S G_wet / 2 < 1)", no);
       return SD_ENOTIMPL;
     }
   }

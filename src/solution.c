@@ -187,6 +187,14 @@ static double layer_height(const sd_solution *sol, double u, sd_kernel_workspace
         s += wg[q] * sol->p[m->start[j] + q];
     }
   sd_layer_panel_free(lw);
+  if (sol->sing.alpha != 0.0) {
+    /* the split-off traction: the half-space's potential in closed form
+     * and the remainder's by quadrature (NaN if that fails: SD_ENAN) */
+    double v = NAN;
+    if (sd_layer_singular(&sol->sing, u, T, &v, NULL, NULL) != SD_SUCCESS)
+      v = NAN;
+    s += sol->sing.alpha * (1.5 / M_PI * sd_singular_potential(&sol->sing, u) + v);
+  }
   return sol->softness * s;
 }
 

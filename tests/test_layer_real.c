@@ -1,12 +1,13 @@
-/* test_layer_real: the real-space solve on a finite layer (2D, A > 0)
- * against independent sources:
+/* test_layer_real: the real-space solve on a finite layer against
+ * independent sources:
  * 1. h1(0) and h1(1) (per unit sin theta, which the linear model makes
  *    independent of theta) against the oscillatory quadrature of the
  *    inverse Fourier transform with the layer's symbol
  *    (sd_fourier_point_values, QAWF), at --tol 1e-10, over thin and thick
  *    layers, stiff and soft solids; the estimate must cover the
  *    difference, and the scenes the solve calls converged must be within
- *    their tolerance;
+ *    their tolerance; with A = 0 (the split-off log) the one-sided slopes
+ *    too, hence theta_SL and theta_SV;
  * 2. the angles against the Fourier method (FFT grid, its own estimate)
  *    where it reaches 1e-10 in a second or two;
  * 3. the thick-layer limit: at T = 1e3 the angles are the half-space's and
@@ -62,6 +63,30 @@ static void heights_against_quadrature(void)
     if (st == SD_SUCCESS)
       check_true(fmax(d0, d1) <= 1e-10, "S %g, T %g: converged, so within --tol 1e-10 of the quadrature "
                  "(%.2e, %.2e; %zu unknowns, %.3f s)", sc[i].S, sc[i].T, d0, d1, r.unknowns, r.seconds);
+  }
+}
+
+/* 1b. Dirac line forces (A = 0) on a layer: the split-off log's layer
+ * transforms; the quadrature gives the one-sided slopes at x = 1 too, so
+ * the angles are checked against it as well */
+static void dirac_against_quadrature(void)
+{
+  struct { double S, c, T; } sc[] = {{1e-2, 0.1, 0.1}, {1.0, 0.1, 1e-2}, {1e-2, 0.1, 1e-4}, {100.0, 0.1, 10.0}};
+  for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
+    sd_scene s = scene(sc[i].S, sc[i].c, 0.0, sc[i].T, 1e-10);
+    double h0, h1, mw, md;
+    int ps = sd_fourier_point_values(&s, &h0, &h1, &mw, &md);
+    sd_result r;
+    int st = sd_solve_scene(&s, &r);
+    double sn = sin(r.theta), hm = fmax(fabs(h0), fabs(h1));
+    double d0 = fabs(r.h0 / sn - h0) / hm, d1 = fabs(r.h1 / sn - h1) / fabs(h1);
+    double dsl = fabs(r.theta_sl - atan(sn * mw)), dsv = fabs(r.theta_sv + atan(sn * md));
+    check_true(ps == SD_SUCCESS && st == SD_SUCCESS, "A = 0, S %g, T %g: quadrature %d, real space %d (%s)",
+               sc[i].S, sc[i].T, ps, st, r.message);
+    check_true(fmax(fmax(d0, d1), fmax(dsl, dsv)) <= 1e-10,
+               "A = 0, S %g, T %g: h(0), h(1), theta_SL, theta_SV within --tol 1e-10 of the quadrature "
+               "(%.2e, %.2e, %.2e, %.2e rad; estimate %.2e)", sc[i].S, sc[i].T, d0, d1, dsl, dsv,
+               r.error_estimate);
   }
 }
 
@@ -190,6 +215,7 @@ static void axisymmetric(void)
 int main(void)
 {
   heights_against_quadrature();
+  dirac_against_quadrature();
   angles_against_fft();
   thick_limit();
   thin_limit();

@@ -127,7 +127,8 @@ else bad "solve --thickness 0.1: rc=$rc $r $(head -c 200 "$tmp/e")"; fi
 "$SOFTDROP" solve --method fft --softness 1 --width 1e-2 --tol 1e-4 --format json >"$tmp/j" 2>"$tmp/e"
 grep -q thickness "$tmp/j" && bad "solve without --thickness writes the key" || ok "solve without --thickness: no thickness key"
 # the real-space method on a layer, with the options it takes there
-for extra in "" "--young 60" "--nonlinear" "--fixed-volume" "--assembly sparse"; do
+for extra in "" "--young 60" "--nonlinear" "--fixed-volume" "--assembly sparse" "--width 0" "--width 0 --young 60" \
+             "--softness 10 --young 60" "--geometry axi" "--geometry axi --fixed-volume"; do
   "$SOFTDROP" solve --thickness 0.1 --softness 1e-2 --width 1e-2 --tol 1e-6 $extra --format json >"$tmp/j" 2>"$tmp/e"
   rc=$?
   if { [ $rc -eq 0 ] || [ $rc -eq 1 ]; } && r=$("$READ" json "$tmp/j" thickness theta h0 h1 error_estimate) &&
