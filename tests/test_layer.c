@@ -226,6 +226,20 @@ static void check_thin_film(void)
     check_true(d1 / d2 > 3.0 && d1 / d2 < 5.0 && d2 / d3 > 3.0 && d2 / d3 < 5.0,
                "thin film %s: successive differences fall like T^2 (ratios %.3f, %.3f)", nm[j], d1 / d2, d2 / d3);
   }
+  /* the real-space solve the same way (soft solids on thin layers: S up
+   * to 5e4, no lens split off there) */
+  ok = 1;
+  for (int i = 0; i < 4; i++) {
+    sd_scene s = layer_scene(P / (Ts[i] * Ts[i] * Ts[i]), c, A, 1e-8, Ts[i]);
+    s.method = SD_METHOD_BIE;
+    sd_result r;
+    ok = ok && sd_solve_scene(&s, &r) == SD_SUCCESS;
+    double sn = sin(r.theta);
+    e0[i] = fabs(r.h0 / sn - ref0) / hm;
+    e1[i] = fabs(r.h1 / sn - ref1) / hm;
+  }
+  check_true(ok, "thin film: the four real-space solves reach --tol 1e-8");
+  check_film_order("thin film (real space)", Ts, e0, e1);
 }
 
 /* h(0) -> 0 as T -> 0 at fixed S: a film answers only the load's
