@@ -111,8 +111,9 @@ static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void 
        * target (G_T vanishes there to e^-40, layer_ring.c) */
       double wD[SD_MAX_ORDER], wdD[SD_MAX_ORDER];
       int vanish = 0;
-      if (sd_layer_ring_panel_weights(mesh, j, X, job->thickness, wD, wdD, &vanish, rw))
-        return SD_ENOMEM;
+      int st = sd_layer_ring_panel_weights(mesh, j, X, job->thickness, wD, wdD, &vanish, rw);
+      if (st)
+        return st;
       if (vanish) {
         for (size_t m = 0; m < n; m++)
           a[m] = 0.0;
@@ -187,9 +188,11 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws,
     if (lw) {
       /* a layer: -(2k/3) Int p(y) (g_T'(x - y) + g_T'(x + y)) dy, with
        * x + y = -(Ximg - u) and g_T' odd */
-      if (layer_target(mesh, j, X, job->thickness, job->reach, c, ws, lw) ||
-          layer_target(mesh, j, Ximg, job->thickness, job->reach, ci, ws, lw))
-        return SD_ENOMEM;
+      int st = layer_target(mesh, j, X, job->thickness, job->reach, c, ws, lw);
+      if (!st)
+        st = layer_target(mesh, j, Ximg, job->thickness, job->reach, ci, ws, lw);
+      if (st)
+        return st;
       for (size_t m = 0; m < n; m++)
         a[m] = -(2.0 * k / 3.0) * (c[m] - ci[m]);
     } else if (sd_kernel_far(mesh->prule[j], gap, len) && sd_kernel_far(mesh->prule[j], gap_image, len)) {

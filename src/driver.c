@@ -237,6 +237,16 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
                              const sd_result *check)
 {
   double e = order_difference(scene, reported, check) * (scene->width == 0.0 ? 3.0 : 1.5);
+  /* a soft solid on a layer (3 S G_wet / 2 >= 1, no lens split off there):
+   * the true error reached 2.1 times 1.5 d (S = 300, A = 1e-3, T = 1e-4 at
+   * --tol 1e-2; 1.4 .. 1.5 at S = 100 .. 1000, T = 1e-4 .. 3e-4), the
+   * fine system's near-null mode there amplifying what the order
+   * difference sees (doc/model.md); 5 d left one scene at 1.04 times
+   * its estimate (S = 100, T = 1e-4 at 1e-8, exit 1): 6 d */
+  double Gw, Gd;
+  sd_scene_tensions(scene, &Gw, &Gd);
+  if (!isinf(scene->thickness) && 1.5 * scene->softness * Gw >= 1.0)
+    e = fmax(e, 6.0 * order_difference(scene, reported, check));
   /* (A = 0: the first panel's grading, mesh.c's inner, leaves about 1e-10
    * of h(0) on stiff solids at every tol from 1e-6 to 1e-10, which the
    * order difference alone missed at loose tolerances, 2.7e-11 against

@@ -64,10 +64,11 @@ void sd_layer_panel_free(sd_layer_panel *w)
 
 /* The distance from the target beyond which the layer's whole kernel is
  * dropped: the kernel of the rows is (2k/3) g_T', |g_T'| = (y0 |c0| / T)
- * e^-y0 |x|/T far out, so the dropped part of a row is below (2k/3) |c0|
- * e^-y0 D Int |p| (Int |p| about 2, a few units with A > 0): D with
- * (k + 1) e^-y0 D = 1e-17; the heights' kernel, |c0| e^-y0 D per unit
- * load, is below that too. */
+ * e^-y0 |x|/T far out, so the dropped part of a row is below (2k/3)
+ * (y0 |c0| / T) e^-y0 D/T Int |p| (Int |p| about 2, a few units with A >
+ * 0): D = T (ln(1 + k) + 17 ln 10) / y0 leaves (1 + k)^-1 1e-17 (2k/3)
+ * 0.146 / T, below 1e-13 for T >= 1e-4; the heights' kernel, |c0| e^-y0
+ * D/T per unit load, below 1e-17. */
 double sd_layer_reach(double thickness, double k)
 {
   double y0 = 0.7390851332151607;

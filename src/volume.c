@@ -17,13 +17,14 @@
  * liquid energy is the reference, so that R/R0 -> 1 and dF -> 0 as S -> 0.
  */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include "softdrop.h"
 #include "internal.h"
 
-struct vol { const sd_scene *s0; sd_result r; int status; double target; };
+struct vol { const sd_scene *s0; sd_result r; int status; double target; char why[SD_MESSAGE_MAX]; };
 
 static sd_scene scaled(const sd_scene *s0, double rho)
 {
@@ -39,7 +40,18 @@ static double volume_residual(double rho, void *vp)
 {
   struct vol *v = vp;
   sd_scene s = scaled(v->s0, rho);
-  /* unchecked: S0/rho and A0/rho may leave the ranges of a scene at R0 */
+  /* unchecked: S0/rho and A0/rho may leave the ranges of a scene at R0;
+   * but a trial R whose scene this version does not solve (the
+   * axisymmetric layer with --young on a solid that becomes soft at S0/rho)
+   * fails with that scene's reason */
+  char why[SD_MESSAGE_MAX];
+  if (v->status == SD_SUCCESS && sd_scene_supported(&s, why, sizeof why)) {
+    v->status = SD_ENOTIMPL;
+    snprintf(v->why, sizeof v->why,
+             "--fixed-volume: the trial size R/R0 = %g gives softness %g at R, a scene this version does not solve (%s)",
+             rho, s.softness, s.width == 0.0 ? "--width 0 on an axisymmetric layer" : "--young on a soft axisymmetric layer");
+    return NAN;
+  }
   sd_solution *sol = NULL;
   sd_mesh *mesh = NULL;
   int st = sd_solve_bie_keep(&s, &v->r, &sol, &mesh);
@@ -71,6 +83,8 @@ static int fixed_volume(const sd_scene *scene, sd_result *res,
   double flo = volume_residual(lo, &v), fhi = volume_residual(hi, &v);
   if (v.status) {
     res->stage = v.r.stage;
+    if (v.why[0])
+      snprintf(res->message, sizeof res->message, "%s", v.why);
     return v.status;
   }
   res->stage = "bracket of R/R0 for the fixed volume";
@@ -101,6 +115,8 @@ static int fixed_volume(const sd_scene *scene, sd_result *res,
   gsl_root_fsolver_free(rs);
   if (v.status) {
     res->stage = v.r.stage;
+    if (v.why[0])
+      snprintf(res->message, sizeof res->message, "%s", v.why);
     return v.status;
   }
   if (status)
