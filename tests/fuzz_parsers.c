@@ -22,6 +22,12 @@ int sd_set_threads(int n)
   (void)n;
   return 0;
 }
+/* and the loader's reason, which scene.c's sd_strerror reads, is dynload.c's */
+const char *sd_dynload_error(void);
+const char *sd_dynload_error(void)
+{
+  return NULL;
+}
 #endif
 
 static void defaults(cli_options *o)
