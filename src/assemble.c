@@ -106,27 +106,19 @@ static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void 
   for (size_t j = 0; job->Amat && j < np; j++) {
     size_t n = mesh->prule[j]->order, o = mesh->start[j];
     double *a = row + o;
+    /* a layer: G_T = G + D_T, nothing where the panel is 50 T off the
+     * target (G_T vanishes there to e^-40, layer_ring.c) */
+    double wD[SD_MAX_ORDER], wdD[SD_MAX_ORDER];
+    int vanish = 0;
     if (rw) {
-      /* a layer: G_T = G + D_T, nothing where the panel is 50 T off the
-       * target (G_T vanishes there to e^-40, layer_ring.c) */
-      double wD[SD_MAX_ORDER], wdD[SD_MAX_ORDER];
-      int vanish = 0;
       int st = sd_layer_ring_panel_weights(mesh, j, X, job->thickness, wD, wdD, &vanish, rw);
       if (st)
         return st;
-      if (vanish) {
-        for (size_t m = 0; m < n; m++)
-          a[m] = 0.0;
-      } else {
-        sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
-        for (size_t m = 0; m < n; m++)
-          a[m] = -gs * (x * (dg[m] + wdD[m]));
-      }
-    } else {
-      sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
-      for (size_t m = 0; m < n; m++)
-        a[m] = -gs * (x * dg[m]); /* the cache's K times gs, to the bit */
     }
+    if (!vanish)
+      sd_ring_panel_weights(mesh, j, X, dg, NULL, ws);
+    for (size_t m = 0; m < n; m++) /* (half-space: the cache's K times gs, to the bit) */
+      a[m] = vanish ? 0.0 : -gs * (x * (rw ? dg[m] + wdD[m] : dg[m]));
     split_kernel_part(job->Kmat, (size_t)M * i + o, a, n);
     add_running(mesh, j, own_panel, X, 1, a, r, ws);
   }
@@ -149,8 +141,6 @@ static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void 
   return status;
 }
 
-/* 2D row i: P(x) + k Hilb[p](x) = F(x), with the even image; panel pairs
- * far from both the target and its image take a fused loop */
 /* The layer's kernel part of a 2D row for one target Z (the node or its
  * image) and panel j, per unit -2k/3: the weights of the layer's whole
  * slope kernel g_T' (layer_panel.c); nothing beyond the layer's reach,
@@ -166,8 +156,11 @@ static int layer_target(const sd_mesh *mesh, size_t j, double Z, double T, doubl
   return sd_layer_panel_weights(mesh, j, Z, T, NULL, wgd, ws, lw);
 }
 
+/* 2D row i: P(x) + k Hilb[p](x) = F(x), with the even image; panel pairs
+ * far from both the target and its image take a fused loop (lw: a layer's
+ * workspace, NULL for the half-space) */
 static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws,
-                     sd_layer_panel *lw, void *qw)
+                     sd_layer_panel *lw)
 {
   const sd_mesh *mesh = job->mesh;
   const sd_singular *sg = job->sg;
@@ -215,12 +208,11 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws,
   double run = sing ? sd_singular_running(sg, X) : 0.0;
   double ker = sing ? k * sd_singular_hilbert(sg, X) : 0.0;
   if (sing && lw) {
-    /* a layer: the split-off traction's remainder transform too; a
-     * quadrature that misses fails the solve (the right-hand side would be
-     * wrong, not just less accurate) */
+    /* a layer: the split-off traction's remainder transform too */
     double rs = 0.0;
-    if (sd_layer_singular(sg, X, job->thickness, NULL, &rs, qw))
-      return SD_EMAXITER;
+    int st = sd_layer_singular(sg, X, job->thickness, NULL, &rs, lw);
+    if (st)
+      return st;
     ker -= (2.0 * k / 3.0) * rs;
   }
   job->b[i] = sd_line_force_cumulative(X, job->width) - sg->alpha * (run + ker);
@@ -263,7 +255,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
    * sd_scene_supported keeps such scenes off) */
   if (layer && b && ((axi && (sg->alpha != 0.0 || scol)) || (lens && lens->on)))
     return SD_ENOTIMPL;
-  int need_q = (axi || layer) && b && (sg->alpha != 0.0 || scol);
+  int need_q = axi && b && (sg->alpha != 0.0 || scol);
   /* once, before the threads: failures come back as codes; the caller's
    * handler is back when the rows are done */
   gsl_error_handler_t *old = sd_gsl_quiet_begin();
@@ -281,7 +273,7 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
     for (long i = 0; i < N; i++) {
       if (mine)
         continue;
-      int st = axi ? axi_row(&job, (size_t)i, ws, qw, rw) : plane_row(&job, (size_t)i, ws, lw, qw);
+      int st = axi ? axi_row(&job, (size_t)i, ws, qw, rw) : plane_row(&job, (size_t)i, ws, lw);
       if (st)
         mine = st;
     }

@@ -236,7 +236,7 @@ static double order_difference(const sd_scene *scene, const sd_result *reported,
 static double order_estimate(const sd_scene *scene, const sd_result *reported,
                              const sd_result *check)
 {
-  double e = order_difference(scene, reported, check) * (scene->width == 0.0 ? 3.0 : 1.5);
+  double factor = scene->width == 0.0 ? 3.0 : 1.5;
   /* a soft solid on a layer (3 S G_wet / 2 >= 1, no lens split off there):
    * the true error reached 2.1 times 1.5 d (S = 300, A = 1e-3, T = 1e-4 at
    * --tol 1e-2; 1.4 .. 1.5 at S = 100 .. 1000, T = 1e-4 .. 3e-4), the
@@ -246,7 +246,8 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
   double Gw, Gd;
   sd_scene_tensions(scene, &Gw, &Gd);
   if (!isinf(scene->thickness) && 1.5 * scene->softness * Gw >= 1.0)
-    e = fmax(e, 6.0 * order_difference(scene, reported, check));
+    factor = fmax(factor, 6.0);
+  double e = order_difference(scene, reported, check) * factor;
   /* (A = 0: the first panel's grading, mesh.c's inner, leaves about 1e-10
    * of h(0) on stiff solids at every tol from 1e-6 to 1e-10, which the
    * order difference alone missed at loose tolerances, 2.7e-11 against

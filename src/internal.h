@@ -302,9 +302,9 @@ double sd_layer_panel_gap(const sd_mesh *mesh, size_t panel, double Z);
 /* the split-off singular traction's transforms by the layer's remainder,
  * per unit alpha (2D): *value = Int_0^inf sigma(y) (r_T(x - y) + r_T(x +
  * y)) dy, *slope the same with r_T' (either may be NULL), x = 1 + X, by a
- * composite Gauss rule (qw unused); SD_ENOMEM, SD_ENAN */
+ * composite Gauss rule (its rule kept in w); SD_ENOMEM, SD_ENAN */
 int sd_layer_singular(const sd_singular *sg, double X, double thickness, double *value,
-                      double *slope, void *qw);
+                      double *slope, sd_layer_panel *w);
 /* The axisymmetric ring kernel on a layer (ring.c's G = (3 s/(pi (r+s)))
  * K(m) per unit ring load and unit S, = (3/2) s Int_0^inf J0(kr) J0(ks) dk):
  *     G_T(r, s) = (3/2) s Int_0^inf R(kT) J0(kr) J0(ks) dk = G(r, s) + D_T(r, s),

@@ -45,6 +45,7 @@
 
 struct sd_layer_panel {
   sd_rule *rule[SD_MAX_ORDER + 1]; /* the pieces' rule for panels of order n, made when first needed */
+  sd_rule *singular; /* sd_layer_singular's rule, made when first needed */
   double L[SD_MAX_ORDER], c[SD_MAX_ORDER], l[SD_MAX_ORDER];
 };
 
@@ -59,6 +60,7 @@ void sd_layer_panel_free(sd_layer_panel *w)
     return;
   for (int n = 0; n <= SD_MAX_ORDER; n++)
     sd_rule_free(w->rule[n]);
+  sd_rule_free(w->singular);
   free(w);
 }
 
@@ -282,18 +284,16 @@ static void singular_pieces(const sd_singular *sg, double X, double T, double a,
 }
 
 int sd_layer_singular(const sd_singular *sg, double X, double thickness, double *value,
-                      double *slope, void *qw)
+                      double *slope, sd_layer_panel *ws)
 {
-  (void)qw;
   double T = thickness, V = 1e6 * fmax(1.0, T) + fabs(X);
-  sd_rule *rule = sd_rule_alloc(SINGULAR_ORDER);
-  if (!rule)
+  if (!ws->singular && !(ws->singular = sd_rule_alloc(SINGULAR_ORDER)))
     return SD_ENOMEM;
+  const sd_rule *rule = ws->singular;
   double v = 0.0, d = 0.0;
   /* the log at 0 an end of two pieces */
   singular_pieces(sg, X, T, -1.0, 0.0, rule, value ? &v : NULL, slope ? &d : NULL, 0);
   singular_pieces(sg, X, T, 0.0, V, rule, value ? &v : NULL, slope ? &d : NULL, 0);
-  sd_rule_free(rule);
   if (value)
     *value = v;
   if (slope)

@@ -260,10 +260,9 @@ static int panel_order(const sd_mesh_params *par, double d0, double d1,
  * 1.5), beyond the force's core */
 static double layer_extent(const sd_scene *scene, const sd_mesh_params *par)
 {
-  double T = scene->thickness, G = 1.0 / scene->gamma_ratio;
-  double Gw, Gd;
+  double T = scene->thickness, Gw, Gd;
   sd_scene_tensions(scene, &Gw, &Gd);
-  G = fmax(G, fmax(Gw, Gd));
+  double G = fmax(Gw, Gd); /* the larger of G -+ cos(theta_Y)/2 */
   double lt = pow(scene->softness * G * T * T * T, 0.25);
   double decay = fmax(T / 0.7390851332151607, M_SQRT2 * lt);
   return par->layer_decays * decay + 12.0 * scene->width;

@@ -163,9 +163,8 @@ void sd_solution_far_offset(sd_solution *sol)
 
 /* On a layer: h1 = S Int p1(y) (g_T(x - y) + g_T(x + y)) dy, g_T the
  * layer's whole Green's function (layer_panel.c), the panels beyond its
- * reach from u and from its image dropped (no
- * lens, no split-off singular part there: assemble.c).  NaN if the
- * workspace cannot be had. */
+ * reach from u and from its image dropped, and the split-off singular
+ * part's (no lens there: assemble.c).  NaN if a workspace cannot be had. */
 static double layer_height(const sd_solution *sol, double u, sd_kernel_workspace *ws)
 {
   const sd_mesh *m = sol->mesh;
@@ -186,15 +185,15 @@ static double layer_height(const sd_solution *sol, double u, sd_kernel_workspace
       for (size_t q = 0; q < m->prule[j]->order; q++)
         s += wg[q] * sol->p[m->start[j] + q];
     }
-  sd_layer_panel_free(lw);
   if (sol->sing.alpha != 0.0) {
     /* the split-off traction: the half-space's potential in closed form
      * and the remainder's by quadrature (NaN if that fails: SD_ENAN) */
     double v = NAN;
-    if (sd_layer_singular(&sol->sing, u, T, &v, NULL, NULL) != SD_SUCCESS)
+    if (sd_layer_singular(&sol->sing, u, T, &v, NULL, lw) != SD_SUCCESS)
       v = NAN;
     s += sol->sing.alpha * (1.5 / M_PI * sd_singular_potential(&sol->sing, u) + v);
   }
+  sd_layer_panel_free(lw);
   return sol->softness * s;
 }
 

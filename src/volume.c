@@ -44,8 +44,7 @@ static double volume_residual(double rho, void *vp)
    * but a trial R whose scene this version does not solve (the
    * axisymmetric layer with --young on a solid that becomes soft at S0/rho)
    * fails with that scene's reason */
-  char why[SD_MESSAGE_MAX];
-  if (v->status == SD_SUCCESS && sd_scene_supported(&s, why, sizeof why)) {
+  if (v->status == SD_SUCCESS && sd_scene_supported(&s, NULL, 0)) {
     v->status = SD_ENOTIMPL;
     snprintf(v->why, sizeof v->why,
              "--fixed-volume: the trial size R/R0 = %g gives softness %g at R, a scene this version does not solve (%s)",
