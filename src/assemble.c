@@ -129,9 +129,16 @@ static int axi_row(const rows_job *job, size_t i, sd_kernel_workspace *ws, void 
     /* the split-off singular traction alpha s(r - 1) moves to the right;
      * a quadrature that misses its tolerance fails the solve: the
      * right-hand side would be wrong, not just less accurate */
-    double D = 0.0;
+    double D = 0.0, dD = 0.0;
     if (sd_singular_transforms_axi(sg, X, NULL, &D, qw))
       status = SD_EMAXITER;
+    if (rw) {
+      /* a layer: G_T = G + D_T, the change's transform too */
+      int st = sd_layer_ring_singular(sg, X, job->thickness, NULL, &dD, rw);
+      if (st)
+        return st;
+      D += dD;
+    }
     double run = sd_singular_running_axi(sg, X), ker = -gs * x * D;
     job->b[i] -= sg->alpha * (run + ker);
     singular_column(job, i, run, ker);
@@ -250,10 +257,9 @@ int sd_assemble_rows(const sd_mesh *mesh, int axi, double k_wet, double k_dry, d
   long N = (long)mesh->n;
   int status = SD_SUCCESS;
   int layer = !isinf(thickness);
-  /* on a layer the right-hand side has no lens, nor, axisymmetric, a
-   * split-off singular part (their layer transforms are not provided:
-   * sd_scene_supported keeps such scenes off) */
-  if (layer && b && ((axi && (sg->alpha != 0.0 || scol)) || (lens && lens->on)))
+  /* on a layer the right-hand side has no lens (its layer transforms are
+   * not provided: lens.c keeps it off there) */
+  if (layer && b && lens && lens->on)
     return SD_ENOTIMPL;
   int need_q = axi && b && (sg->alpha != 0.0 || scol);
   /* once, before the threads: failures come back as codes; the caller's

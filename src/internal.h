@@ -305,6 +305,15 @@ double sd_layer_panel_gap(const sd_mesh *mesh, size_t panel, double Z);
  * composite Gauss rule (its rule kept in w); SD_ENOMEM, SD_ENAN */
 int sd_layer_singular(const sd_singular *sg, double X, double thickness, double *value,
                       double *slope, sd_layer_panel *w);
+/* a composite Gauss rule's pieces: [a, c] bisected until a rule of
+ * polynomial degree m reaches e^-46 (its Bernstein ellipse) for every pole
+ * (a singularity at at + i off), or the pieces are minlen short; fn(ctx,
+ * a, c) on each piece, left to right; returns how many pieces stopped at
+ * minlen unconverged */
+typedef struct { double at, off; } sd_layer_pole;
+typedef void (*sd_layer_piece_fn)(void *ctx, double a, double c);
+int sd_layer_bisect(double a, double c, const sd_layer_pole *poles, int npoles, size_t m,
+                    double minlen, sd_layer_piece_fn fn, void *ctx);
 /* The axisymmetric ring kernel on a layer (ring.c's G = (3 s/(pi (r+s)))
  * K(m) per unit ring load and unit S, = (3/2) s Int_0^inf J0(kr) J0(ks) dk):
  *     G_T(r, s) = (3/2) s Int_0^inf R(kT) J0(kr) J0(ks) dk = G(r, s) + D_T(r, s),
@@ -353,6 +362,15 @@ int sd_layer_ring_point(const sd_layer_ring_panel *w, double r, double s, double
 int sd_layer_ring_panel_weights(const sd_mesh *mesh, size_t j, double X, double thickness,
                                 double *wD, double *wdD, int *vanish,
                                 sd_layer_ring_panel *w);
+/* The split-off singular traction s(r - 1) (singular.c, per unit alpha)
+ * by the layer's change of the ring kernel, target r = 1 + X:
+ *     *D = Int_{-1}^inf s(v) D_T(r, 1 + v) dv,  *dD the same with dD_T/dr
+ * (either may be NULL; the half-space's G and dG/dr transforms are
+ * sd_singular_transforms_axi's, the layer's total their sum); a composite
+ * Gauss rule, its rule kept in w.  SD_EINVAL for T <= 0 or X < -1,
+ * SD_ENOMEM, SD_ETOL (a piece that cannot converge), SD_ENAN */
+int sd_layer_ring_singular(const sd_singular *sg, double X, double thickness, double *D,
+                           double *dD, sd_layer_ring_panel *w);
 
 /* ---- spectral: the Fourier reference (spectral.c) */
 /* bytes the FFT of n points needs */
@@ -509,6 +527,9 @@ double sd_singular_potential(const sd_singular *sg, double u);
 /* axisymmetric: Int_0^r s(s'-1) s' ds' in closed form, and the ring-kernel
  * transforms Int G(r,s) s(s-1) ds, PV Int dG/dr s(s-1) ds (either may be NULL) */
 double sd_singular_running_axi(const sd_singular *sg, double u);
+/* the axisymmetric s(u) alone (one contact line, no image) and its Int_0^u */
+double sd_singular_value_axi(const sd_singular *sg, double u);
+double sd_singular_running_line(const sd_singular *sg, double u);
 int sd_singular_transforms_axi(const sd_singular *sg, double u, double *G,
                                double *D, void *gsl_workspace);
 /* the drop on the rigid solid at Young's angle (energy.c): theta, its

@@ -256,30 +256,46 @@ int sd_layer_panel_weights(const sd_mesh *mesh, size_t j, double Z, double thick
  * and r_T's at X + 2iT and, for the image, -2 - X + 2iT. */
 #define SINGULAR_ORDER 20
 
-static void singular_pieces(const sd_singular *sg, double X, double T, double a, double c,
-                            const sd_rule *rule, double *value, double *slope, int depth)
+/* [a, c] bisected until a Gauss rule of polynomial degree m converges to
+ * e^-46 for every one of the poles (converges(), above), or the pieces are
+ * minlen short, fn called on each piece from left to right (shared with
+ * the axisymmetric layer's, layer_ring.c); returns the number of pieces
+ * that stopped at minlen unconverged */
+int sd_layer_bisect(double a, double c, const sd_layer_pole *poles, int npoles, size_t m,
+                    double minlen, sd_layer_piece_fn fn, void *ctx)
 {
-  size_t m = 2 * SINGULAR_ORDER - 1; /* the rule's degree for a smooth integrand */
-  /* r_T(X - v) and, for the image, r_T(X + v + 2) (singular at v = -2 - X
-   * +- 2iT, left of the line), s's poles, and its log at 0 */
-  int ok = converges(a, c, X, 2.0 * T, m) && converges(a, c, -2.0 - X, 2.0 * T, m) &&
-           converges(a, c, 0.0, sg->b, m) && converges(a, c, 0.0, 0.0, m);
-  /* next to a log the pieces stop at 1e-18: its share below is 1e-16 */
-  if (!ok && depth < 200 && c - a > 1e-18) {
+  int ok = 1;
+  for (int i = 0; i < npoles && ok; i++)
+    ok = converges(a, c, poles[i].at, poles[i].off, m);
+  if (!ok && c - a > minlen) {
     double mid = 0.5 * (a + c);
-    singular_pieces(sg, X, T, a, mid, rule, value, slope, depth + 1);
-    singular_pieces(sg, X, T, mid, c, rule, value, slope, depth + 1);
-    return;
+    int short_ones = sd_layer_bisect(a, mid, poles, npoles, m, minlen, fn, ctx);
+    return short_ones + sd_layer_bisect(mid, c, poles, npoles, m, minlen, fn, ctx);
   }
+  fn(ctx, a, c);
+  return !ok;
+}
+
+struct singular_ctx {
+  const sd_singular *sg;
+  double X, T, *value, *slope;
+  const sd_rule *rule;
+};
+
+static void singular_piece(void *vp, double a, double c)
+{
+  const struct singular_ctx *sc = vp;
+  const sd_rule *rule = sc->rule;
+  double X = sc->X, T = sc->T;
   double pm = 0.5 * (a + c), ph = 0.5 * (c - a);
   for (size_t q = 0; q < rule->order; q++) {
     double v = pm + ph * rule->t[q], w = ph * rule->w[q];
-    double sv = w * sd_singular_value(sg, v);
-    if (value)
-      *value += sv * (sd_layer_remainder(X - v, T) + sd_layer_remainder(X + v + 2.0, T));
-    if (slope)
-      *slope += sv * (sd_layer_remainder_slope(X - v, T) +
-                      sd_layer_remainder_slope(X + v + 2.0, T));
+    double sv = w * sd_singular_value(sc->sg, v);
+    if (sc->value)
+      *sc->value += sv * (sd_layer_remainder(X - v, T) + sd_layer_remainder(X + v + 2.0, T));
+    if (sc->slope)
+      *sc->slope += sv * (sd_layer_remainder_slope(X - v, T) +
+                          sd_layer_remainder_slope(X + v + 2.0, T));
   }
 }
 
@@ -291,9 +307,15 @@ int sd_layer_singular(const sd_singular *sg, double X, double thickness, double 
     return SD_ENOMEM;
   const sd_rule *rule = ws->singular;
   double v = 0.0, d = 0.0;
-  /* the log at 0 an end of two pieces */
-  singular_pieces(sg, X, T, -1.0, 0.0, rule, value ? &v : NULL, slope ? &d : NULL, 0);
-  singular_pieces(sg, X, T, 0.0, V, rule, value ? &v : NULL, slope ? &d : NULL, 0);
+  /* r_T(X - v) and, for the image, r_T(X + v + 2) (singular at v = -2 - X
+   * +- 2iT, left of the line), s's poles, and its log at 0, an end of two
+   * pieces; next to the log the pieces stop at 1e-18: its share below is
+   * 1e-16 */
+  sd_layer_pole poles[4] = {{X, 2.0 * T}, {-2.0 - X, 2.0 * T}, {0.0, sg->b}, {0.0, 0.0}};
+  struct singular_ctx sc = {sg, X, T, value ? &v : NULL, slope ? &d : NULL, rule};
+  size_t m = 2 * SINGULAR_ORDER - 1; /* the rule's degree for a smooth integrand */
+  sd_layer_bisect(-1.0, 0.0, poles, 4, m, 1e-18, singular_piece, &sc);
+  sd_layer_bisect(0.0, V, poles, 4, m, 1e-18, singular_piece, &sc);
   if (value)
     *value = v;
   if (slope)

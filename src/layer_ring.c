@@ -38,6 +38,11 @@
  * at least 50 T from the target has G_T = 0 to e^-40, so its weights are
  * minus ring.c's weights of G, and the caller may drop the panel's G and
  * D_T together.
+ *
+ * The split-off singular traction (sd_layer_ring_singular): Int s(v)
+ * D_T(r, 1 + v) dv and the same with dD_T/dr, the layer's change of
+ * singular.c's half-space transforms (A = 0, and the log of unequal
+ * tensions on soft solids), by a composite Gauss rule (below).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -56,6 +61,7 @@
 
 struct sd_layer_ring_panel {
   sd_rule *arc, *piece;
+  sd_rule *singular; /* sd_layer_ring_singular's rule, made when first needed */
   sd_rule *rules[SD_MAX_ORDER + 1]; /* the panel pieces' rules, by order */
   sd_kernel_workspace *kws;
 };
@@ -81,6 +87,7 @@ void sd_layer_ring_panel_free(sd_layer_ring_panel *w)
     return;
   sd_rule_free(w->arc);
   sd_rule_free(w->piece);
+  sd_rule_free(w->singular);
   for (int o = 0; o <= SD_MAX_ORDER; o++)
     sd_rule_free(w->rules[o]);
   sd_kernel_workspace_free(w->kws);
@@ -375,4 +382,103 @@ int sd_layer_ring_panel_weights(const sd_mesh *mesh, size_t j, double X, double 
     e = X - 2.0 * (X - e);
   }
   return status;
+}
+
+/* ---- the split-off singular traction s(r - 1) by D_T
+ *
+ * Int_{-1}^V s(v) D_T(1 + X, 1 + v) dv (and dD_T/dr), V = 1e6 max(1, T) +
+ * |X|: beyond, s = -b^4/(4 v^4) against |D_T| = |G| <= 3/2 leaves below
+ * 1e-19.  Computed as the layer's change, added to the half-space's
+ * transforms (singular.c), not as the whole G_T: the whole one would carry
+ * G's log at the target, which the half-space's closed forms take, and
+ * where |v - X| >= 50 T, D_T is ring.c's -G itself (G_T = 0), so that part
+ * is a smooth quadrature of -s G.
+ * Pieces: [-1, V] cut at the window X +- 50 T (inside it D_T is singular
+ * at v = X +- 2iT and -2 - X +- 2iT, outside -G at v = X and -2 - X on the
+ * line), and at +-e, e = 1e-5 min(T, 1): on the core [-e, e] D_T is smooth
+ * on the scale T, so Int s D_T = D_T(v = 0) 2 Int_0^e s (closed form, s
+ * even: the linear term vanishes) to e^3 ln(1/e) D_T''/3, about 1e-15 T of
+ * D_T.  Elsewhere a 20-point Gauss rule on pieces bisected until it
+ * converges to e^-46 for each pole (sd_layer_bisect, layer_panel.c, the 2D
+ * layer's rule): the log of s at 0, its poles at +-ib, D_T's or G's.  A
+ * piece that reaches 1e-3 e unconverged fails (SD_ETOL). */
+#define SINGULAR_ORDER 20
+#define SINGULAR_CORE 1e-5
+
+struct ring_singular {
+  const sd_layer_ring_panel *w;
+  const sd_singular *sg;
+  double X, T, D, dD;
+  int status;
+};
+
+static void ring_singular_piece(void *vp, double a, double c)
+{
+  struct ring_singular *rs = vp;
+  const sd_rule *R = rs->w->singular;
+  double pm = 0.5 * (a + c), ph = 0.5 * (c - a), X = rs->X;
+  for (size_t q = 0; q < R->order; q++) {
+    double v = pm + ph * R->t[q], sv = ph * R->w[q] * sd_singular_value_axi(rs->sg, v), D, dD;
+    int st = sd_layer_ring_point(rs->w, 1.0 + X, 1.0 + v, X - v, rs->T, &D, &dD);
+    if (st)
+      rs->status = st;
+    rs->D += sv * D;
+    rs->dD += sv * dD;
+  }
+}
+
+int sd_layer_ring_singular(const sd_singular *sg, double X, double thickness, double *D,
+                           double *dD, sd_layer_ring_panel *w)
+{
+  double T = thickness;
+  if (D)
+    *D = 0.0;
+  if (dD)
+    *dD = 0.0;
+  if (!(T > 0.0) || !(X >= -1.0 && X < INFINITY))
+    return SD_EINVAL;
+  if (isinf(T))
+    return SD_SUCCESS;
+  if (!w->singular && !(w->singular = sd_rule_alloc(SINGULAR_ORDER)))
+    return SD_ENOMEM;
+  struct ring_singular rs = {w, sg, X, T, 0.0, 0.0, SD_SUCCESS};
+  double e = SINGULAR_CORE * fmin(T, 1.0), V = 1e6 * fmax(1.0, T) + fabs(X);
+  double win = RING_FAR * T, D0, dD0;
+  /* the core */
+  int status = sd_layer_ring_point(w, 1.0 + X, 1.0, X, T, &D0, &dD0);
+  if (status)
+    return status;
+  double core = 2.0 * sd_singular_running_line(sg, e);
+  /* the cuts, sorted, none inside the core */
+  double cut[6] = {-1.0, -e, e, X - win, X + win, V};
+  int nc = 0;
+  for (int i = 0; i < 6; i++)
+    if (cut[i] >= -1.0 && cut[i] <= V && fabs(cut[i]) >= e)
+      cut[nc++] = cut[i];
+  for (int i = 1; i < nc; i++)
+    for (int j = i; j > 0 && cut[j] < cut[j - 1]; j--) {
+      double tmp = cut[j];
+      cut[j] = cut[j - 1];
+      cut[j - 1] = tmp;
+    }
+  size_t m = 2 * SINGULAR_ORDER - 1;
+  int unconverged = 0;
+  for (int i = 0; i + 1 < nc; i++) {
+    double a = cut[i], c = cut[i + 1], mid = 0.5 * (a + c);
+    if (!(c > a) || (a == -e && c == e))
+      continue;
+    double off = fabs(mid - X) < win ? 2.0 * T : 0.0;
+    sd_layer_pole poles[4] = {{0.0, sg->b}, {0.0, 0.0}, {X, off}, {-2.0 - X, off}};
+    unconverged += sd_layer_bisect(a, c, poles, 4, m, 1e-3 * e, ring_singular_piece, &rs);
+  }
+  if (rs.status)
+    return rs.status;
+  double vD = rs.D + core * D0, vdD = rs.dD + core * dD0;
+  if (!isfinite(vD) || !isfinite(vdD))
+    return SD_ENAN;
+  if (D)
+    *D = vD;
+  if (dD)
+    *dD = vdD;
+  return unconverged ? SD_ETOL : SD_SUCCESS;
 }

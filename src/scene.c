@@ -89,23 +89,6 @@ int sd_scene_supported(const sd_scene *s, char *msg, size_t msglen)
       snprintf(msg, msglen, "--thickness with --geometry axi needs the real-space method (--method bie; the Fourier method is 2D)");
     return SD_ENOTIMPL;
   }
-  if (isfinite(s->thickness) && s->method != SD_METHOD_FFT) {
-    /* the axisymmetric real-space layer: the split-off log of Dirac line
-     * forces, and of unequal tensions on soft solids, would need its ring
-     * transforms on the layer */
-    double Gw, Gd;
-    sd_scene_tensions(s, &Gw, &Gd);
-    const char *no = NULL;
-    if (s->width == 0.0 && s->geometry == SD_GEOMETRY_AXI)
-      no = "--thickness with --width 0 (Dirac line forces) and --geometry axi";
-    else if (Gw != Gd && 1.5 * s->softness * Gw >= 1.0 && s->geometry == SD_GEOMETRY_AXI)
-      no = "--thickness with --young other than 90 on a soft solid (3 S G_wet / 2 >= 1) and --geometry axi";
-    if (no) {
-      if (msg)
-        snprintf(msg, msglen, "%s is not available for the real-space method in this version of softdrop (the axisymmetric layer needs --width > 0, and --young 90 or 3 S G_wet / 2 < 1)", no);
-      return SD_ENOTIMPL;
-    }
-  }
   if (s->geometry == SD_GEOMETRY_AXI && s->method == SD_METHOD_FFT)
     what = "--geometry axi with --method fft (the axisymmetric reference is the Hankel transform, in validate)";
   else if (s->young_deg != 90.0 && s->method == SD_METHOD_FFT)

@@ -104,6 +104,17 @@ static double m1_moment(double v, double b)
   return v == 0.0 ? 0.0 : -0.25 * v * v * log1p((b / v) * (b / v));
 }
 
+/* one contact line, no image: s(u) and Int_0^u s (odd) */
+double sd_singular_value_axi(const sd_singular *sg, double u)
+{
+  return s_value(u, sg->b);
+}
+
+double sd_singular_running_line(const sd_singular *sg, double u)
+{
+  return s_running(u, sg->b);
+}
+
 double sd_singular_running_axi(const sd_singular *sg, double u)
 {
   double b = sg->b;

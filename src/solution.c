@@ -221,18 +221,21 @@ static double height_potential(const sd_solution *sol, double u,
       for (size_t q = 0; q < m->prule[j]->order; q++)
         s += (l[q] + (rw ? wD[q] : 0.0)) * sol->p[m->start[j] + q];
     }
-    sd_layer_ring_panel_free(rw);
     if (sol->sing.alpha != 0.0) {
-      double G = NAN;
+      double G = NAN, DT = 0.0;
       gsl_error_handler_t *old = sd_gsl_quiet_begin();
       gsl_integration_workspace *qw = gsl_integration_workspace_alloc(1000);
-      /* a failed quadrature makes the height NaN (the callers' SD_ENAN) */
+      /* a failed quadrature makes the height NaN (the callers' SD_ENAN);
+       * a layer adds the change's transform (G_T = G + D_T) */
       if (qw && sd_singular_transforms_axi(&sol->sing, u, &G, NULL, qw) != SD_SUCCESS)
+        G = NAN;
+      if (rw && sd_layer_ring_singular(&sol->sing, u, sol->thickness, &DT, NULL, rw) != SD_SUCCESS)
         G = NAN;
       gsl_integration_workspace_free(qw);
       sd_gsl_quiet_end(old);
-      s += sol->sing.alpha * G;
+      s += sol->sing.alpha * (G + DT);
     }
+    sd_layer_ring_panel_free(rw);
     return sol->softness * s + sd_lens_height(&sol->lens, u);
   }
   if (!isinf(sol->thickness))
