@@ -311,6 +311,8 @@ int sd_layer_singular(const sd_singular *sg, double X, double thickness, double 
  * a, c) on each piece, left to right; returns how many pieces stopped at
  * minlen unconverged */
 typedef struct { double at, off; } sd_layer_pole;
+/* whether that rule on [a, b] reaches e^-46 for a singularity at Z + i off */
+int sd_layer_converges(double a, double b, double Z, double off, size_t m);
 typedef void (*sd_layer_piece_fn)(void *ctx, double a, double c);
 int sd_layer_bisect(double a, double c, const sd_layer_pole *poles, int npoles, size_t m,
                     double minlen, sd_layer_piece_fn fn, void *ctx);

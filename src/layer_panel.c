@@ -96,6 +96,11 @@ static int converges(double a, double b, double Z, double off, size_t m)
   return (double)m * log(rho) >= LN_ACCURACY;
 }
 
+int sd_layer_converges(double a, double b, double Z, double off, size_t m)
+{
+  return converges(a, b, Z, off, m);
+}
+
 /* the kernel on a piece: near (|Z - u| < 2T) the remainder r_T, r_T';
  * far the whole g_T, g_T' */
 static void kernel_at(double x, double T, int near, double *v, double *d)

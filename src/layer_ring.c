@@ -393,17 +393,18 @@ int sd_layer_ring_panel_weights(const sd_mesh *mesh, size_t j, double X, double 
  * G's log at the target, which the half-space's closed forms take, and
  * where |v - X| >= 50 T, D_T is ring.c's -G itself (G_T = 0), so that part
  * is a smooth quadrature of -s G.
- * Pieces: [-1, V] cut at the window X +- 50 T (inside it D_T is singular
+ * The core [-c, c] round the log of s: s = ln|v| + s_a(v), s_a analytic
+ * but at +-ib; ln|v| D_T by product integration (kernel.c's log weights
+ * of a 20-point rule on the core) and s_a D_T by the same rule, c =
+ * min(T, b)/2 halved until D_T's singularities (X +- 2iT, -2 - X +- 2iT)
+ * leave its degree-19 interpolant at e^-46 and s_a's the rule.  The rest,
+ * [-1, V] cut at -c, c and the window X +- 50 T (inside it D_T is singular
  * at v = X +- 2iT and -2 - X +- 2iT, outside -G at v = X and -2 - X on the
- * line), and at +-e, e = 1e-5 min(T, 1): on the core [-e, e] D_T is smooth
- * on the scale T, so Int s D_T = D_T(v = 0) 2 Int_0^e s (closed form, s
- * even: the linear term vanishes) to e^3 ln(1/e) D_T''/3, about 1e-15 T of
- * D_T.  Elsewhere a 20-point Gauss rule on pieces bisected until it
- * converges to e^-46 for each pole (sd_layer_bisect, layer_panel.c, the 2D
- * layer's rule): the log of s at 0, its poles at +-ib, D_T's or G's.  A
- * piece that reaches 1e-3 e unconverged fails (SD_ETOL). */
+ * line), by the same rule on pieces bisected until it converges to e^-46
+ * for each pole (sd_layer_bisect, layer_panel.c, the 2D layer's rule): the
+ * log of s at 0, its poles at +-ib, D_T's or G's.  A piece that reaches
+ * 1e-3 c unconverged fails (SD_ETOL). */
 #define SINGULAR_ORDER 20
-#define SINGULAR_CORE 1e-5
 
 struct ring_singular {
   const sd_layer_ring_panel *w;
@@ -441,19 +442,34 @@ int sd_layer_ring_singular(const sd_singular *sg, double X, double thickness, do
     return SD_SUCCESS;
   if (!w->singular && !(w->singular = sd_rule_alloc(SINGULAR_ORDER)))
     return SD_ENOMEM;
+  const sd_rule *R = w->singular;
   struct ring_singular rs = {w, sg, X, T, 0.0, 0.0, SD_SUCCESS};
-  double e = SINGULAR_CORE * fmin(T, 1.0), V = 1e6 * fmax(1.0, T) + fabs(X);
-  double win = RING_FAR * T, D0, dD0;
+  double b = sg->b, V = 1e6 * fmax(1.0, T) + fabs(X), win = RING_FAR * T;
+  size_t m = 2 * SINGULAR_ORDER - 1;
   /* the core */
-  int status = sd_layer_ring_point(w, 1.0 + X, 1.0, X, T, &D0, &dD0);
-  if (status)
-    return status;
-  double core = 2.0 * sd_singular_running_line(sg, e);
+  double c = 0.5 * fmin(T, b);
+  while (c > 1e-300 && !(sd_layer_converges(-c, c, X, 2.0 * T, SINGULAR_ORDER) &&
+                         sd_layer_converges(-c, c, -2.0 - X, 2.0 * T, SINGULAR_ORDER) &&
+                         sd_layer_converges(-c, c, 0.0, b, m)))
+    c *= 0.5;
+  double l[SD_MAX_ORDER];
+  sd_kernel_interval_weights(R, -c, c, 0.0, NULL, l, w->kws);
+  for (size_t q = 0; q < R->order; q++) {
+    double v = c * R->t[q], Dq, dDq;
+    int st = sd_layer_ring_point(w, 1.0 + X, 1.0 + v, X - v, T, &Dq, &dDq);
+    if (st)
+      return st;
+    /* s - ln|v|, which keeps its digits at small v */
+    double sa = -0.5 * log(v * v + b * b) + 0.5 * b * b / (v * v + b * b);
+    double wq = l[q] + c * R->w[q] * sa;
+    rs.D += wq * Dq;
+    rs.dD += wq * dDq;
+  }
   /* the cuts, sorted, none inside the core */
-  double cut[6] = {-1.0, -e, e, X - win, X + win, V};
+  double cut[6] = {-1.0, -c, c, X - win, X + win, V};
   int nc = 0;
   for (int i = 0; i < 6; i++)
-    if (cut[i] >= -1.0 && cut[i] <= V && fabs(cut[i]) >= e)
+    if (cut[i] >= -1.0 && cut[i] <= V && fabs(cut[i]) >= c)
       cut[nc++] = cut[i];
   for (int i = 1; i < nc; i++)
     for (int j = i; j > 0 && cut[j] < cut[j - 1]; j--) {
@@ -461,24 +477,22 @@ int sd_layer_ring_singular(const sd_singular *sg, double X, double thickness, do
       cut[j] = cut[j - 1];
       cut[j - 1] = tmp;
     }
-  size_t m = 2 * SINGULAR_ORDER - 1;
   int unconverged = 0;
   for (int i = 0; i + 1 < nc; i++) {
-    double a = cut[i], c = cut[i + 1], mid = 0.5 * (a + c);
-    if (!(c > a) || (a == -e && c == e))
+    double a = cut[i], e = cut[i + 1], mid = 0.5 * (a + e);
+    if (!(e > a) || (a == -c && e == c))
       continue;
     double off = fabs(mid - X) < win ? 2.0 * T : 0.0;
-    sd_layer_pole poles[4] = {{0.0, sg->b}, {0.0, 0.0}, {X, off}, {-2.0 - X, off}};
-    unconverged += sd_layer_bisect(a, c, poles, 4, m, 1e-3 * e, ring_singular_piece, &rs);
+    sd_layer_pole poles[4] = {{0.0, b}, {0.0, 0.0}, {X, off}, {-2.0 - X, off}};
+    unconverged += sd_layer_bisect(a, e, poles, 4, m, 1e-3 * c, ring_singular_piece, &rs);
   }
   if (rs.status)
     return rs.status;
-  double vD = rs.D + core * D0, vdD = rs.dD + core * dD0;
-  if (!isfinite(vD) || !isfinite(vdD))
+  if (!isfinite(rs.D) || !isfinite(rs.dD))
     return SD_ENAN;
   if (D)
-    *D = vD;
+    *D = rs.D;
   if (dD)
-    *dD = vdD;
+    *dD = rs.dD;
   return unconverged ? SD_ETOL : SD_SUCCESS;
 }
