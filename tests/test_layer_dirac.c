@@ -12,8 +12,11 @@
  *    relatively and the one-sided slopes theta_SL, theta_SV;
  * 3. the thick layer (T = 1e3) against the half-space's solve at A = 0;
  * 4. unequal tensions on a soft solid (--young 60, S = 10; no Hankel
- *    reference there): T = 1e3 against the half-space's solve, and the
- *    estimate of a solve covering its difference from a tighter one.
+ *    reference there): T = 1e3 against the half-space's solve (the
+ *    angles, and a uniform shift of the heights), and at T = 1 the
+ *    estimate at --tol 1e-8 covering its difference from a solve at 1e-10.
+ * (Thin layers cost the most, 10 to 25 s a solve at 1e-10: the suite keeps
+ * T = 1e-2 at --tol 1e-8; README's table has the rest.)
  */
 #include <math.h>
 #include <stdio.h>
@@ -116,8 +119,100 @@ static void transforms(void)
   gsl_set_error_handler(old);
 }
 
+static sd_scene axi_scene(double S, double T, double tol)
+{
+  sd_scene s = test_scene(SD_GEOMETRY_AXI, S, 0.1, 0.0, tol);
+  s.thickness = T;
+  return s;
+}
+
+/* 2. whole solves against the Hankel quadrature (its own error about
+ * 1e-12, validate's): h(0) relative to the larger height (a thin film's
+ * vanishes), h(1) relative, theta_SL and theta_SV in radians */
+static void against_hankel(void)
+{
+  struct { double S, T, tol; } sc[] = {
+    {1e-2, 1e-2, 1e-8}, {1e-2, 0.1, 1e-10}, {1e-2, 1.0, 1e-10}, {1e-2, 10.0, 1e-10},
+    {1.0, 1e-2, 1e-8}, {1.0, 0.1, 1e-8}, {1.0, 1.0, 1e-10}, {1.0, 10.0, 1e-10}};
+  for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
+    sd_scene s = axi_scene(sc[i].S, sc[i].T, sc[i].tol);
+    double h0, h1, mw, md;
+    int ps = sd_hankel_point_values(&s, &h0, &h1, &mw, &md);
+    sd_result r;
+    int st = sd_solve_scene(&s, &r);
+    double sn = sin(r.theta), hm = fmax(fabs(h0), fabs(h1));
+    double d0 = fabs(r.h0 / sn - h0) / hm, d1 = fabs(r.h1 / sn - h1) / fabs(h1);
+    double dsl = fabs(r.theta_sl - atan(sn * mw)), dsv = fabs(r.theta_sv + atan(sn * md));
+    double worst = fmax(fmax(d0, d1), fmax(dsl, dsv));
+    check_true(ps == SD_SUCCESS && st == SD_SUCCESS, "axi A = 0, S %g, T %g, tol %g: Hankel %d, real space %d (%s)",
+               sc[i].S, sc[i].T, sc[i].tol, ps, st, r.message);
+    check_true(worst <= sc[i].tol && worst <= r.error_estimate + 1e-12,
+               "axi A = 0, S %g, T %g: h(0), h(1), theta_SL, theta_SV within --tol %g and the estimate %.2e "
+               "(+ the quadrature's 1e-12) of the Hankel quadrature (%.2e, %.2e, %.2e, %.2e rad; %zu unknowns, %.2f s)",
+               sc[i].S, sc[i].T, sc[i].tol, r.error_estimate, d0, d1, dsl, dsv, r.unknowns, r.seconds);
+  }
+}
+
+/* 3. and 4. the thick layer against the half-space: the heights shift by
+ * (3 S / 2) (1/8) T^-3 Int u^2 (1 - R(u)) du (doc/model.md; the integral
+ * 3.8311), the angles stay, both within the two solves' estimates; with
+ * --young 60 on a soft solid the split-off log of unequal tensions too */
+static void thick_limit(double S, double young, double tol)
+{
+  const double T = 1e3;
+  sd_scene s = axi_scene(S, T, tol), h = axi_scene(S, INFINITY, tol);
+  s.young_deg = h.young_deg = young;
+  sd_result r, rh;
+  int st = sd_solve_scene(&s, &r), sh = sd_solve_scene(&h, &rh);
+  check_true(st == SD_SUCCESS && sh == SD_SUCCESS, "axi A = 0, S %g, young %g, T = 1e3 and the half-space: status %d, %d (%s)",
+             S, young, st, sh, r.message);
+  double est = r.error_estimate + rh.error_estimate;
+  double D = 1.5 * S * 0.125 / (T * T * T) * 3.8311;
+  double sn = sin(r.theta), snh = sin(rh.theta);
+  double d1 = r.h1 / sn - rh.h1 / snh, d0 = r.h0 / sn - rh.h0 / snh;
+  if (1.5 * S * 10.0 < 1.0) {
+    check_close(d1, D, 0.01, est * fabs(rh.h1 / snh),
+                "axi A = 0, S %g, young %g, T = 1e3: h(1) less the half-space's is the thick layer's shift", S, young);
+    check_close(d0, D, 0.01, est * fabs(rh.h0 / snh),
+                "axi A = 0, S %g, young %g, T = 1e3: h(0) less the half-space's is the thick layer's shift", S, young);
+  } else {
+    /* k = 3 S G / 2 = 150 against T = 1e3: the leading term is off by
+     * O(k/T) (doc/model.md: 4.5 % at k = 15 in 2D), but the shift is still
+     * uniform */
+    check_close(d0, d1, 1e-3, est * fabs(rh.h0 / snh),
+                "axi A = 0, S %g, young %g, T = 1e3: the heights' change is a uniform shift (h(0)'s that of h(1))", S, young);
+    check_true(d1 > 0.3 * D && d1 < 1.5 * D,
+               "axi A = 0, S %g, young %g, T = 1e3: the shift %.4e of the leading term's order, %.4e (k/T = 0.15)",
+               S, young, d1, D);
+  }
+  check_close(r.theta_sl, rh.theta_sl, 0.0, est, "axi A = 0, S %g, young %g, T = 1e3: theta_SL the half-space's", S, young);
+  check_close(r.theta_sv, rh.theta_sv, 0.0, est, "axi A = 0, S %g, young %g, T = 1e3: theta_SV the half-space's", S, young);
+  check_close(r.theta, rh.theta, 0.0, est, "axi A = 0, S %g, young %g, T = 1e3: theta the half-space's", S, young);
+}
+
+/* 4b. unequal tensions on a soft solid on a thin layer, no reference:
+ * the estimate at --tol 1e-8 covers the difference from a solve at 1e-10 */
+static void young_convergence(double T)
+{
+  sd_scene a = axi_scene(10.0, T, 1e-8), b = axi_scene(10.0, T, 1e-10);
+  a.young_deg = b.young_deg = 60.0;
+  sd_result ra, rb;
+  int sa = sd_solve_scene(&a, &ra), sb = sd_solve_scene(&b, &rb);
+  check_true(sa == SD_SUCCESS && sb == SD_SUCCESS, "axi --young 60, S 10, T %g: status %d (tol 1e-8), %d (1e-10) (%s)",
+             T, sa, sb, rb.message);
+  double d = sd_result_distance(&ra, &rb, T);
+  check_true(d <= ra.error_estimate + rb.error_estimate && ra.error_estimate <= 1e-8,
+             "axi --young 60, S 10, T %g: the solve at --tol 1e-8 (estimate %.2e, %zu unknowns, %.2f s) within its "
+             "estimate of the one at 1e-10 (estimate %.2e, %zu unknowns, %.2f s): distance %.2e",
+             T, ra.error_estimate, ra.unknowns, ra.seconds, rb.error_estimate, rb.unknowns, rb.seconds, d);
+}
+
 int main(void)
 {
   transforms();
+  against_hankel();
+  thick_limit(1e-2, 90.0, 1e-10);
+  thick_limit(10.0, 60.0, 1e-8);
+  young_convergence(1.0);
   return check_summary();
 }
