@@ -58,8 +58,10 @@ expect_bad "--thickness must be in \[1e-4, 1e3\]" --thickness 1e-5 --method fft 
 expect_bad "--thickness must be in \[1e-4, 1e3\]" --thickness 2e3 --method fft $P
 expect_bad "--thickness must be a finite number" --thickness nan --method fft $P
 expect_bad "--thickness must be a finite number" --thickness inf --method fft $P
-expect_bad "--thickness with --width 0 (Dirac line forces) and --geometry axi is not available for the real-space method" --thickness 0.1 --width 0 --geometry axi $P
-expect_bad "--thickness with --young other than 90 on a soft solid (3 S G_wet / 2 >= 1) and --geometry axi" --thickness 0.1 --young 60 --softness 10 --geometry axi $P
+# the axisymmetric layer with Dirac line forces is solved (exit 0)
+"$SOFTDROP" solve --thickness 10 --width 0 --geometry axi --tol 1e-4 >"$tmp/o" 2>"$tmp/oe" && grep -q "^theta_sl" "$tmp/o" &&
+  ok "solve --thickness 10 --width 0 --geometry axi: solved" ||
+  bad "solve --thickness 10 --width 0 --geometry axi: rc=$? $(cat "$tmp/oe")"
 expect_bad "--thickness with --geometry axi" --thickness 0.1 --method fft --geometry axi $P
 expect_bad "--thickness is not available with bench" bench --thickness 0.1 --method fft
 # the layer from validate: the three methods agree (exit 0)
@@ -67,7 +69,7 @@ expect_bad "--thickness is not available with bench" bench --thickness 0.1 --met
   grep -q "^# layer of thickness" "$tmp/v" && grep -q "agree within" "$tmp/v" &&
   ok "validate --thickness: the real-space, Fourier and quadrature columns agree" ||
   bad "validate --thickness: rc=$? $(cat "$tmp/ve")"
-expect_bad "sweep point 1 (--thickness 0.1.*): --thickness with --width 0" sweep --vary thickness --from 0.1 --to 1 --points 2 --width 0 --geometry axi
+expect_bad "sweep point 1 (--thickness 1.0000000000000001e-05): --thickness must be in" sweep --vary thickness --from 1e-5 --to 1e-3 --points 2 --geometry axi
 printf 'method = fft\nthickness = 1e-6\n' >"$tmp/thick.scene"
 expect_bad "thick.scene:2: --thickness" --scene "$tmp/thick.scene" $P
 
