@@ -109,7 +109,7 @@ void cli_usage(FILE *out, const char *command)
     "                        kernel stays linear\n"
     "  --thickness T         a solid layer of thickness T (units of R), in\n"
     "                        [1e-4, 1e3], bonded to a rigid base, shear-free\n"
-    "                        on top; in real space (axi: with --width > 0),\n"
+    "                        on top; in real space (2D and axi),\n"
     "                        or --method fft (2D) (JSON key thickness)\n"
     "                        [omitted: half-space]\n"
     "  --fixed-volume        hold the drop's area (2D) or volume (axi) fixed:\n"
