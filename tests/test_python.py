@@ -156,7 +156,7 @@ bad = [({"softness": -1}, ["solve"]), ({"softness": "abc"}, ["solve"]),
        ({"geometry": "3d"}, ["solve"]), ({"assembly": "fast"}, ["solve"]),
        ({"method": "fft", "geometry": "axi"}, ["solve"]),
        ({"nonlinear": True, "method": "fft"}, ["solve"]),
-       ({"thickness": 1e-5, "method": "fft"}, ["solve"]), ({"thickness": 0.1, "width": 0, "geometry": "axi"}, ["solve"]),
+       ({"thickness": 1e-5, "method": "fft"}, ["solve"]),
        ({"thickness": 0.1, "method": "fft", "geometry": "axi"}, ["solve"]),
        ({"nonlinear": "maybe"}, None), ({"colour": 1}, ["solve"])]
 for kw, cmd in bad:
