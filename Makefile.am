@@ -186,6 +186,7 @@ bench: src/softdrop$(EXEEXT) bench/accuracy$(EXEEXT) bench/speed$(EXEEXT) bench/
 	./bench/single$(EXEEXT) ./src/softdrop$(EXEEXT) ./bench/fftbase$(EXEEXT) | tee bench/single.tsv
 	$(SHELL) $(srcdir)/bench/sweep.sh ./src/softdrop$(EXEEXT) 3 | tee bench/sweep.tsv
 	./bench/coverage$(EXEEXT) | tee bench/coverage.tsv
+	./bench/coverage$(EXEEXT) --layer | tee bench/coverage_layer.tsv
 	./bench/accuracy$(EXEEXT) | tee bench/accuracy.tsv
 	./bench/speed$(EXEEXT) | tee bench/speed.tsv
 	./bench/speed$(EXEEXT) --gibbs | tee bench/gibbs.tsv

@@ -18,6 +18,7 @@
  * between orders 18 and 26, with no trend), each true error taken beyond
  * the reference's own rounding bound.
  * --quick: c = 0.1 and A in {0, 1e-6} only; --2d: the 2D runs only.
+ * --layer: the finite layer instead (scan_layer below).
  */
 #include <math.h>
 #include <stdio.h>
@@ -85,12 +86,89 @@ static int true_error(double S, double c, double A, const sd_result *r, double *
   return 1;
 }
 
+/* The layer's range (2D, --tol 1e-8): T = 1e-4 .. 1e3 every decade, S =
+ * 1e-8 .. 1e4 every second decade, c in {1e-3, 0.1, 1}, A in {0, 1e-9,
+ * 1e-3}: 441 scenes.  Counted by T: ok / tol / failed, and the true error
+ * against the QAWF quadrature of the layer's transform (spectral.c's point
+ * values: no code shared with the real-space solver), h(0) relative to the
+ * larger height (a thin film's h(0) vanishes; as the estimates count it),
+ * h(1) relative, and for A = 0 the one-sided angles from the quadrature's
+ * slopes.  The quadrature's own accuracy (1e-8 with A > 0, where the
+ * Gaussian cut-off costs it digits, 1e-11 with A = 0, as validate states
+ * it) is taken off before a true error is compared with the estimate. */
+#define LT 7
+static int scan_layer(void)
+{
+  double Ts[LT] = {1e-4, 1e-3, 1e-2, 1e-1, 1.0, 10.0, 1e3};
+  double Ss[] = {1e-8, 1e-6, 1e-4, 1e-2, 1.0, 1e2, 1e4}, cs[] = {1e-3, 0.1, 1.0};
+  double As[] = {0.0, 1e-9, 1e-3};
+  struct tally t[LT];
+  int opt[LT], cmp[LT];
+  double worst[LT], rel_max[LT];
+  memset(t, 0, sizeof t);
+  memset(opt, 0, sizeof opt);
+  memset(cmp, 0, sizeof cmp);
+  for (int i = 0; i < LT; i++)
+    worst[i] = rel_max[i] = 0.0;
+  double t0 = now();
+  printf("# scene\tT\tS\tc\tA\tstatus\testimate\ttrue_error\tquadrature_bound\tunknowns\tseconds\n");
+  for (int it = 0; it < LT; it++)
+    for (size_t is = 0; is < sizeof Ss / sizeof Ss[0]; is++)
+      for (size_t ic = 0; ic < sizeof cs / sizeof cs[0]; ic++)
+        for (size_t ia = 0; ia < sizeof As / sizeof As[0]; ia++) {
+          sd_scene sc;
+          sd_scene_set_default(&sc);
+          sc.thickness = Ts[it];
+          sc.softness = Ss[is];
+          sc.gamma_ratio = cs[ic];
+          sc.width = As[ia];
+          sd_result r;
+          int st = sd_solve_scene(&sc, &r);
+          if (st == SD_SUCCESS) t[it].ok++;
+          else if (st == SD_ETOL) t[it].tol++;
+          else t[it].fail++;
+          double q0, q1, mw, md, e = NAN, qb = sc.width > 0.0 ? 1e-8 : 1e-11;
+          if ((st == SD_SUCCESS || st == SD_ETOL) &&
+              sd_fourier_point_values(&sc, &q0, &q1, &mw, &md) == SD_SUCCESS) {
+            double s = sin(r.theta), hm = fmax(fabs(r.h0), fabs(r.h1));
+            e = fmax(fabs(r.h0 - s * q0) / hm, fabs(r.h1 - s * q1) / fabs(s * q1));
+            if (sc.width == 0.0)
+              e = fmax(e, fmax(fabs(r.theta_sl - atan(s * mw)), fabs(r.theta_sv + atan(s * md))));
+            cmp[it]++;
+            double beyond = e - qb;
+            if (beyond > r.error_estimate) {
+              opt[it]++;
+              worst[it] = fmax(worst[it], beyond / r.error_estimate);
+            }
+            if (st == SD_SUCCESS)
+              rel_max[it] = fmax(rel_max[it], e);
+          }
+          printf("scene\t%g\t%g\t%g\t%g\t%s\t%.3g\t%.3g\t%.0e\t%zu\t%.3f\n", sc.thickness,
+                 sc.softness, sc.gamma_ratio, sc.width,
+                 st == SD_SUCCESS ? "ok" : (st == SD_ETOL ? "tol" : "failed"),
+                 r.error_estimate, e, qb, r.unknowns, r.seconds);
+          fflush(stdout);
+        }
+  printf("\n# the layer, 2D, --tol 1e-8, by T: ok / tol / failed; compared with the quadrature; "
+         "estimate below the true error less the quadrature's bound (worst ratio); "
+         "largest true error of an ok scene\n# T\tok / tol / failed\tcompared\tbelow\tworst\tlargest ok error\n");
+  struct tally sum = {0, 0, 0};
+  for (int it = 0; it < LT; it++) {
+    printf("%g\t%d / %d / %d\t%d\t%d\t%.2g\t%.2g\n", Ts[it], t[it].ok, t[it].tol, t[it].fail,
+           cmp[it], opt[it], worst[it], rel_max[it]);
+    sum.ok += t[it].ok; sum.tol += t[it].tol; sum.fail += t[it].fail;
+  }
+  printf("all\t%d / %d / %d\nwall [s]\t%.0f\n", sum.ok, sum.tol, sum.fail, now() - t0);
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   int quick = 0, only2d = 0;
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--quick")) quick = 1;
     else if (!strcmp(argv[i], "--2d")) only2d = 1;
+    else if (!strcmp(argv[i], "--layer")) return scan_layer();
   }
   double cs_all[] = {1e-3, 1e-2, 0.1, 0.5, 1.0}, As_all[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.1};
   double cs_q[] = {0.1}, As_q[] = {0.0, 1e-6};
