@@ -142,9 +142,10 @@ static int find_levels(const sd_mesh *m, int n, size_t *c0_out, size_t *i0_out)
    * wet side, of one order, and leave panels outside it on both sides */
   size_t imax = 0;
   int found = 0;
+  double dend = m->levels_end > 0.0 ? m->levels_end : 0.5;
   for (size_t i = 0; c0 + i + 1 < np && i + 2 <= c0; i++) {
     double d = dry_breakpoint(m, c0, i);
-    if (d > 0.5)
+    if (d > dend)
       break;
     if (m->ua[c0 - 1 - i] != -d || (int)m->prule[c0 + i]->order != n ||
         (int)m->prule[c0 - 1 - i]->order != n)

@@ -58,6 +58,9 @@ typedef struct {
   const sd_rule **prule;    /* the rule of each panel */
   sd_rule *rules[SD_MAX_ORDER + 1]; /* by order; owned unless borrowed */
   unsigned long long borrowed; /* bit o: rules[o] belongs to a donor mesh */
+  double levels_end; /* compress.c's graded levels end at or below this
+                      * offset (0: at 1/2; a 2D thin film's panels cut to
+                      * the layer's scale end them sooner, mesh.c) */
 } sd_mesh;
 
 /* Mesh parameters that aim at relative accuracy tol. */

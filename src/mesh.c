@@ -11,6 +11,7 @@
  * are stored as offsets from the contact line (absolute x loses the small
  * panels to rounding).
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include "softdrop.h"
@@ -268,6 +269,71 @@ static double layer_extent(const sd_scene *scene, const sd_mesh_params *par)
   return par->layer_decays * decay + 12.0 * scene->width;
 }
 
+/* A 2D thin film under a soft solid (3 S G_wet / 2 >= 1): panels no
+ * longer than FILM_PANEL layer thicknesses where the film's ridge has not
+ * yet decayed, FILM_RIDGE lengths sqrt 2 l_T from the contact line (its
+ * roots 1 + l_T^4 q^4 = 0; e^-24 = 4e-11 of the ridge).  On panels many T
+ * long there the fine system keeps a near-null mode, and the error along
+ * it came out in the slopes beyond the order difference (S = 1, c = 0.1,
+ * A = 1e-3, T = 1e-3: the angles 1.6e-10 off the Fourier method at --tol
+ * 1e-10, estimate 6.7e-10; cut to 150 T within that reach: 5.8e-12,
+ * estimate 4e-11; 256 T and 320 T had not been enough, 160 T was, at T =
+ * 1e-3 and 1e-4, and the ridge's reach was measured at 18 to 28 of its
+ * decay lengths: doc/model.md).  At most FILM_PIECES pieces a side
+ * (longer ones beyond): softer solids on thinner films would need
+ * thousands of unknowns (S = 1e4, T = 1e-4: 4026), and the driver's
+ * estimate on soft layers keeps the rest honest */
+#define FILM_PANEL 150.0
+#define FILM_RIDGE 24.0
+#define FILM_PIECES 10.0
+
+/* the reach of a 2D film's ridge from the contact line, 0 when no panel
+ * needs cutting (the half-space, the axisymmetric drop, or panels already
+ * short there) */
+static double film_reach(const sd_scene *scene)
+{
+  double T = scene->thickness, Gw, Gd;
+  sd_scene_tensions(scene, &Gw, &Gd);
+  if (isinf(T) || scene->geometry != SD_GEOMETRY_2D || 1.5 * scene->softness * Gw < 1.0)
+    return 0.0;
+  double lt = pow(scene->softness * fmax(Gw, Gd) * T * T * T, 0.25);
+  return FILM_RIDGE * M_SQRT2 * lt;
+}
+
+/* distances d[0 .. nb-1] with every interval that starts within reach cut
+ * into equal pieces no longer than cap (or than their total length over
+ * FILM_PIECES, if longer); the first cut breakpoint in
+ * *first_cut (INFINITY without one).  The new list's length */
+static size_t cut_to_film(const double *d, size_t nb, double reach, double cap,
+                          double *out, double *first_cut)
+{
+  size_t n = 0;
+  double total = 0.0;
+  for (size_t i = 0; i + 1 < nb; i++)
+    if (d[i] < reach && d[i + 1] - d[i] > cap)
+      total += d[i + 1] - d[i];
+  if (total > FILM_PIECES * cap)
+    cap = total / FILM_PIECES;
+  *first_cut = INFINITY;
+  out[n++] = d[0];
+  for (size_t i = 0; i + 1 < nb; i++) {
+    double len = d[i + 1] - d[i];
+    size_t q = 1;
+    if (d[i] < reach && len > cap) {
+      q = (size_t)ceil(len / cap);
+      if (q > MAX_BREAKS / 4)
+        q = MAX_BREAKS / 4;
+      if (d[i] < *first_cut)
+        *first_cut = d[i];
+    }
+    for (size_t p = 1; p < q && n < MAX_BREAKS - 1; p++)
+      out[n++] = d[i] + len * (double)p / (double)q;
+    if (n < MAX_BREAKS)
+      out[n++] = d[i + 1];
+  }
+  return n;
+}
+
 sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
 {
   double S = scene->softness, G = 1.0 / scene->gamma_ratio, A = scene->width;
@@ -324,6 +390,18 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
     nr = graded_distances(0, 0, 0, first, par->ratio, dsoft, 10.0 * big,
                           par->far_ratio, dmax, dr);
   }
+  double first_cut = INFINITY, reach = film_reach(scene);
+  if (reach > 0.0) {
+    double cap = FILM_PANEL * scene->thickness, cut_l, cut_r;
+    /* (both sides cut alike: the graded levels stay mirrored) */
+    nl = cut_to_film(dl, nl, reach, cap, ua, &cut_l);
+    for (size_t i = 0; i < nl; i++)
+      dl[i] = ua[i];
+    nr = cut_to_film(dr, nr, reach, cap, ua, &cut_r);
+    for (size_t i = 0; i < nr; i++)
+      dr[i] = ua[i];
+    first_cut = fmin(cut_l, cut_r);
+  }
   double near = k < 1.0 ? k : 1.0, far = 10.0 * big;
   size_t np = 0;
   for (size_t i = nl - 1; i > 0; i--, np++) { /* wet side, from x = 0 inward */
@@ -337,6 +415,8 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
     ord[np] = dr[i + 1] <= core ? par->order : panel_order(par, dr[i], dr[i + 1], near, far);
   }
   m = sd_mesh_alloc_panels(np, ua, ub, ord);
+  if (m && first_cut < 0.5)
+    m->levels_end = fmax(first_cut, DBL_MIN); /* (a cut at 0: no levels) */
 done:
   free(dl);
   free(dr);

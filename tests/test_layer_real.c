@@ -9,7 +9,8 @@
  *    their tolerance; with A = 0 (the split-off log) the one-sided slopes
  *    too, hence theta_SL and theta_SV;
  * 2. the angles against the Fourier method (FFT grid, its own estimate)
- *    where it reaches 1e-10 in a second or two;
+ *    where it reaches 1e-10 in a second or two, and on thin films under
+ *    soft solids, which must converge and be within tol of it;
  * 3. the thick-layer limit: at T = 1e3 the angles are the half-space's and
  *    the heights shift by (3 S (A^2 + 2/3) / (2 pi T^2)) Int_0^inf u (1 -
  *    R(u)) du (doc/model.md), from the real-space half-space solve;
@@ -122,6 +123,35 @@ static void angles_against_fft(void)
   }
 }
 
+/* 2b. thin films under soft solids (l_T = (S G T^3)^(1/4) >> T), whose
+ * panels many T long had left the fine system a near-null mode and the
+ * angles 1.6e-10 off at --tol 1e-10 (exit 1; doc/model.md): cut to the
+ * layer's scale where the ridge lives, they reach --tol (S = 1, T =
+ * 1e-3 at 1e-10; S = 100, T = 1e-4, which had stopped at 1e-5, at 1e-8)
+ * with the Fourier method's angles within tol and within the two
+ * estimates */
+static void thin_film_soft(void)
+{
+  struct { double S, T, tol; } sc[] = {{1.0, 1e-3, 1e-10}, {100.0, 1e-4, 1e-8}};
+  for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
+    sd_scene s = scene(sc[i].S, 0.1, 1e-3, sc[i].T, sc[i].tol), f = s;
+    f.method = SD_METHOD_FFT;
+    sd_result r, q;
+    int st = sd_solve_scene(&s, &r), sf = sd_solve_scene(&f, &q);
+    check_true(sf == SD_SUCCESS && q.error_estimate <= 0.5 * sc[i].tol,
+               "S %g, T %g: Fourier reference %d, estimate %.2e", sc[i].S, sc[i].T, sf,
+               q.error_estimate);
+    double d = fmax(fabs(r.theta - q.theta),
+                    fmax(fabs(r.theta_sl - q.theta_sl), fabs(r.theta_sv - q.theta_sv)));
+    check_true(st == SD_SUCCESS && r.error_estimate <= sc[i].tol,
+               "S %g, T %g, tol %g: converged (status %d, estimate %.2e)", sc[i].S, sc[i].T,
+               sc[i].tol, st, r.error_estimate);
+    check_true(d <= sc[i].tol && d <= r.error_estimate + q.error_estimate,
+               "S %g, T %g: angles within tol of the Fourier method's (%.2e rad; estimates "
+               "%.2e + %.2e)", sc[i].S, sc[i].T, d, r.error_estimate, q.error_estimate);
+  }
+}
+
 /* 3. the thick layer against the half-space */
 static void thick_limit(void)
 {
@@ -227,6 +257,7 @@ int main(void)
   heights_against_quadrature();
   dirac_against_quadrature();
   angles_against_fft();
+  thin_film_soft();
   thick_limit();
   thin_limit();
   truncation();
