@@ -273,14 +273,14 @@ static double layer_extent(const sd_scene *scene, const sd_mesh_params *par)
  * longer than FILM_PANEL layer thicknesses where the film's ridge has not
  * yet decayed, FILM_RIDGE lengths sqrt 2 l_T from the contact line (its
  * roots 1 + l_T^4 q^4 = 0; e^-24 = 4e-11 of the ridge).  On panels many T
- * long there the fine system keeps a near-null mode, and the error along
- * it came out in the slopes beyond the order difference (S = 1, c = 0.1,
+ * long there the fine system keeps nearly singular modes, and the error
+ * along them came out in the slopes beyond the order difference (S = 1, c = 0.1,
  * A = 1e-3, T = 1e-3: the angles 1.6e-10 off the Fourier method at --tol
  * 1e-10, estimate 6.7e-10; cut to 150 T within that reach: 5.8e-12,
  * estimate 4e-11; 256 T and 320 T had not been enough, 160 T was, at T =
- * 1e-3 and 1e-4, and the ridge's reach was measured at 18 to 28 of its
- * decay lengths: doc/model.md).  At most FILM_PIECES pieces a side
- * (longer ones beyond): softer solids on thinner films would need
+ * 1e-3 and 1e-4, and panels starting 18 and 26 decay lengths out
+ * mattered, at 36 and 51 not: doc/model.md).  At most FILM_PIECES
+ * pieces a side (longer ones beyond): softer solids on thinner films would need
  * thousands of unknowns (S = 1e4, T = 1e-4: 4026), and the driver's
  * estimate on soft layers keeps the rest honest */
 #define FILM_PANEL 150.0
