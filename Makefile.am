@@ -1,8 +1,9 @@
 # Makefile.am: softdrop library, command-line program, tests and benchmarks
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -Wall -Wextra $(SD_FP_CFLAGS) $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUITESPARSE_CFLAGS) $(OPENMP_CFLAGS)
-# FFTW and UMFPACK are not linked: dynload.c loads them on first use
-DEP_LIBS = $(GSL_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(OPENMP_CFLAGS) -lm
+# FFTW, UMFPACK, LAPACK and BLAS are not linked: dynload.c loads them on
+# first use
+DEP_LIBS = $(GSL_LIBS) $(OPENMP_CFLAGS) -lm
 # the program and the tests link the library's objects themselves (the
 # convenience library libsdcore: every internal name, no run-time search)
 SD_LIBS = src/libsdcore.la $(DEP_LIBS)
@@ -30,7 +31,7 @@ src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
-check_PROGRAMS = tests/example tests/test_public tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_dynload tests/fuzz_regress tests/strict_read
+check_PROGRAMS = tests/example tests/test_public tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_dynload tests/test_dynload_blas tests/fuzz_regress tests/strict_read
 tests_test_soft_SOURCES = tests/test_soft.c tests/reference.c tests/soft_reference.c tests/quad_reference.c tests/reference.h tests/check.h
 tests_test_soft_CPPFLAGS = -I$(srcdir)/src
 tests_test_soft_LDADD = $(SD_LIBS) -lquadmath
@@ -62,6 +63,9 @@ tests_test_layer_real_LDADD = $(SD_LIBS)
 tests_test_dynload_SOURCES = tests/test_dynload.c tests/check.h
 tests_test_dynload_CPPFLAGS = -I$(srcdir)/src
 tests_test_dynload_LDADD = $(SD_LIBS) -lpthread
+tests_test_dynload_blas_SOURCES = tests/test_dynload_blas.c tests/check.h
+tests_test_dynload_blas_CPPFLAGS = -I$(srcdir)/src
+tests_test_dynload_blas_LDADD = $(SD_LIBS) -lpthread
 tests_test_energy_SOURCES = tests/test_energy.c tests/reference.c tests/reference.h tests/check.h
 tests_test_energy_CPPFLAGS = -I$(srcdir)/src
 tests_test_energy_LDADD = $(SD_LIBS)
@@ -105,7 +109,7 @@ tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usag
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_dynload tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
+TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_dynload tests/test_dynload_blas tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
 TESTS_ENVIRONMENT = top_builddir=$(top_builddir); PYTHON='$(PYTHON)'; PACKAGE_VERSION='$(PACKAGE_VERSION)'; export PYTHON PACKAGE_VERSION; top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
 EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_docs.sh python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/films.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/fftbase.c bench/fft.sh bench/layer.c bench/layer_real.c bench/single.c bench/sweep.sh bench/speed.gp
 
@@ -160,7 +164,7 @@ bench_single_LDADD = $(GSL_LIBS) -lm
 # the yardstick of the Fourier reference: FFTW directly, none of spectral.c
 bench_fftbase_SOURCES = bench/fftbase.c tests/reference.c tests/reference.h
 bench_fftbase_CPPFLAGS = -I$(srcdir)/tests
-bench_fftbase_LDADD = $(DEP_LIBS) $(FFTW_LIBS)
+bench_fftbase_LDADD = $(DEP_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS) $(FFTW_LIBS)
 bench_coverage_SOURCES = bench/coverage.c tests/reference.c tests/soft_reference.c tests/reference.h
 bench_coverage_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_coverage_LDADD = $(SD_LIBS)
@@ -175,7 +179,7 @@ bench_layer_real_CPPFLAGS = -I$(srcdir)/src
 bench_layer_real_LDADD = $(SD_LIBS)
 bench_sparsity_SOURCES = bench/sparsity.c
 bench_sparsity_CPPFLAGS = -I$(srcdir)/src
-bench_sparsity_LDADD = $(SD_LIBS)
+bench_sparsity_LDADD = $(SD_LIBS) $(LAPACK_LIBS) $(BLAS_LIBS)
 bench_accuracy_SOURCES = bench/accuracy.c tests/reference.c tests/reference.h
 bench_accuracy_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/tests
 bench_accuracy_LDADD = $(SD_LIBS)

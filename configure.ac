@@ -84,7 +84,8 @@ AC_CHECK_LIB([fftw3_omp], [fftw_init_threads],
 AC_SUBST([FFTW_OMP_LIBS])
 
 dnl FFTW and UMFPACK are loaded on first use (src/dynload.c), not linked:
-dnl only the Fourier method and the sparse path call them.  Their sonames
+dnl only the Fourier method and the sparse path call them (and LAPACK and
+dnl BLAS, below).  Their sonames
 dnl are those of the files the linker resolves: read from the NEEDED
 dnl entries of a program linked against them, then checked to load.
 AC_SEARCH_LIBS([dlopen], [dl], [],
@@ -123,6 +124,20 @@ SD_SONAME([SD_FFTW_SONAME], [fftw3], [$FFTW_LIBS], [fftw_execute], [yes])
 AS_IF([test -n "$FFTW_OMP_LIBS"],
   [SD_SONAME([SD_FFTW_OMP_SONAME], [fftw3_omp], [$FFTW_LIBS $OPENMP_CFLAGS], [fftw_init_threads], [no])])
 SD_SONAME([SD_UMFPACK_SONAME], [umfpack], [$SUITESPARSE_LIBS $LAPACK_LIBS $BLAS_LIBS], [umfpack_di_symbolic], [yes])
+dnl LAPACK and BLAS are loaded on first use as well (dynload.c: the dense
+dnl path and the compression call them; the command line starts their load
+dnl on a thread of its own): OpenBLAS, one soname for both, or the
+dnl reference LAPACK over a BLAS, two
+SD_SONAME([SD_LAPACK_SONAME], [openblas], [$LAPACK_LIBS $BLAS_LIBS], [dgetrf_], [no])
+AS_IF([test -n "$sd_soname"],
+  [AC_DEFINE_UNQUOTED([SD_BLAS_SONAME], ["$sd_soname"], [the soname of the BLAS, loaded on first use])],
+  [SD_SONAME([SD_LAPACK_SONAME], [lapack], [$LAPACK_LIBS $BLAS_LIBS], [dgetrf_], [yes])
+   SD_SONAME([SD_BLAS_SONAME], [openblas], [$BLAS_LIBS $LAPACK_LIBS], [dgemm_], [no])
+   AS_IF([test -z "$sd_soname"],
+     [SD_SONAME([SD_BLAS_SONAME], [blas], [$BLAS_LIBS $LAPACK_LIBS], [dgemm_], [yes])])])
+dnl neither is linked now: a static link of libsoftdrop.a needs them no more
+SD_BLAS_REQUIRES=
+SD_BLAS_PRIVATE=
 AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 

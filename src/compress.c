@@ -37,16 +37,18 @@
 #include "softdrop.h"
 #include "internal.h"
 #include "compress.h"
-#include "lapack.h"
+#include "dynload.h"
 
-/* row-major C (m x n) = A (m x k) B (k x n) + beta C, with row strides */
+/* row-major C (m x n) = A (m x k) B (k x n) + beta C, with row strides.
+ * BLAS from its table (dynload.c): every product here follows an
+ * sd_lu_factor that succeeded, which loaded it (SD_ENOLIB otherwise) */
 static void mm_ld(int m, int n, int k, const double *A, int lda, const double *B,
                   int ldb, double beta, double *C, int ldc)
 {
   double one = 1.0;
   if (m == 0 || n == 0)
     return;
-  dgemm_("N", "N", &n, &m, &k, &one, B, &ldb, A, &lda, &beta, C, &ldc, 1, 1);
+  sd_lapack()->dgemm("N", "N", &n, &m, &k, &one, B, &ldb, A, &lda, &beta, C, &ldc, 1, 1);
 }
 
 static void mm(int m, int n, int k, const double *A, const double *B,

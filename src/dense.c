@@ -3,14 +3,15 @@
  * row and column equilibration, LAPACK LU with a reciprocal condition
  * estimate, and iterative refinement with residuals in long double; and
  * the small equilibrated LU object (sd_lu) the compression keeps for its
- * blocks.  Calls nothing of softdrop's but this header.
+ * blocks.  LAPACK comes from its table (dynload.c, loaded on first use:
+ * SD_ENOLIB when it cannot be); nothing else of softdrop's is called.
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "softdrop.h" /* the status codes */
 #include "dense.h"
-#include "lapack.h"
+#include "dynload.h"
 
 sd_system_workspace *sd_system_workspace_alloc(size_t nmax)
 {
@@ -48,12 +49,16 @@ void sd_system_workspace_free(sd_system_workspace *w)
 /* Row and column equilibration of the row-stored M x M matrix in place
  * (LAPACK dgeequ on B = A^T): rs scales the rows of B (columns of A), cs
  * its columns (rows of A), A~_ij = cs_i a_ij rs_j; A x = b becomes
- * A~ y = cs b, x = rs y.  Shared by the dense and the sparse path. */
+ * A~ y = cs b, x = rs y.  Shared by the dense and the sparse path, the
+ * first LAPACK call of each: SD_ENOLIB when LAPACK cannot be loaded. */
 int sd_equilibrate(double *Amat, int M, double *rs, double *cs)
 {
   int info = 0;
   double rowcnd, colcnd, amax;
-  dgeequ_(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
+  const sd_lapack_api *la = sd_lapack();
+  if (!la)
+    return SD_ENOLIB;
+  la->dgeequ(&M, &M, Amat, &M, rs, cs, &rowcnd, &colcnd, &amax, &info);
   if (info != 0)
     return SD_ESING;
   for (int i = 0; i < M; i++)
@@ -94,15 +99,18 @@ int sd_dense_resolve(const double *Amat, double *b, int M,
   int info = 0, one = 1;
   double *rs = sws->rs, *cs = sws->cs, *correction = sws->work, *rhs = sws->bcopy;
   double last_max = INFINITY;
+  const sd_lapack_api *la = sd_lapack();
+  if (!la)
+    return SD_ENOLIB;
   for (int i = 0; i < M; i++)
     b[i] *= cs[i];
   memcpy(rhs, b, (size_t)M * sizeof(double));
-  dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, b, &M, &info, 1);
+  la->dgetrs("T", &M, &one, Amat, &M, sws->ipiv, b, &M, &info, 1);
   if (info != 0)
     return SD_ESING; /* LAPACK refused the factors: the solve failed */
   for (int it = 0; it < 10; it++) {
     residual_extended(sws->Acopy, (size_t)M, rhs, b, correction);
-    dgetrs_("T", &M, &one, Amat, &M, sws->ipiv, correction, &M, &info, 1);
+    la->dgetrs("T", &M, &one, Amat, &M, sws->ipiv, correction, &M, &info, 1);
     if (info != 0)
       return SD_ESING;
     double y_max = 0.0, corr_max = 0.0;
@@ -142,16 +150,17 @@ int sd_dense_resolve(const double *Amat, double *b, int M,
 int sd_dense_solve(double *Amat, double *b, int M, sd_system_workspace *sws,
                    double *rcond, double *last_corr)
 {
-  int info = 0;
+  int info = 0, status;
   double *work = sws->work;
-  if (sd_equilibrate(Amat, M, sws->rs, sws->cs))
-    return SD_ESING;
-  double anorm = dlange_("1", &M, &M, Amat, &M, work, 1);
+  if ((status = sd_equilibrate(Amat, M, sws->rs, sws->cs)))
+    return status;
+  const sd_lapack_api *la = sd_lapack(); /* loaded: the equilibration used it */
+  double anorm = la->dlange("1", &M, &M, Amat, &M, work, 1);
   memcpy(sws->Acopy, Amat, (size_t)M * M * sizeof(double));
-  dgetrf_(&M, &M, Amat, &M, sws->ipiv, &info);
+  la->dgetrf(&M, &M, Amat, &M, sws->ipiv, &info);
   if (info != 0)
     return SD_ESING;
-  dgecon_("1", &M, Amat, &M, &anorm, rcond, work, sws->iwork, &info, 1);
+  la->dgecon("1", &M, Amat, &M, &anorm, rcond, work, sws->iwork, &info, 1);
   if (info != 0 || !(*rcond > 0.0))
     return SD_ESING; /* refused, or exactly singular in the estimate */
   return sd_dense_resolve(Amat, b, M, sws, last_corr); /* dgecon is done with work */
@@ -187,10 +196,10 @@ void sd_lu_free(sd_lu *lu)
  * equilibrated matrix in place */
 int sd_lu_factor(sd_lu *lu)
 {
-  int n = lu->n, info = 0;
-  if (sd_equilibrate(lu->a, n, lu->rs, lu->cs))
-    return SD_ESING;
-  dgetrf_(&n, &n, lu->a, &n, lu->ipiv, &info);
+  int n = lu->n, info = 0, status;
+  if ((status = sd_equilibrate(lu->a, n, lu->rs, lu->cs)))
+    return status;
+  sd_lapack()->dgetrf(&n, &n, lu->a, &n, lu->ipiv, &info);
   return info ? SD_ESING : SD_SUCCESS;
 }
 
@@ -199,13 +208,16 @@ int sd_lu_factor(sd_lu *lu)
 int sd_lu_solve(const sd_lu *lu, double *B, int nrhs)
 {
   int n = lu->n, info = 0;
+  const sd_lapack_api *la = sd_lapack();
+  if (!la)
+    return SD_ENOLIB;
   double *t = malloc((size_t)n * nrhs * sizeof(double));
   if (!t)
     return SD_ENOMEM;
   for (int i = 0; i < n; i++)
     for (int r = 0; r < nrhs; r++)
       t[(size_t)r * n + i] = lu->cs[i] * B[(size_t)i * nrhs + r];
-  dgetrs_("T", &n, &nrhs, lu->a, &n, lu->ipiv, t, &n, &info, 1);
+  la->dgetrs("T", &n, &nrhs, lu->a, &n, lu->ipiv, t, &n, &info, 1);
   for (int i = 0; i < n; i++)
     for (int r = 0; r < nrhs; r++)
       B[(size_t)i * nrhs + r] = lu->rs[i] * t[(size_t)r * n + i];

@@ -1,14 +1,20 @@
-/* dynload.c: FFTW and UMFPACK loaded on first use.
+/* dynload.c: FFTW, UMFPACK, LAPACK and BLAS loaded on first use.
  *
  * Only the Fourier method (spectral.c) calls FFTW and only the sparse path
  * (sparse.c, wherever the solve takes it) calls UMFPACK; linked eagerly,
  * the two and UMFPACK's SuiteSparse libraries were 11 of the command's 23
  * shared objects, whose loading and relocation every process paid before
- * main (a few milliseconds of a 37 ms solve).  So each is opened here by
- * the soname configure found (the file its link test resolved, checked to
- * load), the few functions called are looked up once into a table, and the
- * callers go through the table.  The headers are still FFTW's and
- * UMFPACK's own: the tables' types are checked against them below.
+ * main (a few milliseconds of a 37 ms solve).  LAPACK and BLAS (OpenBLAS:
+ * 16000 symbol relocations, libgfortran and libquadmath, and an
+ * initializer) were most of what was left, 8.6 ms of a 14 ms process start,
+ * and no solve calls them before its mesh and its system are built: so
+ * sd_dynload_prefetch starts their load on a thread of its own, and the
+ * first LAPACK call waits for what is left of it.  Each library is opened
+ * here by the soname configure found (the file its link test resolved,
+ * checked to load), the few functions called are looked up once into a
+ * table, and the callers go through the table.  The headers are still
+ * FFTW's, UMFPACK's and lapack.h: the tables' types are checked against
+ * them below.
  *
  * The tables are the library's one piece of process-wide state: written
  * once, under pthread_once (solves run in several threads in a sweep),
@@ -23,6 +29,7 @@
 #include <string.h>
 #include <umfpack.h>
 #include "dynload.h"
+#include "lapack.h"
 
 #if defined(__GNUC__)
 #define SD_SAME_TYPE(entry, fn)                                                   \
@@ -39,24 +46,33 @@ SD_SAME_TYPE(((sd_umfpack_api *)0)->numeric, umfpack_di_numeric);
 SD_SAME_TYPE(((sd_umfpack_api *)0)->solve, umfpack_di_solve);
 SD_SAME_TYPE(((sd_umfpack_api *)0)->free_symbolic, umfpack_di_free_symbolic);
 SD_SAME_TYPE(((sd_umfpack_api *)0)->free_numeric, umfpack_di_free_numeric);
+SD_SAME_TYPE(((sd_lapack_api *)0)->dgeequ, dgeequ_);
+SD_SAME_TYPE(((sd_lapack_api *)0)->dlange, dlange_);
+SD_SAME_TYPE(((sd_lapack_api *)0)->dgetrf, dgetrf_);
+SD_SAME_TYPE(((sd_lapack_api *)0)->dgecon, dgecon_);
+SD_SAME_TYPE(((sd_lapack_api *)0)->dgetrs, dgetrs_);
+SD_SAME_TYPE(((sd_lapack_api *)0)->dgemm, dgemm_);
 #endif
 
 /* one library's load: done once; ok after success, else why says so */
 typedef struct {
   pthread_once_t once;
   int ok;
-  atomic_int failed; /* set (release) after why is written */
   char why[200];
 } sd_load;
 
 static sd_fftw_api fftw_api;
 static sd_umfpack_api umfpack_api;
-static sd_load fftw_load = {PTHREAD_ONCE_INIT, 0, 0, ""};
-static sd_load umfpack_load = {PTHREAD_ONCE_INIT, 0, 0, ""};
-/* both reasons, when both loads failed (written by the second failure) */
+static sd_lapack_api lapack_api;
+static sd_load fftw_load = {PTHREAD_ONCE_INIT, 0, ""};
+static sd_load umfpack_load = {PTHREAD_ONCE_INIT, 0, ""};
+static sd_load lapack_load = {PTHREAD_ONCE_INIT, 0, ""};
+/* the reasons of the loads that failed, joined: the k-th failure writes
+ * reasons[k - 1] (all k reasons) once, then publishes k (release) */
+#define SD_LOADS 3
 static pthread_mutex_t failure_lock = PTHREAD_MUTEX_INITIALIZER;
-static atomic_int both_failed;
-static char both_why[2 * sizeof fftw_load.why + 2];
+static atomic_int failures;
+static char reasons[SD_LOADS][SD_LOADS * (sizeof fftw_load.why + 2)];
 
 static void load_failed(sd_load *ld, const char *what, const char *soname)
 {
@@ -64,11 +80,17 @@ static void load_failed(sd_load *ld, const char *what, const char *soname)
   pthread_mutex_lock(&failure_lock);
   snprintf(ld->why, sizeof ld->why, "cannot load %s (%s)", what,
            e ? e : soname);
-  atomic_store_explicit(&ld->failed, 1, memory_order_release);
-  if (atomic_load_explicit(&fftw_load.failed, memory_order_relaxed) &&
-      atomic_load_explicit(&umfpack_load.failed, memory_order_relaxed)) {
-    snprintf(both_why, sizeof both_why, "%s; %s", fftw_load.why, umfpack_load.why);
-    atomic_store_explicit(&both_failed, 1, memory_order_release);
+  int k = atomic_load_explicit(&failures, memory_order_relaxed);
+  if (k < SD_LOADS) {
+    static const sd_load *failed[SD_LOADS];
+    failed[k] = ld;
+    size_t used = 0;
+    for (int i = 0; i <= k && used < sizeof reasons[k]; i++) {
+      int w = snprintf(reasons[k] + used, sizeof reasons[k] - used, "%s%s",
+                       i ? "; " : "", failed[i]->why);
+      used += w > 0 ? (size_t)w : 0;
+    }
+    atomic_store_explicit(&failures, k + 1, memory_order_release);
   }
   pthread_mutex_unlock(&failure_lock);
 }
@@ -137,13 +159,101 @@ const sd_umfpack_api *sd_umfpack(void)
   return umfpack_load.ok ? &umfpack_api : NULL;
 }
 
+/* LAPACK (dgetrf_ and the rest) and BLAS (dgemm_): one soname for
+ * OpenBLAS, two for the reference LAPACK over a BLAS.  OpenBLAS reads its
+ * thread count (OPENBLAS_NUM_THREADS) and starts its pool in its
+ * initializer, inside dlopen; a count of one that sd_set_threads asked for
+ * before is applied right after it. */
+static atomic_int blas_one_wanted, lapack_done;
+
+static void blas_apply_one_thread(void)
+{
+  if (lapack_api.set_num_threads)
+    lapack_api.set_num_threads(1);
+  /* the pthread build's workers spin on sched_yield for about 0.1 s before
+   * they sleep; on one BLAS thread the pool has no work, so it ends here
+   * (OpenBLAS starts it again itself if a later count asks for it) */
+  if (lapack_api.thread_shutdown)
+    lapack_api.thread_shutdown();
+}
+
+static void lapack_open(void)
+{
+  sd_lapack_api t = {0};
+  void *hl = dlopen(SD_LAPACK_SONAME, RTLD_NOW | RTLD_LOCAL);
+  static const char *const names[] = {"dgeequ_", "dlange_", "dgetrf_", "dgecon_", "dgetrs_"};
+  void *slots[] = {&t.dgeequ, &t.dlange, &t.dgetrf, &t.dgecon, &t.dgetrs};
+  if (!hl || resolve(hl, names, slots, 5)) {
+    load_failed(&lapack_load, "LAPACK", SD_LAPACK_SONAME);
+    atomic_store(&lapack_done, 1);
+    return;
+  }
+  void *hb = dlopen(SD_BLAS_SONAME, RTLD_NOW | RTLD_LOCAL);
+  static const char *const blas_names[] = {"dgemm_"};
+  void *blas_slots[] = {&t.dgemm};
+  if (!hb || resolve(hb, blas_names, blas_slots, 1)) {
+    load_failed(&lapack_load, "BLAS", SD_BLAS_SONAME);
+    atomic_store(&lapack_done, 1);
+    return;
+  }
+  /* OpenBLAS's own two, where the BLAS is OpenBLAS's pthread build */
+  static const char *const ob_names[] = {"openblas_set_num_threads", "blas_thread_shutdown_"};
+  void *ob_slots[] = {&t.set_num_threads, &t.thread_shutdown};
+  for (int i = 0; i < 2; i++)
+    if (resolve(hb, ob_names + i, ob_slots + i, 1))
+      (void)dlerror();
+  lapack_api = t;
+  lapack_load.ok = 1;
+  if (atomic_load(&blas_one_wanted))
+    blas_apply_one_thread();
+  atomic_store(&lapack_done, 1);
+}
+
+const sd_lapack_api *sd_lapack(void)
+{
+  pthread_once(&lapack_load.once, lapack_open);
+  return lapack_load.ok ? &lapack_api : NULL;
+}
+
+/* the count of one is asked for first, then read where the load is: a load
+ * that finishes in between applies it itself, or sees it done here (both
+ * may apply it; it is idempotent) */
+void sd_dynload_blas_one_thread(void)
+{
+  atomic_store(&blas_one_wanted, 1);
+  if (atomic_load(&lapack_done) && sd_lapack())
+    blas_apply_one_thread();
+}
+
+static void *prefetch_run(void *arg)
+{
+  (void)arg;
+  (void)sd_lapack();
+  return NULL;
+}
+
+static pthread_once_t prefetch_once = PTHREAD_ONCE_INIT;
+
+static void prefetch_start(void)
+{
+  pthread_t t;
+  pthread_attr_t a;
+  if (pthread_attr_init(&a) != 0)
+    return;
+  /* a small stack: the thread only runs the loader and the initializers */
+  pthread_attr_setstacksize(&a, (size_t)1 << 20);
+  pthread_attr_setdetachstate(&a, PTHREAD_CREATE_DETACHED);
+  (void)pthread_create(&t, &a, prefetch_run, NULL); /* failed: first use loads */
+  pthread_attr_destroy(&a);
+}
+
+void sd_dynload_prefetch(void)
+{
+  pthread_once(&prefetch_once, prefetch_start);
+}
+
 const char *sd_dynload_error(void)
 {
-  if (atomic_load_explicit(&both_failed, memory_order_acquire))
-    return both_why;
-  if (atomic_load_explicit(&fftw_load.failed, memory_order_acquire))
-    return fftw_load.why;
-  if (atomic_load_explicit(&umfpack_load.failed, memory_order_acquire))
-    return umfpack_load.why;
-  return NULL;
+  int k = atomic_load_explicit(&failures, memory_order_acquire);
+  return k > 0 ? reasons[k - 1] : NULL;
 }

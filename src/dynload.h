@@ -1,9 +1,13 @@
-/* dynload.h: the optional libraries of the library, FFTW (the Fourier
- * method, spectral.c) and UMFPACK (the sparse path, sparse.c), loaded on
- * their first use (dynload.c), so that a process that solves in real space
- * with dense LU never maps them.  Not installed. */
+/* dynload.h: the libraries of the library loaded on their first use
+ * (dynload.c): FFTW (the Fourier method, spectral.c) and UMFPACK (the
+ * sparse path, sparse.c), so that a process that solves in real space with
+ * dense LU never maps them, and LAPACK and BLAS (dense.c, compress.c), so
+ * that a process pays for OpenBLAS's start only when it solves, and can
+ * start that load on another thread while it builds its mesh and its
+ * system.  Not installed. */
 #ifndef SD_DYNLOAD_H
 #define SD_DYNLOAD_H
+#include <stddef.h>
 #include <fftw3.h>
 
 /* the FFTW functions spectral.c calls; init_threads and plan_with_nthreads
@@ -33,6 +37,32 @@ typedef struct {
   void (*free_numeric)(void **Numeric);
 } sd_umfpack_api;
 
+/* the LAPACK and BLAS functions dense.c and compress.c call (lapack.h's
+ * prototypes: the Fortran interface, hidden string lengths last), and
+ * OpenBLAS's thread count and the end of its thread pool, NULL with
+ * another BLAS (or OpenBLAS's OpenMP or serial build, without a pool) */
+typedef struct {
+  void (*dgeequ)(const int *m, const int *n, const double *a, const int *lda,
+                 double *r, double *c, double *rowcnd, double *colcnd,
+                 double *amax, int *info);
+  double (*dlange)(const char *norm, const int *m, const int *n, const double *a,
+                   const int *lda, double *work, size_t len);
+  void (*dgetrf)(const int *m, const int *n, double *a, const int *lda, int *ipiv,
+                 int *info);
+  void (*dgecon)(const char *norm, const int *n, const double *a, const int *lda,
+                 const double *anorm, double *rcond, double *work, int *iwork,
+                 int *info, size_t len);
+  void (*dgetrs)(const char *trans, const int *n, const int *nrhs, const double *a,
+                 const int *lda, const int *ipiv, double *b, const int *ldb,
+                 int *info, size_t len);
+  void (*dgemm)(const char *ta, const char *tb, const int *m, const int *n,
+                const int *k, const double *alpha, const double *a, const int *lda,
+                const double *b, const int *ldb, const double *beta, double *c,
+                const int *ldc, size_t la, size_t lb);
+  void (*set_num_threads)(int n);
+  int (*thread_shutdown)(void);
+} sd_lapack_api;
+
 /* The table of each library, resolved once in the process (dlopen of the
  * soname configure found, dlsym of every entry, under pthread_once: safe
  * from any thread), then read only.  NULL when the library or one of its
@@ -40,9 +70,21 @@ typedef struct {
  * (sd_strerror) names the library and the loader's reason. */
 const sd_fftw_api *sd_fftw(void);
 const sd_umfpack_api *sd_umfpack(void);
+const sd_lapack_api *sd_lapack(void);
+
+/* Start the load of LAPACK and BLAS on a thread of its own and return:
+ * the first sd_lapack() then waits only for what is left of it.  For a
+ * program that will solve (the command line, before it parses a scene);
+ * once in a process, later calls do nothing; without a thread the load
+ * is left to the first use. */
+void sd_dynload_prefetch(void);
+
+/* BLAS on one thread (sd_set_threads): now, if LAPACK and BLAS are
+ * loaded, else as soon as they are (OpenBLAS's count, for the process) */
+void sd_dynload_blas_one_thread(void);
 
 /* what a load that failed left: "cannot load FFTW (libfftw3.so.3: ...)",
- * both reasons when both failed; NULL when no load has failed (every
+ * every reason when several failed; NULL when no load has failed (every
  * library loaded, or none tried) */
 const char *sd_dynload_error(void);
 #endif

@@ -12,15 +12,10 @@
 #include "softdrop.h"
 #include "internal.h"
 #include "assemble.h"
+#include "dynload.h"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
-
-/* OpenBLAS's thread count (one for the process) and, in its pthread build,
- * the end of its thread pool: weak references, NULL when the BLAS linked
- * is another (or OpenBLAS's OpenMP or serial build, without a pool) */
-extern void openblas_set_num_threads(int n) __attribute__((weak));
-extern int blas_thread_shutdown_(void) __attribute__((weak));
 
 /* the one threading layer (softdrop.h): OpenMP's count for the calling
  * thread, BLAS on one thread */
@@ -33,15 +28,9 @@ int sd_set_threads(int n)
    * openblas_set_num_threads: BLAS first, then the caller's count */
   int keep = omp_get_max_threads();
 #endif
-  if (openblas_set_num_threads)
-    openblas_set_num_threads(1);
-  /* the pthread build starts its pool in its initializer, before main, and
-   * each worker spins on sched_yield for about 0.1 s before it sleeps: a
-   * core taken from a solve of a few tens of milliseconds (18 % of one
-   * scene's profile).  On one BLAS thread the pool has no work, so it ends
-   * here; OpenBLAS starts it again itself if a later count asks for it */
-  if (blas_thread_shutdown_)
-    blas_thread_shutdown_();
+  /* OpenBLAS's count and the end of its pool (dynload.c): now if it is
+   * loaded, else when it is */
+  sd_dynload_blas_one_thread();
 #ifdef _OPENMP
   omp_set_num_threads(n > 0 ? n : keep);
 #endif

@@ -159,8 +159,9 @@ int sd_sparse_solve(double *Amat, double *b, int M, double tol,
   const sd_umfpack_api *um = sd_umfpack(); /* UMFPACK, loaded on first use */
   if (!um)
     return SD_ENOLIB;
-  if (sd_equilibrate(Amat, M, rs, cs))
-    return SD_ESING;
+  int st = sd_equilibrate(Amat, M, rs, cs);
+  if (st)
+    return st;
   size_t N = (size_t)M;
   for (size_t i = 0; i < N; i++)
     bs[i] = b[i] * cs[i];

@@ -585,6 +585,13 @@ else
   [ "$n" -gt 0 ] && ok "--method fft loads libfftw3 on first use" || bad "--method fft does not load libfftw3"
   n=$(loads libumfpack --assembly sparse)
   [ "$n" -gt 0 ] && ok "--assembly sparse loads libumfpack on first use" || bad "--assembly sparse does not load libumfpack"
+  # LAPACK and BLAS too: --help maps no BLAS at all, a dense solve does
+  # (the command starts that load on a thread of its own)
+  blas='lib\(openblas\|lapack\|blas\)\.so'
+  n=$(LD_DEBUG=files "$SOFTDROP" --help 2>&1 >/dev/null | grep -c "file=$blas")
+  [ "$n" -eq 0 ] && ok "--help loads no LAPACK or BLAS" || bad "--help loads LAPACK or BLAS ($n)"
+  n=$(loads "$blas")
+  [ "$n" -gt 0 ] && ok "a dense solve loads LAPACK and BLAS on first use" || bad "a dense solve does not load LAPACK or BLAS"
 fi
 echo "$pass passed, $fail failed, $skip skipped"
 [ $fail -eq 0 ]

@@ -3,7 +3,10 @@
  * and leaves the rest alone.  This program compiles dynload.c itself with
  * sonames that do not exist (its three functions then take the place of
  * the library's copy, which the linker leaves out of libsdcore), so the
- * loads fail as on a system without FFTW or UMFPACK installed. */
+ * loads fail as on a system without FFTW or UMFPACK installed.  LAPACK
+ * and BLAS keep their real sonames here (test_dynload_blas takes them
+ * away): they load, on one OpenBLAS thread when sd_set_threads asked for
+ * it before the load. */
 #undef SD_FFTW_SONAME
 #undef SD_FFTW_OMP_SONAME
 #undef SD_UMFPACK_SONAME
@@ -37,9 +40,31 @@ static const char *text(const char *s)
   return s ? s : "(none)";
 }
 
+/* OpenBLAS's own count, read from the library loaded (-1: not OpenBLAS) */
+static int openblas_threads(void)
+{
+  void *h = dlopen(SD_BLAS_SONAME, RTLD_NOW | RTLD_NOLOAD);
+  int (*get)(void) = NULL;
+  void *p = h ? dlsym(h, "openblas_get_num_threads") : NULL;
+  memcpy(&get, &p, sizeof p);
+  return get ? get() : -1;
+}
+
 int main(void)
 {
   check_true(sd_dynload_error() == NULL, "no load tried: no reason reported");
+  /* the threading layer before LAPACK and BLAS are loaded: the count of
+   * one is applied when they are (OpenBLAS starts on two threads here
+   * unless OPENBLAS_NUM_THREADS says otherwise) */
+  check_true(sd_set_threads(0) == SD_SUCCESS, "sd_set_threads before the load");
+  sd_dynload_prefetch();
+  check_true(sd_lapack() != NULL, "LAPACK and BLAS load (%s, %s)", SD_LAPACK_SONAME,
+             SD_BLAS_SONAME);
+  int nt = openblas_threads();
+  if (nt < 0)
+    check_skip("the BLAS is not OpenBLAS: its thread count not checked");
+  else
+    check_true(nt == 1, "OpenBLAS on one thread after sd_set_threads before its load (%d)", nt);
 
   /* the first use from several threads at once: one load, every caller
    * told it failed (pthread_once) */

@@ -13,6 +13,7 @@
 #include <sys/mman.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
+#include "dynload.h"
 
 static int cmd_solve(int argc, char **argv, int first)
 {
@@ -20,6 +21,9 @@ static int cmd_solve(int argc, char **argv, int first)
   int done, rc0 = cli_setup(argc, argv, first, "solve", &o, &done);
   if (done)
     return rc0;
+  /* LAPACK and BLAS load on the other core while the mesh and the system
+   * are built (the first factorization waits for what is left) */
+  sd_dynload_prefetch();
   char msg[1024];
   sd_result r;
   memset(&r, 0, sizeof r);
@@ -113,23 +117,18 @@ static int cmd_solve(int argc, char **argv, int first)
 static int dispatch(int argc, char **argv);
 int cli_stdout_reported = 0;
 
-/* Under an address-space limit (ulimit -v) OpenBLAS's worker threads
- * each map a 128 MB buffer at start-up; when that fails the worker retries
- * for ever (100 % CPU) and the exit waits for it.  So under a limit of
- * 1 GB or less softdrop runs itself again with one BLAS thread (the
- * systems it factors are small, the cost is minor); the library then
- * checks that the buffer of the calling thread fits before each linear
- * solve (memory.c) and reports "out of memory" when it does not. */
-static void one_blas_thread_under_limit(char **argv)
+/* OpenBLAS (loaded on first use, dynload.c) reads its thread count when
+ * it is loaded, and its pthread build then starts its pool: each worker
+ * spins on sched_yield for about 0.1 s (CPU taken from a solve of a few
+ * tens of milliseconds), and under an address-space limit (ulimit -v)
+ * each maps a 128 MB buffer, and retries for ever when that fails.  The
+ * command puts the BLAS on one thread anyway (sd_set_threads), so it says
+ * so before the load: no pool is started.  The library then checks that
+ * the buffer of the calling thread fits before each linear solve
+ * (memory.c) and reports "out of memory" when it does not. */
+static void one_blas_thread(void)
 {
-  struct rlimit rl;
-  if (getenv("SOFTDROP_BLAS_LIMITED") || getrlimit(RLIMIT_AS, &rl) != 0 ||
-      rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > (rlim_t)1 << 30)
-    return;
-  setenv("SOFTDROP_BLAS_LIMITED", "1", 1);
   setenv("OPENBLAS_NUM_THREADS", "1", 1);
-  execv("/proc/self/exe", argv);
-  /* no /proc: go on as we are */
 }
 
 /* A scene allocates and frees its matrices (about 1 MB each at 350
@@ -167,7 +166,7 @@ static void keep_freed_memory(void)
 /* a full disk or a closed pipe must not pass for success */
 int main(int argc, char **argv)
 {
-  one_blas_thread_under_limit(argv);
+  one_blas_thread();
   keep_freed_memory();
   /* a file-size limit is a write error, and a signal removes the
    * temporary files before it ends the process (output.c) */
