@@ -177,10 +177,14 @@ static void blas_apply_one_thread(void)
     lapack_api.thread_shutdown();
 }
 
+/* RTLD_LAZY: OpenBLAS's 14000 data relocations are bound at the load
+ * anyway, its 2000 PLT slots on their first call (as they were when it was
+ * linked; RTLD_NOW binding them all was up to 1 ms slower in a program
+ * that only loads it) */
 static void lapack_open(void)
 {
   sd_lapack_api t = {0};
-  void *hl = dlopen(SD_LAPACK_SONAME, RTLD_NOW | RTLD_LOCAL);
+  void *hl = dlopen(SD_LAPACK_SONAME, RTLD_LAZY | RTLD_LOCAL);
   static const char *const names[] = {"dgeequ_", "dlange_", "dgetrf_", "dgecon_", "dgetrs_"};
   void *slots[] = {&t.dgeequ, &t.dlange, &t.dgetrf, &t.dgecon, &t.dgetrs};
   if (!hl || resolve(hl, names, slots, 5)) {
@@ -188,7 +192,7 @@ static void lapack_open(void)
     atomic_store(&lapack_done, 1);
     return;
   }
-  void *hb = dlopen(SD_BLAS_SONAME, RTLD_NOW | RTLD_LOCAL);
+  void *hb = dlopen(SD_BLAS_SONAME, RTLD_LAZY | RTLD_LOCAL);
   static const char *const blas_names[] = {"dgemm_"};
   void *blas_slots[] = {&t.dgemm};
   if (!hb || resolve(hb, blas_names, blas_slots, 1)) {
