@@ -201,7 +201,9 @@ int sd_sweep(const sd_scene *base, const char *name, size_t n,
  * calling thread's current OpenMP count.  It sets the
  * calling thread's OpenMP count (omp_set_num_threads: other threads keep
  * theirs) and OpenBLAS's thread count, for the whole process, to one (a
- * no-op with another BLAS).  The real-space rows run in parallel only for
+ * no-op with another BLAS; the library loads LAPACK and BLAS at its first
+ * factorization, and a count asked for before that is set right after the
+ * load).  The real-space rows run in parallel only for
  * systems of 2000 rows or more (below that the threads cost more than they
  * save); the real-space results do not depend on n (the Fourier method's
  * energy sums and FFTW's threaded plans may move in the last bits).
