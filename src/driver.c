@@ -240,9 +240,11 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
   /* a soft solid on a layer (3 S G_wet / 2 >= 1, no lens split off there):
    * the true error reached 2.1 times 1.5 d (S = 300, A = 1e-3, T = 1e-4 at
    * --tol 1e-2; 1.4 .. 1.5 at S = 100 .. 1000, T = 1e-4 .. 3e-4), the
-   * fine system's near-null mode there amplifying what the order
-   * difference sees (doc/model.md); 5 d left one scene at 1.04 times
-   * its estimate (S = 100, T = 1e-4 at 1e-8, exit 1): 6 d */
+   * panels hundreds of T long amplifying what the order difference
+   * sees (doc/model.md); 5 d left one scene at 1.04 times its estimate
+   * (S = 100, T = 1e-4 at 1e-8, exit 1): 6 d.  Those panels are cut to
+   * 150 T now (mesh.c), and h(1) of S = 1e4, T = 1e-3 is still 2.1 d
+   * at --tol 1e-10: the 6 stays */
   double Gw, Gd;
   sd_scene_tensions(scene, &Gw, &Gd);
   if (!isinf(scene->thickness) && 1.5 * scene->softness * Gw >= 1.0)
