@@ -315,6 +315,9 @@ int sd_layer_singular(const sd_singular *sg, double X, double thickness, double 
  * minlen unconverged */
 typedef struct { double at, off; } sd_layer_pole;
 /* whether that rule on [a, b] reaches e^-46 for a singularity at Z + i off */
+/* the order of the Gauss rule that the split-off singular traction's layer
+ * transforms bisect with (2D: layer_panel.c, axisymmetric: layer_ring.c) */
+#define SD_LAYER_SINGULAR_ORDER 20
 int sd_layer_converges(double a, double b, double Z, double off, size_t m);
 typedef void (*sd_layer_piece_fn)(void *ctx, double a, double c);
 int sd_layer_bisect(double a, double c, const sd_layer_pole *poles, int npoles, size_t m,
@@ -373,7 +376,7 @@ int sd_layer_ring_panel_weights(const sd_mesh *mesh, size_t j, double X, double 
  * (either may be NULL; the half-space's G and dG/dr transforms are
  * sd_singular_transforms_axi's, the layer's total their sum); a composite
  * Gauss rule, its rule kept in w.  SD_EINVAL for T <= 0 or X < -1,
- * SD_ENOMEM, SD_ETOL (a piece that cannot converge), SD_ENAN */
+ * SD_ENOMEM, SD_EMAXITER (a piece that cannot converge), SD_ENAN */
 int sd_layer_ring_singular(const sd_singular *sg, double X, double thickness, double *D,
                            double *dD, sd_layer_ring_panel *w);
 
@@ -534,7 +537,7 @@ double sd_singular_potential(const sd_singular *sg, double u);
 double sd_singular_running_axi(const sd_singular *sg, double u);
 /* the axisymmetric s(u) alone (one contact line, no image) and its Int_0^u */
 double sd_singular_value_axi(const sd_singular *sg, double u);
-double sd_singular_running_line(const sd_singular *sg, double u);
+double sd_singular_value_less_log(const sd_singular *sg, double u);
 int sd_singular_transforms_axi(const sd_singular *sg, double u, double *G,
                                double *D, void *gsl_workspace);
 /* the drop on the rigid solid at Young's angle (energy.c): theta, its

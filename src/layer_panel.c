@@ -259,7 +259,6 @@ int sd_layer_panel_weights(const sd_mesh *mesh, size_t j, double Z, double thick
  * above): the log of s at 0 (the pieces next to it shrink geometrically
  * down to 1e-18, below which its share is 1e-16), the poles of s at +-ib,
  * and r_T's at X + 2iT and, for the image, -2 - X + 2iT. */
-#define SINGULAR_ORDER 20
 
 /* [a, c] bisected until a Gauss rule of polynomial degree m converges to
  * e^-46 for every one of the poles (converges(), above), or the pieces are
@@ -308,7 +307,7 @@ int sd_layer_singular(const sd_singular *sg, double X, double thickness, double 
                       double *slope, sd_layer_panel *ws)
 {
   double T = thickness, V = 1e6 * fmax(1.0, T) + fabs(X);
-  if (!ws->singular && !(ws->singular = sd_rule_alloc(SINGULAR_ORDER)))
+  if (!ws->singular && !(ws->singular = sd_rule_alloc(SD_LAYER_SINGULAR_ORDER)))
     return SD_ENOMEM;
   const sd_rule *rule = ws->singular;
   double v = 0.0, d = 0.0;
@@ -318,7 +317,7 @@ int sd_layer_singular(const sd_singular *sg, double X, double thickness, double 
    * 1e-16 */
   sd_layer_pole poles[4] = {{X, 2.0 * T}, {-2.0 - X, 2.0 * T}, {0.0, sg->b}, {0.0, 0.0}};
   struct singular_ctx sc = {sg, X, T, value ? &v : NULL, slope ? &d : NULL, rule};
-  size_t m = 2 * SINGULAR_ORDER - 1; /* the rule's degree for a smooth integrand */
+  size_t m = 2 * SD_LAYER_SINGULAR_ORDER - 1; /* the rule's degree for a smooth integrand */
   sd_layer_bisect(-1.0, 0.0, poles, 4, m, 1e-18, singular_piece, &sc);
   sd_layer_bisect(0.0, V, poles, 4, m, 1e-18, singular_piece, &sc);
   if (value)

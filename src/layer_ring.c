@@ -404,7 +404,6 @@ int sd_layer_ring_panel_weights(const sd_mesh *mesh, size_t j, double X, double 
  * for each pole (sd_layer_bisect, layer_panel.c, the 2D layer's rule): the
  * log of s at 0, its poles at +-ib, D_T's or G's.  A piece that reaches
  * 1e-3 c unconverged fails (SD_ETOL). */
-#define SINGULAR_ORDER 20
 
 struct ring_singular {
   const sd_layer_ring_panel *w;
@@ -440,16 +439,16 @@ int sd_layer_ring_singular(const sd_singular *sg, double X, double thickness, do
     return SD_EINVAL;
   if (isinf(T))
     return SD_SUCCESS;
-  if (!w->singular && !(w->singular = sd_rule_alloc(SINGULAR_ORDER)))
+  if (!w->singular && !(w->singular = sd_rule_alloc(SD_LAYER_SINGULAR_ORDER)))
     return SD_ENOMEM;
   const sd_rule *R = w->singular;
   struct ring_singular rs = {w, sg, X, T, 0.0, 0.0, SD_SUCCESS};
   double b = sg->b, V = 1e6 * fmax(1.0, T) + fabs(X), win = RING_FAR * T;
-  size_t m = 2 * SINGULAR_ORDER - 1;
+  size_t m = 2 * SD_LAYER_SINGULAR_ORDER - 1;
   /* the core */
   double c = 0.5 * fmin(T, b);
-  while (c > 1e-300 && !(sd_layer_converges(-c, c, X, 2.0 * T, SINGULAR_ORDER) &&
-                         sd_layer_converges(-c, c, -2.0 - X, 2.0 * T, SINGULAR_ORDER) &&
+  while (c > 1e-300 && !(sd_layer_converges(-c, c, X, 2.0 * T, SD_LAYER_SINGULAR_ORDER) &&
+                         sd_layer_converges(-c, c, -2.0 - X, 2.0 * T, SD_LAYER_SINGULAR_ORDER) &&
                          sd_layer_converges(-c, c, 0.0, b, m)))
     c *= 0.5;
   double l[SD_MAX_ORDER];
@@ -459,9 +458,7 @@ int sd_layer_ring_singular(const sd_singular *sg, double X, double thickness, do
     int st = sd_layer_ring_point(w, 1.0 + X, 1.0 + v, X - v, T, &Dq, &dDq);
     if (st)
       return st;
-    /* s - ln|v|, which keeps its digits at small v */
-    double sa = -0.5 * log(v * v + b * b) + 0.5 * b * b / (v * v + b * b);
-    double wq = l[q] + c * R->w[q] * sa;
+    double wq = l[q] + c * R->w[q] * sd_singular_value_less_log(sg, v);
     rs.D += wq * Dq;
     rs.dD += wq * dDq;
   }
@@ -494,5 +491,7 @@ int sd_layer_ring_singular(const sd_singular *sg, double X, double thickness, do
     *D = rs.D;
   if (dD)
     *dD = rs.dD;
-  return unconverged ? SD_ETOL : SD_SUCCESS;
+  /* a right-hand side or height that is not what it says: a hard failure
+   * (SD_ETOL would pass the numbers on as valid) */
+  return unconverged ? SD_EMAXITER : SD_SUCCESS;
 }

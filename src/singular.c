@@ -110,9 +110,12 @@ double sd_singular_value_axi(const sd_singular *sg, double u)
   return s_value(u, sg->b);
 }
 
-double sd_singular_running_line(const sd_singular *sg, double u)
+/* s(u) - ln|u|, smooth, with its digits at small u (product integration
+ * takes the log apart) */
+double sd_singular_value_less_log(const sd_singular *sg, double u)
 {
-  return s_running(u, sg->b);
+  double b = sg->b;
+  return -0.5 * log(u * u + b * b) + 0.5 * b * b / (u * u + b * b);
 }
 
 double sd_singular_running_axi(const sd_singular *sg, double u)

@@ -52,8 +52,11 @@ int cli_fft_grid(const cli_options *o, size_t *n, double *L, char *err, size_t l
   return 0;
 }
 
+/* NaN when either is: a difference that is not a number never agrees */
 static double rel(double a, double b)
 {
+  if (isnan(a) || isnan(b))
+    return NAN;
   double s = fmax(fabs(a), fabs(b));
   return s > 0 ? fabs(a - b) / s : 0.0;
 }
@@ -270,11 +273,13 @@ int cli_validate(int argc, char **argv, int first)
     }
     char bf[32] = "-", bq[32] = "-", vf[32] = "-", vq[32] = "-";
     if (have_f) { snprintf(bf, sizeof bf, "%.2e", df); snprintf(vf, sizeof vf, "%.15g", rows[i].vf * k); }
-    if (isfinite(dq)) { snprintf(bq, sizeof bq, "%.2e", dq); snprintf(vq, sizeof vq, "%.15g", rows[i].vq * k); }
+    if (rows[i].hasq && sq == 0) { snprintf(bq, sizeof bq, "%.2e", dq); snprintf(vq, sizeof vq, "%.15g", rows[i].vq * k); }
     printf("%-10s %22.15g %22s %22s %10s %10s\n", rows[i].name, rows[i].vb * k, vf, vq, bf, bq);
     /* an angle's difference in radians, a height's relative: as the estimates */
-    if (have_f && df > 2.0 * (b.error_estimate + f.error_estimate) + 1e-14) { fail = 1; if (!bad) bad = rows[i].name; }
-    if (isfinite(dq) && dq > 2.0 * (b.error_estimate + qest) + 1e-14) { fail = 1; if (!bad) bad = rows[i].name; }
+    /* (written so that a NaN, in a value or an estimate, disagrees) */
+    int cq = rows[i].hasq && sq == 0;
+    if (have_f && !(df <= 2.0 * (b.error_estimate + f.error_estimate) + 1e-14)) { fail = 1; if (!bad) bad = rows[i].name; }
+    if (cq && !(dq <= 2.0 * (b.error_estimate + qest) + 1e-14)) { fail = 1; if (!bad) bad = rows[i].name; }
   }
   printf("(angles in degrees; differences: angles in radians, heights relative)\n");
   if (sc.softness > 0 && sq != 0)
