@@ -297,8 +297,12 @@ int cli_validate(int argc, char **argv, int first)
   }
   /* agreement with no reference compared checks nothing either */
   if (!have_f && sq != 0 && sc.softness > 0) {
-    fprintf(stderr, "softdrop: validate: neither the Fourier solve nor the %s quadrature could be had for this scene (%s): nothing was compared\n",
-            axi ? "Hankel" : "QAWF", sd_strerror(sq));
+    if (axi)
+      fprintf(stderr, "softdrop: validate: the Hankel quadrature, the axisymmetric reference, could not be had for this scene (%s): nothing was compared\n",
+              sd_strerror(sq));
+    else
+      fprintf(stderr, "softdrop: validate: neither the Fourier solve nor the QAWF quadrature could be had for this scene (%s): nothing was compared\n",
+              sd_strerror(sq));
     return EXIT_TOL;
   }
   printf("agree within the combined error estimates\n");
