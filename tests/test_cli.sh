@@ -429,6 +429,8 @@ expect_bad "--fft-far-field applies to --method fft only" --fft-far-field none
 expect_bad "got 100000010" --softness 1.0000001e8
 expect_bad "unknown option --bogus" validate --bogus
 expect_bad "--from needs a finite number" sweep --from '' --to 1 --points 2
+expect_bad "sweep needs --from (the first value of --softness)" sweep --to 1 --points 2
+expect_bad "sweep needs --to (the last value of --softness)" sweep --from 1 --points 2
 expect_bad "--shard" sweep --from 1 --to 2 --points 2 --shard 1/2x
 expect_bad "is a directory" validate --against "$scratch/dir"
 printf '0 1e-310 0\n0.5 0 0\n2 0 0\n' >"$tmp/sub.prof"

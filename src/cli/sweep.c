@@ -157,6 +157,10 @@ int cli_sweep(int argc, char **argv, int first)
     goto out;
   }
   double from, to;
+  if (!from_s) {
+    fprintf(stderr, "softdrop: sweep needs --from (the first value of --%s)\n", vary);
+    goto out;
+  }
   if (cli_parse_number(from_s, &from)) {
     fprintf(stderr, "softdrop: --from needs a finite number (the first value of --%s), got '%s'\n", vary, from_s ? from_s : "");
     goto out;
@@ -169,6 +173,9 @@ int cli_sweep(int argc, char **argv, int first)
   /* one point is --from: --to may be left out, or equal it */
   if (points == 1 && !to_s) {
     to = from;
+  } else if (!to_s) {
+    fprintf(stderr, "softdrop: sweep needs --to (the last value of --%s) when --points is above 1\n", vary);
+    goto out;
   } else if (cli_parse_number(to_s, &to)) {
     fprintf(stderr, "softdrop: --to needs a finite number (the last value of --%s), got '%s'\n", vary, to_s ? to_s : "");
     goto out;
