@@ -29,6 +29,7 @@
 #include "softdrop.h"
 #include "internal.h"
 #include "check.h"
+#include "layer_check.h"
 
 /* R(u) from the 4x4 boundary-value system, Gaussian elimination with
  * partial pivoting in long double (the basis functions draw together as
@@ -452,8 +453,8 @@ static void check_against_qawf(void)
     int ps = sd_fourier_point_values(&s, &h0, &h1, &mw, &md);
     sd_result r;
     int st = fft_solve(&s, &r);
-    double sn = sin(r.theta), hm = fmax(fabs(h0), fabs(h1));
-    double d0 = fabs(r.h0 / sn - h0) / hm, d1 = fabs(r.h1 / sn - h1) / fabs(h1);
+    double d0, d1;
+    layer_height_errors(&r, h0, h1, &d0, &d1);
     check_true(ps == SD_SUCCESS && st == SD_SUCCESS, "S = %g, c = %g, T = %g: QAWF status %d, FFT status %d",
                sc[i].S, sc[i].c, sc[i].T, ps, st);
     check_true(d0 <= 1e-8 && d1 <= 1e-8, "S = %g, T = %g: FFT against QAWF, h(0) %.2e (of max |h|), h(1) %.2e <= 1e-8",

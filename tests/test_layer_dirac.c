@@ -26,6 +26,7 @@
 #include "softdrop.h"
 #include "internal.h"
 #include "check.h"
+#include "layer_check.h"
 
 struct brute { const sd_singular *sg; const sd_layer_ring_panel *w; double X, T; int slope; };
 
@@ -140,8 +141,8 @@ static void against_hankel(void)
     int ps = sd_hankel_point_values(&s, &h0, &h1, &mw, &md);
     sd_result r;
     int st = sd_solve_scene(&s, &r);
-    double sn = sin(r.theta), hm = fmax(fabs(h0), fabs(h1));
-    double d0 = fabs(r.h0 / sn - h0) / hm, d1 = fabs(r.h1 / sn - h1) / fabs(h1);
+    double sn = sin(r.theta), d0, d1;
+    layer_height_errors(&r, h0, h1, &d0, &d1);
     double dsl = fabs(r.theta_sl - atan(sn * mw)), dsv = fabs(r.theta_sv + atan(sn * md));
     double worst = fmax(fmax(d0, d1), fmax(dsl, dsv));
     check_true(ps == SD_SUCCESS && st == SD_SUCCESS, "axi A = 0, S %g, T %g, tol %g: Hankel %d, real space %d (%s)",

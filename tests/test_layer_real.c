@@ -26,6 +26,7 @@
 #include "softdrop.h"
 #include "internal.h"
 #include "check.h"
+#include "layer_check.h"
 
 static sd_scene scene(double S, double c, double A, double T, double tol)
 {
@@ -34,15 +35,6 @@ static sd_scene scene(double S, double c, double A, double T, double tol)
   return s;
 }
 
-/* the heights' errors against a reference's h1(0), h1(1) per unit sin
- * theta: h(0) relative to the larger height (a thin film's vanishes), h(1)
- * relative */
-static void height_errors(const sd_result *r, double h0, double h1, double *d0, double *d1)
-{
-  double sn = sin(r->theta), hm = fmax(fabs(h0), fabs(h1));
-  *d0 = fabs(r->h0 / sn - h0) / hm;
-  *d1 = fabs(r->h1 / sn - h1) / fabs(h1);
-}
 
 /* 1. heights against QAWF */
 static void heights_against_quadrature(void)
@@ -61,7 +53,7 @@ static void heights_against_quadrature(void)
     sd_result r;
     int st = sd_solve_scene(&s, &r);
     double d0, d1;
-    height_errors(&r, h0, h1, &d0, &d1);
+    layer_height_errors(&r, h0, h1, &d0, &d1);
     check_true(ps == SD_SUCCESS && (st == SD_SUCCESS || st == SD_ETOL),
                "S %g, c %g, A %g, T %g: quadrature status %d, real-space status %d (%s)",
                sc[i].S, sc[i].c, sc[i].A, sc[i].T, ps, st, r.message);
@@ -90,7 +82,7 @@ static void dirac_against_quadrature(void)
     sd_result r;
     int st = sd_solve_scene(&s, &r);
     double sn = sin(r.theta), d0, d1;
-    height_errors(&r, h0, h1, &d0, &d1);
+    layer_height_errors(&r, h0, h1, &d0, &d1);
     double dsl = fabs(r.theta_sl - atan(sn * mw)), dsv = fabs(r.theta_sv + atan(sn * md));
     check_true(ps == SD_SUCCESS && st == SD_SUCCESS, "A = 0, S %g, T %g: quadrature %d, real space %d (%s)",
                sc[i].S, sc[i].T, ps, st, r.message);
@@ -223,7 +215,7 @@ static void axisymmetric(void)
     sd_result r;
     int st = sd_solve_scene(&s, &r);
     double d0, d1;
-    height_errors(&r, h0, h1, &d0, &d1);
+    layer_height_errors(&r, h0, h1, &d0, &d1);
     check_true(ps == SD_SUCCESS && st == SD_SUCCESS, "axi S %g, T %g: Hankel status %d, real-space status %d (%s)",
                sc[i].S, sc[i].T, ps, st, r.message);
     check_true(fmax(d0, d1) <= 1e-8 && fmax(d0, d1) <= r.error_estimate + 1e-12,
