@@ -103,8 +103,9 @@ typedef struct {
   int fixed_volume;   /* --fixed-volume: hold the volume, not R (0 or 1) */
   double thickness;   /* --thickness: T = layer thickness / R of a film bonded
                          to a rigid base, in [1e-4, 1e3]; INFINITY (the
-                         default): the half-space.  A finite T needs the
-                         2D drop and SD_METHOD_FFT in this version */
+                         default): the half-space.  Both geometries in
+                         real space; SD_METHOD_FFT only for the 2D drop
+                         (sd_scene_supported) */
 } sd_scene;
 
 /* the defaults of the command line (doc/interface.md) */
