@@ -119,6 +119,8 @@ struct sd_compress {
   int nr;            /* right-hand sides: b, and the singular column */
   double *P1, *bZ;   /* P_1 (nZ x 4n), b_1 */
   size_t z0, nZ;     /* fine nodes of the direct zone */
+  double *Q1;        /* Q_1 (4n x nZ) */
+  double *H, *Rn;    /* the 2D level cache (plane_level_rows), or NULL */
   double *RJ, *yJ;   /* R_J, y_J */
   double *bf;        /* the right-hand sides on the fine nodes, one after
                         the other (N each) */
@@ -203,7 +205,7 @@ void sd_compress_free(sd_compress *c)
   }
   free(c->lev);
   sd_lu_free(c->Z);
-  free(c->P1); free(c->bZ); free(c->RJ); free(c->yJ); free(c->bf);
+  free(c->P1); free(c->Q1); free(c->H); free(c->Rn); free(c->bZ); free(c->RJ); free(c->yJ); free(c->bf);
   free(c);
 }
 
@@ -221,40 +223,128 @@ size_t sd_compress_unknowns(const sd_compress *c)
  * six panels' nodes are the same at every level (scale-invariant); the
  * running-integral weights scale with d; the even image 1/(x + y), smooth
  * at distance 2, takes the panel's Gauss rule.  H (6n x 6n) and Rn (the
- * running weights over d) are filled at the first level. */
-static int plane_level_rows(const sd_mesh *lm, const sd_assembly_ctx *ctx,
-                            double d, int fill, double *H, double *Rn,
-                            double *A)
+ * running weights over d) are filled once, from the first such level
+ * (level_cache_fill), before the first factorization. */
+static int level_cache_fill(const sd_mesh *lm, double d, double *H, double *Rn)
 {
   size_t N = lm->n, np = lm->npanels;
-  if (fill) {
-    sd_kernel_workspace *ws = sd_kernel_workspace_alloc(lm->order);
-    if (!ws)
-      return SD_ENOMEM;
-    double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
-    for (size_t i = 0; i < N; i++) {
-      double X = lm->u[i];
-      size_t own_panel = i / lm->prule[0]->order;
-      for (size_t j = 0; j < np; j++) {
-        size_t n = lm->prule[j]->order, o = lm->start[j];
-        sd_kernel_panel_weights(lm, j, X, c, NULL, ws);
-        if (j == own_panel)
-          sd_kernel_running_weights(lm, j, X, r, ws);
-        for (size_t m = 0; m < n; m++) {
-          H[i * N + o + m] = c[m];
-          Rn[i * N + o + m] = (j < own_panel ? lm->w[o + m] : (j == own_panel ? r[m] : 0.0)) / d;
-        }
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(lm->order);
+  if (!ws)
+    return SD_ENOMEM;
+  double c[SD_MAX_ORDER], r[SD_MAX_ORDER];
+  for (size_t i = 0; i < N; i++) {
+    double X = lm->u[i];
+    size_t own_panel = i / lm->prule[0]->order;
+    for (size_t j = 0; j < np; j++) {
+      size_t n = lm->prule[j]->order, o = lm->start[j];
+      sd_kernel_panel_weights(lm, j, X, c, NULL, ws);
+      if (j == own_panel)
+        sd_kernel_running_weights(lm, j, X, r, ws);
+      for (size_t m = 0; m < n; m++) {
+        H[i * N + o + m] = c[m];
+        Rn[i * N + o + m] = (j < own_panel ? lm->w[o + m] : (j == own_panel ? r[m] : 0.0)) / d;
       }
     }
-    sd_kernel_workspace_free(ws);
   }
+  sd_kernel_workspace_free(ws);
+  return SD_SUCCESS;
+}
+
+static void plane_level_rows(const sd_mesh *lm, const sd_assembly_ctx *ctx,
+                             double d, const double *H, const double *Rn, double *A)
+{
+  size_t N = lm->n;
   for (size_t i = 0; i < N; i++) {
     double X = lm->u[i], kp = (X < 0.0 ? ctx->k_wet : ctx->k_dry) / M_PI;
     for (size_t q = 0; q < N; q++)
       A[i * N + q] = kp * (H[i * N + q] + lm->w[q] / (2.0 + X + lm->u[q])) +
                      d * Rn[i * N + q];
   }
-  return SD_SUCCESS;
+}
+
+/* level j's breakpoints d_{j-1}, d_j, d_{j+1} and its six panels */
+static void level_panels(const sd_compress *c, int j, double *d_in, double *d,
+                         double *d_out, double *la, double *lb)
+{
+  *d_in = dry_breakpoint(c->mesh, c->c0, c->i0 + j - 1);
+  *d = dry_breakpoint(c->mesh, c->c0, c->i0 + j);
+  *d_out = dry_breakpoint(c->mesh, c->c0, c->i0 + j + 1);
+  double a[6] = {-*d_out, -*d, -*d_in, 0.0, *d_in, *d}, b[6] = {-*d, -*d_in, 0.0, *d_in, *d, *d_out};
+  memcpy(la, a, sizeof a);
+  memcpy(lb, b, sizeof b);
+}
+
+/* whether level j's rows come from the 2D cache: exact halvings on the
+ * half-space (a layer's kernel has the scale T: its levels are assembled
+ * each) */
+static int level_cached(const sd_compress *c, const sd_assembly_ctx *ctx, int j)
+{
+  double d_in, d, d_out, la[6], lb[6];
+  level_panels(c, j, &d_in, &d, &d_out, la, lb);
+  return !ctx->axi && d_in == 0.5 * d && d_out == 2.0 * d && isinf(ctx->thickness);
+}
+
+/* What needs no LAPACK or BLAS, done before the first factorization (the
+ * command line's load of them runs meanwhile, dynload.c): the right-hand
+ * sides on the fine nodes, the direct zone's matrix and its P_1, Q_1, and
+ * the 2D level cache */
+static int compress_prepare(sd_compress *c, const sd_assembly_ctx *ctx)
+{
+  const sd_mesh *m = c->mesh;
+  int n = c->n, n4 = 4 * n, n6 = 6 * n, nr = c->nr, status = SD_ENOMEM;
+  size_t c0 = c->c0, i0 = c->i0, N = m->n;
+  sd_mesh *lm = NULL;
+  double ca[6], cb[6];
+  c->bf = malloc(nr * N * sizeof(double));
+  if (!c->bf || (status = sd_assemble_rhs(ctx, m, c->bf, nr > 1 ? c->bf + N : NULL)))
+    return status;
+  status = SD_ENOMEM;
+  /* the direct zone: every fine panel within d_1 */
+  size_t pa = c0 - 2 - i0, pb = c0 + i0 + 1; /* its first and last panel */
+  c->z0 = m->start[pa];
+  c->nZ = m->start[pb + 1] - c->z0;
+  int nZ = (int)c->nZ;
+  int *ord = malloc((pb - pa + 1) * sizeof(int));
+  if (!ord)
+    return status;
+  for (size_t j = pa; j <= pb; j++)
+    ord[j - pa] = (int)m->prule[j]->order;
+  lm = sd_mesh_alloc_like(m, pb - pa + 1, m->ua + pa, m->ub + pa, ord);
+  free(ord);
+  if (!lm)
+    return status;
+  c->Z = sd_lu_alloc(nZ);
+  c->bZ = malloc((size_t)nr * nZ * sizeof(double));
+  c->P1 = malloc((size_t)nZ * n4 * sizeof(double));
+  c->Q1 = malloc((size_t)nZ * n4 * sizeof(double));
+  if (!c->Z || !c->bZ || !c->P1 || !c->Q1)
+    goto done;
+  for (int r = 0; r < nr; r++)
+    memcpy(c->bZ + (size_t)r * nZ, c->bf + r * N + c->z0, c->nZ * sizeof(double));
+  if ((status = sd_assemble_mesh(ctx, lm, c->Z->a, NULL)))
+    goto done;
+  c_panels(dry_breakpoint(m, c0, i0), dry_breakpoint(m, c0, i0 + 1), ca, cb);
+  prolongation(lm, 4, ca, cb, m->prule[c0], c->P1, c->Q1);
+  sd_mesh_free(lm);
+  lm = NULL;
+  /* the 2D level cache, from the first level that takes it */
+  status = SD_SUCCESS;
+  for (int j = 1; j < c->J; j++) {
+    if (!level_cached(c, ctx, j))
+      continue;
+    double d_in, d, d_out, la[6], lb[6];
+    level_panels(c, j, &d_in, &d, &d_out, la, lb);
+    status = SD_ENOMEM;
+    c->H = malloc((size_t)n6 * n6 * sizeof(double));
+    c->Rn = malloc((size_t)n6 * n6 * sizeof(double));
+    if (!c->H || !c->Rn || !(lm = panels_mesh(m, 6, la, lb, n)))
+      goto done;
+    status = level_cache_fill(lm, d, c->H, c->Rn);
+    break;
+  }
+done:
+  sd_mesh_free(lm);
+  return status;
 }
 
 /* the direct zone and the levels: R_j, y_j up to R_J, y_J */
@@ -264,51 +354,17 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   int n = c->n, n2 = 2 * n, n4 = 4 * n, n6 = 6 * n, status = SD_ENOMEM;
   size_t c0 = c->c0, i0 = c->i0;
   const sd_rule *rule = m->prule[c0];
-  double ca[6], cb[6];
   sd_mesh *lm = NULL;
   double *A = NULL, *Q = NULL, *X = NULL, *Rb = NULL, *T = NULL;
-  double *H = NULL, *Rn = NULL; /* the 2D level cache */
   double *R = NULL, *Ry = NULL;  /* the direct zone's solves */
-  int cached = 0;
-  /* the right-hand side once, on the fine nodes: the small meshes need it
-   * on their fine panels only */
-  int nr = c->nr;
+  int nr = c->nr, nZ = (int)c->nZ;
   size_t N = m->n;
-  c->bf = malloc(nr * N * sizeof(double));
-  if (!c->bf || (status = sd_assemble_rhs(ctx, m, c->bf, nr > 1 ? c->bf + N : NULL)))
-    goto done;
-  status = SD_ENOMEM;
-  /* the direct zone: every fine panel within d_1 */
-  size_t pa = c0 - 2 - i0, pb = c0 + i0 + 1; /* its first and last panel */
-  c->z0 = m->start[pa];
-  c->nZ = m->start[pb + 1] - c->z0;
-  int nZ = (int)c->nZ;
-  {
-    int *ord = malloc((pb - pa + 1) * sizeof(int));
-    if (!ord)
-      goto done;
-    for (size_t j = pa; j <= pb; j++)
-      ord[j - pa] = (int)m->prule[j]->order;
-    lm = sd_mesh_alloc_like(m, pb - pa + 1, m->ua + pa, m->ub + pa, ord);
-    free(ord);
-  }
-  if (!lm)
-    goto done;
-  c->Z = sd_lu_alloc(nZ);
-  c->bZ = malloc((size_t)nr * nZ * sizeof(double));
-  c->P1 = malloc((size_t)nZ * n4 * sizeof(double));
-  Q = malloc((size_t)nZ * n4 * sizeof(double) + (size_t)n6 * n4 * sizeof(double));
+  Q = malloc((size_t)n6 * n4 * sizeof(double));
   R = malloc((size_t)nZ * (n4 + nr) * sizeof(double));
   c->RJ = malloc((size_t)n4 * n4 * sizeof(double));
   c->yJ = malloc((size_t)nr * n4 * sizeof(double));
-  if (!c->Z || !c->bZ || !c->P1 || !Q || !R || !c->RJ || !c->yJ)
+  if (!Q || !R || !c->RJ || !c->yJ)
     goto done;
-  for (int r = 0; r < nr; r++)
-    memcpy(c->bZ + (size_t)r * nZ, c->bf + r * N + c->z0, c->nZ * sizeof(double));
-  if ((status = sd_assemble_mesh(ctx, lm, c->Z->a, NULL)))
-    goto done;
-  c_panels(dry_breakpoint(m, c0, i0), dry_breakpoint(m, c0, i0 + 1), ca, cb);
-  prolongation(lm, 4, ca, cb, rule, c->P1, Q);
   if ((status = sd_lu_factor(c->Z)))
     goto done;
   /* M_1^-1 [P_1, b_1], then Q_1 of it: R_1 and y_1 */
@@ -323,24 +379,13 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   status = SD_ENOMEM;
   if (!(Ry = malloc((size_t)n4 * w * sizeof(double))))
     goto done;
-  mm(n4, w, nZ, Q, R, 0.0, Ry);
+  mm(n4, w, nZ, c->Q1, R, 0.0, Ry);
   for (int i = 0; i < n4; i++) {
     memcpy(c->RJ + (size_t)i * n4, Ry + (size_t)i * w, n4 * sizeof(double));
     for (int r = 0; r < nr; r++)
       c->yJ[(size_t)r * n4 + i] = Ry[(size_t)i * w + n4 + r];
   }
-  sd_mesh_free(lm);
-  lm = NULL;
   /* the levels: C_j + B_j, j = 1 .. J-1 */
-  /* 2D: the level rows from cached weights (plane_level_rows) */
-  if (!ctx->axi) {
-    H = malloc((size_t)n6 * n6 * sizeof(double));
-    Rn = malloc((size_t)n6 * n6 * sizeof(double));
-    if (!H || !Rn) {
-      status = SD_ENOMEM;
-      goto done;
-    }
-  }
   X = malloc((size_t)n6 * n6 * sizeof(double));
   Rb = malloc((size_t)n6 * n6 * sizeof(double));
   T = malloc((size_t)n6 * n4 * sizeof(double));
@@ -351,9 +396,8 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   }
   for (int j = 1; j < c->J; j++) {
     level_t *l = &c->lev[j];
-    double d_in = dry_breakpoint(m, c0, i0 + j - 1), d = dry_breakpoint(m, c0, i0 + j),
-           d_out = dry_breakpoint(m, c0, i0 + j + 1);
-    double la[6] = {-d_out, -d, -d_in, 0.0, d_in, d}, lb[6] = {-d, -d_in, 0.0, d_in, d, d_out};
+    double d_in, d, d_out, la[6], lb[6];
+    level_panels(c, j, &d_in, &d, &d_out, la, lb);
     status = SD_ENOMEM;
     if (!lm)
       lm = panels_mesh(m, 6, la, lb, n);
@@ -373,14 +417,10 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
         !l->Pcb || !l->S)
       goto done;
     double *Sm = l->S->a;
-    /* (a layer's kernel has the scale T: its levels are assembled each) */
-    if (H && d_in == 0.5 * d && d_out == 2.0 * d && isinf(ctx->thickness)) {
-      status = plane_level_rows(lm, ctx, d, !cached, H, Rn, A);
-      cached = 1;
-    } else {
-      status = sd_assemble_mesh(ctx, lm, A, NULL);
-    }
-    if (status)
+    /* (2D: from the cache, level_cached) */
+    if (c->H && level_cached(c, ctx, j))
+      plane_level_rows(lm, ctx, d, c->H, c->Rn, A);
+    else if ((status = sd_assemble_mesh(ctx, lm, A, NULL)))
       goto done;
     for (int r = 0; r < nr; r++) {
       memcpy(l->bB + r * n2, c->bf + r * N + m->start[c0 - 2 - i0 - j], n * sizeof(double));
@@ -510,7 +550,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
   status = SD_SUCCESS;
 done:
   sd_mesh_free(lm);
-  free(A); free(Q); free(X); free(Rb); free(T); free(H); free(Rn);
+  free(A); free(Q); free(X); free(Rb); free(T);
   free(R); free(Ry);
   return status;
 }
@@ -576,7 +616,9 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   int n = c->n, n4 = 4 * n, nr = c->nr;
   size_t c0 = c->c0, dJ = c->i0 + c->J, np = m->npanels, N = m->n;
   sd_stats_begin(stats);
-  int status = compress_levels(c, ctx);
+  /* what needs no BLAS first: the levels' preparation and the global
+   * system's rows, then the levels' compression, the first LAPACK call */
+  int status = compress_prepare(c, ctx);
   if (status)
     return status;
   /* the global mesh: the fine panels outside zone J, and C_J */
@@ -625,6 +667,8 @@ int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
   for (int r = 0; r < n4; r++)
     for (int q = 0; q < n4; q++)
       McC[(size_t)r * Nc + oc + q] = 0.0;
+  if ((status = compress_levels(c, ctx)))
+    goto done;
   mm(n4, (int)Nc, n4, c->RJ, McC, 0.0, RM);
   for (int r = 0; r < n4; r++) {
     double *row = A + (oc + r) * Nc;
