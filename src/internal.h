@@ -439,7 +439,8 @@ double sd_kernel_interpolate(const sd_mesh *mesh, size_t j, const double *pj,
 typedef struct {
   size_t n;
   double mid, half;
-  double c[SD_MAX_ORDER];
+  double c[SD_MAX_ORDER];     /* the interpolant's Legendre coefficients */
+  double e[SD_MAX_ORDER + 1]; /* its running integral's, over half */
 } sd_panel_series;
 void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
                          sd_panel_series *s);

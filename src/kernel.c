@@ -256,7 +256,11 @@ void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
 
 /* panel j's interpolant of the node values v as a Legendre series: its
  * value, and its integral from the panel's start, at any point in O(n)
- * (the slope scans evaluate both thousands of times per panel) */
+ * (the slope scans evaluate both thousands of times per panel).  The
+ * integral is a series of its own, Int_{-1}^{t} P_k = (P_{k+1} -
+ * P_{k-1}) / (2k + 1) (P_{-1} = -1) gathered by degree:
+ *     e_0 = c_0 - c_1 / 3,  e_1 = c_0 - c_2 / 5,
+ *     e_j = c_{j-1} / (2j - 1) - c_{j+1} / (2j + 3)  (c_k = 0 from k = n) */
 void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
                          sd_panel_series *s)
 {
@@ -271,27 +275,44 @@ void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
       ck += rule->proj[k * n + m] * v[m];
     s->c[k] = ck;
   }
+  for (size_t k = 0; k <= n; k++) {
+    double up = k + 1 < n ? s->c[k + 1] / (2.0 * k + 3.0) : 0.0;
+    double down = k == 0 ? s->c[0] : (k - 1 < n ? s->c[k - 1] / (2.0 * k - 1.0) : 0.0);
+    s->e[k] = (k == 1 ? s->c[0] : down) - up;
+  }
 }
 
 /* the series at X (clamped to the panel), and with run its integral from
- * the panel's start: Int_{-1}^{t} P_k = (P_{k+1} - P_{k-1}) / (2k + 1) */
+ * the panel's start: both by Clenshaw's recurrence on the Legendre
+ * polynomials' P_{k+1} = (2k+1)/(k+1) t P_k - k/(k+1) P_{k-1}, no
+ * polynomial stored */
 double sd_panel_series_eval(const sd_panel_series *s, double X, double *run)
 {
-  double P[SD_MAX_ORDER + 1], t = (X - s->mid) / s->half;
+  double t = (X - s->mid) / s->half;
   if (t > 1.0) t = 1.0;
   if (t < -1.0) t = -1.0;
   size_t n = s->n;
-  sd_legendre_values(n, t, P);
-  double v = 0.0;
-  for (size_t k = 0; k < n; k++)
-    v += s->c[k] * P[k];
+  /* b_k = c_k + a_k t b_{k+1} - (k+1)/(k+2) b_{k+2}, the sum b_0 */
+  double b1 = 0.0, b2 = 0.0, r1 = 0.0, r2 = 0.0;
   if (run) {
-    double r = s->c[0] * (t + 1.0);
-    for (size_t k = 1; k < n; k++)
-      r += s->c[k] * (P[k + 1] - P[k - 1]) / (2.0 * k + 1.0);
-    *run = s->half * r;
+    r1 = s->e[n];
+    double kk = (double)n - 1.0;
+    for (size_t k = n; k-- > 0; kk -= 1.0) {
+      double a = (2.0 * kk + 1.0) / (kk + 1.0) * t, g = (kk + 1.0) / (kk + 2.0);
+      double b0 = s->c[k] + a * b1 - g * b2, r0 = s->e[k] + a * r1 - g * r2;
+      b2 = b1; b1 = b0;
+      r2 = r1; r1 = r0;
+    }
+    *run = s->half * r1;
+    return b1;
   }
-  return v;
+  double kk = (double)n - 1.0;
+  for (size_t k = n; k-- > 0; kk -= 1.0) {
+    double a = (2.0 * kk + 1.0) / (kk + 1.0) * t, g = (kk + 1.0) / (kk + 2.0);
+    double b0 = s->c[k] + a * b1 - g * b2;
+    b2 = b1; b1 = b0;
+  }
+  return b1;
 }
 
 /* value of the panel interpolant at X in the panel */
