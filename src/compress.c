@@ -254,11 +254,15 @@ static void plane_level_rows(const sd_mesh *lm, const sd_assembly_ctx *ctx,
                              double d, const double *H, const double *Rn, double *A)
 {
   size_t N = lm->n;
+  const double *u = lm->u, *w = lm->w;
   for (size_t i = 0; i < N; i++) {
-    double X = lm->u[i], kp = (X < 0.0 ? ctx->k_wet : ctx->k_dry) / M_PI;
+    double X = u[i], kp = (X < 0.0 ? ctx->k_wet : ctx->k_dry) / M_PI, X2 = 2.0 + X;
+    const double *h = H + i * N, *rn = Rn + i * N;
+    double *a = A + i * N;
+    /* (elementwise: the vector division rounds as the scalar one) */
+#pragma omp simd
     for (size_t q = 0; q < N; q++)
-      A[i * N + q] = kp * (H[i * N + q] + lm->w[q] / (2.0 + X + lm->u[q])) +
-                     d * Rn[i * N + q];
+      a[q] = kp * (h[q] + w[q] / (X2 + u[q])) + d * rn[q];
   }
 }
 
@@ -512,12 +516,10 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
       /* local node r -> position dst in C + B order (B: wet then dry) */
       memcpy(l->Pcb + (size_t)dst * n4, Pl + (size_t)r * n4, n4 * sizeof(double));
     }
-    /* Q in C + B column order: X (4n x 6n) */
+    /* Q in C + B column order: X (4n x 6n), its C columns (local nodes
+     * n .. 5n - 1) here, the B ones below */
     for (int q = 0; q < n4; q++)
-      for (int r = 0; r < n6; r++) {
-        int dst = r < n ? n4 + r : (r < 5 * n ? r - n : r);
-        X[(size_t)q * n6 + dst] = Ql[(size_t)q * n6 + r];
-      }
+      memcpy(X + (size_t)q * n6, Ql + (size_t)q * n6 + n, n4 * sizeof(double));
     /* B is a panel of C_{j+1} itself: P_cb and Q_cb are the identity there */
     for (int r = 0; r < n2; r++)
       for (int q = 0; q < n4; q++) {
