@@ -196,7 +196,9 @@ static int plane_row(const rows_job *job, size_t i, sd_kernel_workspace *ws,
       for (size_t m = 0; m < n; m++)
         a[m] = -(2.0 * k / 3.0) * (c[m] - ci[m]);
     } else if (sd_kernel_far(mesh->prule[j], gap, len) && sd_kernel_far(mesh->prule[j], gap_image, len)) {
-      /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u */
+      /* 1/(x - y) + 1/(x + y) with x + y = 2 + X + u (elementwise: the
+       * vector loop rounds as the scalar one) */
+#pragma omp simd
       for (size_t m = 0; m < n; m++)
         a[m] = k_over_pi * (w[m] * (1.0 / (X - u[m]) + 1.0 / (2.0 + X + u[m])));
     } else {

@@ -63,6 +63,22 @@ void sd_kernel_workspace_free(sd_kernel_workspace *ws)
   free(ws);
 }
 
+/* out[m] = sum_k mom[k] proj[k n + m]: moments to node weights (the
+ * rule's Legendre projection), summed over k in order for every m at once
+ * (the same roundings as one sum per m, in a vector loop) */
+static void project(size_t n, const double *proj, const double *mom, double *out)
+{
+  for (size_t m = 0; m < n; m++)
+    out[m] = 0.0;
+  for (size_t k = 0; k < n; k++) {
+    double a = mom[k];
+    const double *pr = proj + k * n;
+#pragma omp simd
+    for (size_t m = 0; m < n; m++)
+      out[m] += a * pr[m];
+  }
+}
+
 static double xlogx(double x) { return x == 0.0 ? 0.0 : x * log(fabs(x)); }
 
 /* moments of P_k, k < n, on [-1,1] for a target t0 in [-1, 1]:
@@ -155,16 +171,10 @@ static void near_moment_weights(const sd_rule *rule, double t0, double delta,
                      : sk * 2.0 * (Q[k + 1] - Q[k - 1]) / (2.0 * k + 1.0);
     sk *= sgn;
   }
-  for (size_t m = 0; m < n; m++) {
-    double sc = 0.0, sl = 0.0;
-    for (size_t k = 0; k < n; k++) {
-      double pr = rule->proj[k * n + m];
-      if (c) sc += mc[k] * pr;
-      if (l) sl += ml[k] * pr;
-    }
-    if (c) c[m] = sc;
-    if (l) l[m] = sl;
-  }
+  if (c)
+    project(n, rule->proj, mc, c);
+  if (l)
+    project(n, rule->proj, ml, l);
 }
 
 void sd_kernel_panel_weights(const sd_mesh *mesh, size_t j, double X,
@@ -219,15 +229,12 @@ void sd_kernel_interval_weights(const sd_rule *rule, double ua, double ub,
   /* log kernel in physical units: ln|X-y| = ln(half) + ln|t0 - t|, dy = half dt */
   if (l)
     ws->ml[0] += 2.0 * log(half);
-  for (size_t m = 0; m < n; m++) {
-    double sc = 0.0, sl = 0.0;
-    for (size_t k = 0; k < n; k++) {
-      double pr = rule->proj[k * n + m];
-      if (c) sc += ws->mc[k] * pr;
-      if (l) sl += ws->ml[k] * pr;
-    }
-    if (c) c[m] = sc;
-    if (l) l[m] = half * sl;
+  if (c)
+    project(n, rule->proj, ws->mc, c);
+  if (l) {
+    project(n, rule->proj, ws->ml, l);
+    for (size_t m = 0; m < n; m++)
+      l[m] = half * l[m];
   }
 }
 
@@ -246,12 +253,9 @@ void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
   ws->mc[0] = t0 + 1.0;
   for (size_t k = 1; k < n; k++)
     ws->mc[k] = (ws->P[k + 1] - ws->P[k - 1]) / (2.0 * k + 1.0);
-  for (size_t m = 0; m < n; m++) {
-    double s = 0.0;
-    for (size_t k = 0; k < n; k++)
-      s += ws->mc[k] * rule->proj[k * n + m];
-    r[m] = half * s;
-  }
+  project(n, rule->proj, ws->mc, r);
+  for (size_t m = 0; m < n; m++)
+    r[m] = half * r[m];
 }
 
 /* panel j's interpolant of the node values v as a Legendre series: its
