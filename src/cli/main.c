@@ -160,6 +160,17 @@ static void keep_freed_memory(void)
     if (n > 0)
       madvise((void *)a, n, MADV_HUGEPAGE);
     free(p);
+    /* the heap's head below the first 2 MB boundary cannot take a huge
+     * page, and the first matrices landed there, 4 kB a fault (160 of a
+     * scene's 700 faults, each some 10 us on this kind of virtual
+     * machine): it is held by a block that is never touched, so that
+     * the next block starts on the boundary (a chunk of r + 8 bytes, r
+     * asked, is followed by the next one's data) */
+    size_t head = (size_t)(a - (uintptr_t)p);
+    static void *volatile untouched_head; /* (volatile: the block is kept) */
+    if (n > 0 && head >= 4096)
+      untouched_head = malloc(head - sizeof(size_t));
+    (void)untouched_head;
   }
 }
 
