@@ -24,7 +24,10 @@
  */
 #include <dlfcn.h>
 #include <pthread.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
 #include <stdatomic.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <umfpack.h>
@@ -177,6 +180,51 @@ static void blas_apply_one_thread(void)
     lapack_api.thread_shutdown();
 }
 
+/* OpenBLAS's buffer (128 MB, mapped by its first level-3 call and kept;
+ * its pool, driver/others/memory.c, hands the first free buffer to
+ * whichever thread asks) is faulted in 4 kB at a time: some 230 faults of
+ * a scene's 500, each about 10 us on this kind of virtual machine.  So at
+ * the load, where the address space is not limited (under a limit the
+ * library checks that the buffer fits first, memory.c, and OpenBLAS
+ * retries for ever when it does not), the buffer is asked for and given
+ * back at once, its first 8 MB marked for huge pages; the load's thread
+ * then faults in the first 4 MB (what the packing of these systems
+ * touches), after the table is published (populate_blas_buffer).  A BLAS
+ * that is not OpenBLAS, or an OpenBLAS with thread-local buffers, is left
+ * as it is, or gains nothing. */
+#define BLAS_HUGE (8u << 20)
+#define BLAS_POPULATE (4u << 20)
+static void *blas_buffer;
+
+static void *blas_buffer_mark(void *hb)
+{
+  struct rlimit rl;
+  if (getrlimit(RLIMIT_AS, &rl) != 0 || rl.rlim_cur != RLIM_INFINITY)
+    return NULL;
+  void *(*alloc)(int) = NULL;
+  void (*release)(void *) = NULL;
+  static const char *const names[] = {"blas_memory_alloc", "blas_memory_free"};
+  void *slots[] = {&alloc, &release};
+  if (resolve(hb, names, slots, 2)) {
+    (void)dlerror();
+    return NULL;
+  }
+  void *buf = alloc(0);
+  if (!buf)
+    return NULL;
+  int marked = !((uintptr_t)buf & 4095u) && madvise(buf, BLAS_HUGE, MADV_HUGEPAGE) == 0;
+  release(buf);
+  return marked ? buf : NULL;
+}
+
+static void populate_blas_buffer(void)
+{
+#ifdef MADV_POPULATE_WRITE
+  if (blas_buffer)
+    (void)madvise(blas_buffer, BLAS_POPULATE, MADV_POPULATE_WRITE);
+#endif
+}
+
 /* RTLD_LAZY: OpenBLAS's 14000 data relocations are bound at the load
  * anyway, its 2000 PLT slots on their first call (as they were when it was
  * linked; RTLD_NOW binding them all was up to 1 ms slower in a program
@@ -210,6 +258,7 @@ static void lapack_open(void)
   lapack_load.ok = 1;
   if (atomic_load(&blas_one_wanted))
     blas_apply_one_thread();
+  blas_buffer = blas_buffer_mark(hb);
   atomic_store(&lapack_done, 1);
 }
 
@@ -232,7 +281,8 @@ void sd_dynload_blas_one_thread(void)
 static void *prefetch_run(void *arg)
 {
   (void)arg;
-  (void)sd_lapack();
+  if (sd_lapack())
+    populate_blas_buffer();
   return NULL;
 }
 
