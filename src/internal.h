@@ -445,6 +445,8 @@ typedef struct {
 void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
                          sd_panel_series *s);
 double sd_panel_series_eval(const sd_panel_series *s, double X, double *run);
+/* the same within rounding, faster (the slope scans' samples) */
+double sd_panel_series_scan(const sd_panel_series *s, double X, double *run);
 /* kernel.c: whether a target gap off a panel of length len takes the
  * panel's plain rule (the rule's far_gap) */
 int sd_kernel_far(const sd_rule *rule, double gap, double len);

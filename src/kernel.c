@@ -287,10 +287,34 @@ void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
 }
 
 /* the series at X (clamped to the panel), and with run its integral from
- * the panel's start: both by Clenshaw's recurrence on the Legendre
- * polynomials' P_{k+1} = (2k+1)/(k+1) t P_k - k/(k+1) P_{k-1}, no
- * polynomial stored */
+ * the panel's start: Int_{-1}^{t} P_k = (P_{k+1} - P_{k-1}) / (2k + 1) */
 double sd_panel_series_eval(const sd_panel_series *s, double X, double *run)
+{
+  double P[SD_MAX_ORDER + 1], t = (X - s->mid) / s->half;
+  if (t > 1.0) t = 1.0;
+  if (t < -1.0) t = -1.0;
+  size_t n = s->n;
+  sd_legendre_values(n, t, P);
+  double v = 0.0;
+  for (size_t k = 0; k < n; k++)
+    v += s->c[k] * P[k];
+  if (run) {
+    double r = s->c[0] * (t + 1.0);
+    for (size_t k = 1; k < n; k++)
+      r += s->c[k] * (P[k + 1] - P[k - 1]) / (2.0 * k + 1.0);
+    *run = s->half * r;
+  }
+  return v;
+}
+
+/* The same, faster, for the slope scans' thousands of samples: both
+ * series by Clenshaw's recurrence on the Legendre polynomials' P_{k+1} =
+ * (2k+1)/(k+1) t P_k - k/(k+1) P_{k-1} (no polynomial stored, no division
+ * on the recurrence's chain), with the integral's own coefficients e.
+ * Equal to sd_panel_series_eval within rounding (a few ulps of the
+ * largest term), not to the bit: the scans take their signs and brackets
+ * from it, the values they report from sd_panel_series_eval. */
+double sd_panel_series_scan(const sd_panel_series *s, double X, double *run)
 {
   double t = (X - s->mid) / s->half;
   if (t > 1.0) t = 1.0;

@@ -261,13 +261,16 @@ struct curv_params {
   sd_panel_series sp, sq; /* p, and p r (axisymmetric; 2D: unused) */
 };
 
-/* P (2D) or Q (axisymmetric) at u on the panel, less F: G h1' (times r) */
-static double panel_running(const struct curv_params *cp, double u, double *p)
+/* P (2D) or Q (axisymmetric) at u on the panel, less F: G h1' (times r);
+ * scan: the series by the scans' faster evaluation (sd_panel_series_scan,
+ * 2D) */
+static double panel_running(const struct curv_params *cp, double u, double *p, int scan)
 {
   const sd_solution *sol = cp->sol;
   int axi = sol->geometry == SD_GEOMETRY_AXI;
   double run;
-  double pv = sd_panel_series_eval(&cp->sp, u, axi ? NULL : &run);
+  double pv = scan && !axi ? sd_panel_series_scan(&cp->sp, u, &run)
+                           : sd_panel_series_eval(&cp->sp, u, axi ? NULL : &run);
   if (axi)
     sd_panel_series_eval(&cp->sq, u, &run);
   if (p)
@@ -297,26 +300,43 @@ static double curvature(double u, void *vp)
     double d = 1e-6 * (m->ub[cp->panel] - m->ua[cp->panel]), v[2];
     for (int i = 0; i < 2; i++) {
       double ui = u + (i ? d : -d);
-      v[i] = panel_running(cp, ui, NULL) / (1.0 + ui);
+      v[i] = panel_running(cp, ui, NULL, 0) / (1.0 + ui);
     }
     return (v[1] - v[0]) / (2.0 * d);
   }
-  double QF = panel_running(cp, u, &p);
+  double QF = panel_running(cp, u, &p, 0);
   return p - sd_line_force_axi(u, sol->width) - QF / (x * x);
 }
 
-/* at a sample of the scan: P - F (Q - F) and the curvature together, from
- * one evaluation of the Legendre polynomials in 2D */
+/* at a sample of the scan: P - F (Q - F) and the curvature together, in
+ * 2D from one evaluation of the series (the scans' faster one: a sample
+ * that gives the extremum is evaluated again with sd_panel_series_eval) */
 static double slope_curvature(struct curv_params *cp, double u, double *curv)
 {
   const sd_solution *sol = cp->sol;
   if (sol->geometry == SD_GEOMETRY_AXI) {
     *curv = curvature(u, cp);
-    return panel_running(cp, u, NULL);
+    return panel_running(cp, u, NULL, 0);
   }
-  double p, run = panel_running(cp, u, &p);
+  double p, run = panel_running(cp, u, &p, 1);
   *curv = plane_curvature(sol, u, p);
   return run;
+}
+
+/* the series of panel j (axisymmetric: of p r as well) */
+static void curv_set_panel(struct curv_params *cp, size_t j)
+{
+  const sd_solution *sol = cp->sol;
+  const sd_mesh *m = sol->mesh;
+  size_t o = m->start[j], n = m->prule[j]->order;
+  cp->panel = j;
+  sd_panel_series_set(m, j, sol->p + o, &cp->sp);
+  if (sol->geometry == SD_GEOMETRY_AXI) {
+    double pr[SD_MAX_ORDER];
+    for (size_t q = 0; q < n; q++)
+      pr[q] = sol->p[o + q] * (1.0 + m->u[o + q]);
+    sd_panel_series_set(m, j, pr, &cp->sq);
+  }
 }
 
 /* search one side for the extreme slope: sign = +1 for the maximum; with
@@ -338,20 +358,14 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
   gsl_function F = {curvature, &cp};
   const int ns = 4 * (int)m->order;
   size_t jnear = near ? sd_mesh_find_panel(m, *near) : 0;
+  size_t jsample = 0; /* the panel of the best value when a sample gave it */
+  int from_sample = 0;
   for (size_t j = 0; j < m->npanels; j++) {
     if (wet ? m->ub[j] > 0.0 : m->ua[j] < 0.0)
       continue;
     if (near && (j + 1 < jnear || j > jnear + 1))
       continue;
-    cp.panel = j;
-    size_t o = m->start[j], n = m->prule[j]->order;
-    sd_panel_series_set(m, j, sol->p + o, &cp.sp);
-    if (axi) {
-      double pr[SD_MAX_ORDER];
-      for (size_t q = 0; q < n; q++)
-        pr[q] = sol->p[o + q] * (1.0 + m->u[o + q]);
-      sd_panel_series_set(m, j, pr, &cp.sq);
-    }
+    curv_set_panel(&cp, j);
     double a = m->ua[j], b = m->ub[j];
     double uprev = a, gprev = 0.0;
     for (int s = 0; s <= ns; s++) {
@@ -365,6 +379,8 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
       if (val > *best) {
         *best = val;
         *ubest = us;
+        from_sample = 1;
+        jsample = j;
       }
       if (s == 0) {
         gprev = gs;
@@ -387,10 +403,11 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
           if (gsl_root_test_interval(lo, hi, 0.0, 1e-15) == GSL_SUCCESS)
             break;
         }
-        double v = sign * c * panel_running(&cp, root, NULL) / (axi ? 1.0 + root : 1.0);
+        double v = sign * c * panel_running(&cp, root, NULL, 0) / (axi ? 1.0 + root : 1.0);
         if (v > *best) {
           *best = v;
           *ubest = root;
+          from_sample = 0;
         }
       }
       uprev = us;
@@ -398,6 +415,11 @@ static int extreme_slope(const sd_solution *sol, int wet, double *best,
     }
   }
   gsl_root_fsolver_free(rs);
+  if (from_sample && !axi) {
+    /* (2D samples came from the scans' evaluation) */
+    curv_set_panel(&cp, jsample);
+    *best = sign * c * panel_running(&cp, *ubest, NULL, 0);
+  }
   *best *= sign;
   return isfinite(*best) ? SD_SUCCESS : SD_ENAN;
 }
