@@ -63,6 +63,22 @@ void sd_kernel_workspace_free(sd_kernel_workspace *ws)
   free(ws);
 }
 
+/* out[m] = sum_k mom[k] proj[k n + m]: moments to node weights (the
+ * rule's Legendre projection), summed over k in order for every m at once
+ * (the same roundings as one sum per m, in a vector loop) */
+static void project(size_t n, const double *proj, const double *mom, double *out)
+{
+  for (size_t m = 0; m < n; m++)
+    out[m] = 0.0;
+  for (size_t k = 0; k < n; k++) {
+    double a = mom[k];
+    const double *pr = proj + k * n;
+#pragma omp simd
+    for (size_t m = 0; m < n; m++)
+      out[m] += a * pr[m];
+  }
+}
+
 static double xlogx(double x) { return x == 0.0 ? 0.0 : x * log(fabs(x)); }
 
 /* moments of P_k, k < n, on [-1,1] for a target t0 in [-1, 1]:
@@ -155,16 +171,10 @@ static void near_moment_weights(const sd_rule *rule, double t0, double delta,
                      : sk * 2.0 * (Q[k + 1] - Q[k - 1]) / (2.0 * k + 1.0);
     sk *= sgn;
   }
-  for (size_t m = 0; m < n; m++) {
-    double sc = 0.0, sl = 0.0;
-    for (size_t k = 0; k < n; k++) {
-      double pr = rule->proj[k * n + m];
-      if (c) sc += mc[k] * pr;
-      if (l) sl += ml[k] * pr;
-    }
-    if (c) c[m] = sc;
-    if (l) l[m] = sl;
-  }
+  if (c)
+    project(n, rule->proj, mc, c);
+  if (l)
+    project(n, rule->proj, ml, l);
 }
 
 void sd_kernel_panel_weights(const sd_mesh *mesh, size_t j, double X,
@@ -219,15 +229,12 @@ void sd_kernel_interval_weights(const sd_rule *rule, double ua, double ub,
   /* log kernel in physical units: ln|X-y| = ln(half) + ln|t0 - t|, dy = half dt */
   if (l)
     ws->ml[0] += 2.0 * log(half);
-  for (size_t m = 0; m < n; m++) {
-    double sc = 0.0, sl = 0.0;
-    for (size_t k = 0; k < n; k++) {
-      double pr = rule->proj[k * n + m];
-      if (c) sc += ws->mc[k] * pr;
-      if (l) sl += ws->ml[k] * pr;
-    }
-    if (c) c[m] = sc;
-    if (l) l[m] = half * sl;
+  if (c)
+    project(n, rule->proj, ws->mc, c);
+  if (l) {
+    project(n, rule->proj, ws->ml, l);
+    for (size_t m = 0; m < n; m++)
+      l[m] = half * l[m];
   }
 }
 
@@ -246,17 +253,18 @@ void sd_kernel_running_weights(const sd_mesh *mesh, size_t j, double X,
   ws->mc[0] = t0 + 1.0;
   for (size_t k = 1; k < n; k++)
     ws->mc[k] = (ws->P[k + 1] - ws->P[k - 1]) / (2.0 * k + 1.0);
-  for (size_t m = 0; m < n; m++) {
-    double s = 0.0;
-    for (size_t k = 0; k < n; k++)
-      s += ws->mc[k] * rule->proj[k * n + m];
-    r[m] = half * s;
-  }
+  project(n, rule->proj, ws->mc, r);
+  for (size_t m = 0; m < n; m++)
+    r[m] = half * r[m];
 }
 
 /* panel j's interpolant of the node values v as a Legendre series: its
  * value, and its integral from the panel's start, at any point in O(n)
- * (the slope scans evaluate both thousands of times per panel) */
+ * (the slope scans evaluate both thousands of times per panel).  The
+ * integral is a series of its own, Int_{-1}^{t} P_k = (P_{k+1} -
+ * P_{k-1}) / (2k + 1) (P_{-1} = -1) gathered by degree:
+ *     e_0 = c_0 - c_1 / 3,  e_1 = c_0 - c_2 / 5,
+ *     e_j = c_{j-1} / (2j - 1) - c_{j+1} / (2j + 3)  (c_k = 0 from k = n) */
 void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
                          sd_panel_series *s)
 {
@@ -270,6 +278,11 @@ void sd_panel_series_set(const sd_mesh *mesh, size_t j, const double *v,
     for (size_t m = 0; m < n; m++)
       ck += rule->proj[k * n + m] * v[m];
     s->c[k] = ck;
+  }
+  for (size_t k = 0; k <= n; k++) {
+    double up = k + 1 < n ? s->c[k + 1] / (2.0 * k + 3.0) : 0.0;
+    double down = k == 0 ? s->c[0] : (k - 1 < n ? s->c[k - 1] / (2.0 * k - 1.0) : 0.0);
+    s->e[k] = (k == 1 ? s->c[0] : down) - up;
   }
 }
 
@@ -292,6 +305,42 @@ double sd_panel_series_eval(const sd_panel_series *s, double X, double *run)
     *run = s->half * r;
   }
   return v;
+}
+
+/* The same, faster, for the slope scans' thousands of samples: both
+ * series by Clenshaw's recurrence on the Legendre polynomials' P_{k+1} =
+ * (2k+1)/(k+1) t P_k - k/(k+1) P_{k-1} (no polynomial stored, no division
+ * on the recurrence's chain), with the integral's own coefficients e.
+ * Equal to sd_panel_series_eval within rounding (a few ulps of the
+ * largest term), not to the bit: the scans take their signs and brackets
+ * from it, the values they report from sd_panel_series_eval. */
+double sd_panel_series_scan(const sd_panel_series *s, double X, double *run)
+{
+  double t = (X - s->mid) / s->half;
+  if (t > 1.0) t = 1.0;
+  if (t < -1.0) t = -1.0;
+  size_t n = s->n;
+  /* b_k = c_k + a_k t b_{k+1} - (k+1)/(k+2) b_{k+2}, the sum b_0 */
+  double b1 = 0.0, b2 = 0.0, r1 = 0.0, r2 = 0.0;
+  if (run) {
+    r1 = s->e[n];
+    double kk = (double)n - 1.0;
+    for (size_t k = n; k-- > 0; kk -= 1.0) {
+      double a = (2.0 * kk + 1.0) / (kk + 1.0) * t, g = (kk + 1.0) / (kk + 2.0);
+      double b0 = s->c[k] + a * b1 - g * b2, r0 = s->e[k] + a * r1 - g * r2;
+      b2 = b1; b1 = b0;
+      r2 = r1; r1 = r0;
+    }
+    *run = s->half * r1;
+    return b1;
+  }
+  double kk = (double)n - 1.0;
+  for (size_t k = n; k-- > 0; kk -= 1.0) {
+    double a = (2.0 * kk + 1.0) / (kk + 1.0) * t, g = (kk + 1.0) / (kk + 2.0);
+    double b0 = s->c[k] + a * b1 - g * b2;
+    b2 = b1; b1 = b0;
+  }
+  return b1;
 }
 
 /* value of the panel interpolant at X in the panel */
