@@ -221,6 +221,15 @@ static double order_difference(const sd_scene *scene, const sd_result *reported,
   return fmax(sd_result_distance(reported, check, scene->thickness), 1e-15);
 }
 
+/* a soft solid (3 S G_wet / 2 >= 1) on a layer, where no lens is split
+ * off the traction */
+static int soft_layer(const sd_scene *scene)
+{
+  double Gw, Gd;
+  sd_scene_tensions(scene, &Gw, &Gd);
+  return !isinf(scene->thickness) && 1.5 * scene->softness * Gw >= 1.0;
+}
+
 /* The estimate of the reported solve from its order difference d (and the
  * truncation and pressure-step bounds that the order does not change).
  * Over the 1260 2D scenes of bench/coverage the true error of the
@@ -245,9 +254,7 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
    * (S = 100, T = 1e-4 at 1e-8, exit 1): 6 d.  Those panels are cut to
    * 150 T now (mesh.c), and h(1) of S = 1e4, T = 1e-3 is still 2.1 d
    * at --tol 1e-10: the 6 stays */
-  double Gw, Gd;
-  sd_scene_tensions(scene, &Gw, &Gd);
-  if (!isinf(scene->thickness) && 1.5 * scene->softness * Gw >= 1.0)
+  if (soft_layer(scene))
     factor = fmax(factor, 6.0);
   double e = order_difference(scene, reported, check) * factor;
   /* (A = 0: the first panel's grading, mesh.c's inner, leaves about 1e-10
@@ -261,6 +268,11 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
 /* how many times the orders may move up by two when the check says the
  * reported order misses tol */
 #define ORDER_RETRIES 2
+/* on a soft layer up to the rules' range: the whole traction is solved
+ * there and its error falls with the order well beyond two steps (c =
+ * 0.1, A = 1e-3, --tol 1e-8, S = 1e8: the estimate 6.1e-7 after two at
+ * T = 1e3, 1.2e-9 after three; 1.7e-5 and 6.5e-9 at T = 10) */
+#define LAYER_ORDER_RETRIES 6
 
 /* the real-space method at fixed R on a scene already checked
  * (solve.c: sd_solve_scene_keep) */
@@ -354,7 +366,8 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
     /* the next check's order, whose far panels take up to half as many
      * points again (mesh.c), must stay within the rules' range */
     int next = par.order + 2 * (step + 2);
-    if (e <= scene->tol || step == ORDER_RETRIES || next + next / 2 > SD_MAX_ORDER)
+    int retries = soft_layer(scene) ? LAYER_ORDER_RETRIES : ORDER_RETRIES;
+    if (e <= scene->tol || step == retries || next + next / 2 > SD_MAX_ORDER)
       break;
     /* the check becomes the reported solve */
     prev_sol = sols[0];

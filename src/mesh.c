@@ -280,12 +280,20 @@ static double layer_extent(const sd_scene *scene, const sd_mesh_params *par)
  * estimate 4e-11; 256 T and 320 T had not been enough, 160 T was, at T =
  * 1e-3 and 1e-4, and panels starting 18 and 26 decay lengths out
  * mattered, at 36 and 51 not: doc/model.md).  At most FILM_PIECES
- * pieces a side (longer ones beyond): softer solids on thinner films would need
- * thousands of unknowns (S = 1e4, T = 1e-4: 4026), and the driver's
- * estimate on soft layers keeps the rest honest */
+ * pieces a side: where FILM_RIDGE lengths would need more, the reach
+ * shrinks first, down to FILM_RIDGE_MIN lengths, then the pieces grow
+ * longer.  (With at most 10 pieces, longer ones beyond, the softest
+ * solids kept panels a thousand T long: at c = 0.1, A = 1e-3, --tol
+ * 1e-8, T = 1e-3, S = 1e6 stopped at the estimate 2.6e-4, 2.5e-4 off the
+ * Fourier method in h(1), and S = 1e8, T = 0.1 at 2.6e-3; cut to 150 T
+ * they reach 4.1e-8 and 1.3e-8, with h(1) the same to 1e-11 whether the
+ * cut panels reach 24, 12 or 6 lengths: 2970, 1452 and 858 unknowns at
+ * S = 1e6, T = 1e-3.)  The driver's estimate on soft layers keeps the
+ * rest honest */
 #define FILM_PANEL 150.0
 #define FILM_RIDGE 24.0
-#define FILM_PIECES 10.0
+#define FILM_RIDGE_MIN 6.0
+#define FILM_PIECES 120.0
 
 /* the reach of a 2D film's ridge from the contact line, 0 when no panel
  * needs cutting (the half-space, the axisymmetric drop, or panels already
@@ -301,17 +309,26 @@ static double film_reach(const sd_scene *scene)
 }
 
 /* distances d[0 .. nb-1] with every interval that starts within reach cut
- * into equal pieces no longer than cap (or than their total length over
- * FILM_PIECES, if longer); the first cut breakpoint in
+ * into equal pieces no longer than cap; where that would make more than
+ * FILM_PIECES pieces, reach shrinks to the start of the interval that
+ * overflows them, not below reach_min, and beyond that the pieces grow
+ * (their total length over FILM_PIECES); the first cut breakpoint in
  * *first_cut (INFINITY without one).  The new list's length */
-static size_t cut_to_film(const double *d, size_t nb, double reach, double cap,
-                          double *out, double *first_cut)
+static size_t cut_to_film(const double *d, size_t nb, double reach, double reach_min,
+                          double cap, double *out, double *first_cut)
 {
   size_t n = 0;
   double total = 0.0;
-  for (size_t i = 0; i + 1 < nb; i++)
-    if (d[i] < reach && d[i + 1] - d[i] > cap)
-      total += d[i + 1] - d[i];
+  for (size_t i = 0; i + 1 < nb && d[i] < reach; i++) {
+    double len = d[i + 1] - d[i];
+    if (len <= cap)
+      continue;
+    if (d[i] >= reach_min && total + len > FILM_PIECES * cap) {
+      reach = d[i];
+      break;
+    }
+    total += len;
+  }
   if (total > FILM_PIECES * cap)
     cap = total / FILM_PIECES;
   *first_cut = INFINITY;
@@ -393,11 +410,12 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
   double first_cut = INFINITY, reach = film_reach(scene);
   if (reach > 0.0) {
     double cap = FILM_PANEL * scene->thickness, cut_l, cut_r;
+    double reach_min = reach * (FILM_RIDGE_MIN / FILM_RIDGE);
     /* (both sides cut alike: the graded levels stay mirrored) */
-    nl = cut_to_film(dl, nl, reach, cap, ua, &cut_l);
+    nl = cut_to_film(dl, nl, reach, reach_min, cap, ua, &cut_l);
     for (size_t i = 0; i < nl; i++)
       dl[i] = ua[i];
-    nr = cut_to_film(dr, nr, reach, cap, ua, &cut_r);
+    nr = cut_to_film(dr, nr, reach, reach_min, cap, ua, &cut_r);
     for (size_t i = 0; i < nr; i++)
       dr[i] = ua[i];
     first_cut = fmin(cut_l, cut_r);
