@@ -31,7 +31,7 @@ src_softdrop_CPPFLAGS = -I$(srcdir)/src
 src_softdrop_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 src_softdrop_LDADD = $(SD_LIBS) $(OPENMP_CFLAGS)
 
-check_PROGRAMS = tests/example tests/test_public tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_layer_dirac tests/test_dynload tests/test_dynload_blas tests/fuzz_regress tests/strict_read
+check_PROGRAMS = tests/example tests/test_public tests/test_library tests/test_stationary tests/test_estimate tests/test_soft tests/test_closed_form tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_gaussian tests/test_kernel tests/test_spectral tests/test_energy tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_layer_dirac tests/test_soft_layer tests/test_dynload tests/test_dynload_blas tests/fuzz_regress tests/strict_read
 tests_test_soft_SOURCES = tests/test_soft.c tests/reference.c tests/soft_reference.c tests/quad_reference.c tests/reference.h tests/check.h
 tests_test_soft_CPPFLAGS = -I$(srcdir)/src
 tests_test_soft_LDADD = $(SD_LIBS) -lquadmath
@@ -59,6 +59,9 @@ tests_test_layer_panel_LDADD = $(SD_LIBS)
 tests_test_layer_real_SOURCES = tests/test_layer_real.c tests/check.h tests/layer_check.h
 tests_test_layer_real_CPPFLAGS = -I$(srcdir)/src
 tests_test_layer_real_LDADD = $(SD_LIBS)
+tests_test_soft_layer_SOURCES = tests/test_soft_layer.c tests/check.h tests/layer_check.h
+tests_test_soft_layer_CPPFLAGS = -I$(srcdir)/src
+tests_test_soft_layer_LDADD = $(SD_LIBS)
 tests_test_layer_dirac_SOURCES = tests/test_layer_dirac.c tests/check.h tests/layer_check.h
 tests_test_layer_dirac_CPPFLAGS = -I$(srcdir)/src
 tests_test_layer_dirac_LDADD = $(SD_LIBS)
@@ -112,7 +115,7 @@ tests_fuzz_regress_SOURCES = tests/fuzz_parsers.c src/cli/options.c src/cli/usag
 tests_fuzz_regress_CPPFLAGS = -I$(srcdir)/src -I$(srcdir)/src/cli -DFUZZ_REGRESSION_MAIN
 tests_fuzz_regress_LDADD = $(SD_LIBS)
 
-TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_layer_dirac tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_dynload tests/test_dynload_blas tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
+TESTS = tests/example tests/test_public tests/test_library tests/test_kernel tests/test_soft tests/test_closed_form tests/test_gaussian tests/test_spectral tests/test_layer tests/test_layer_green tests/test_layer_panel tests/test_layer_real tests/test_layer_dirac tests/test_soft_layer tests/test_energy tests/test_stationary tests/test_estimate tests/test_hard tests/test_young tests/test_axi tests/test_nonlinear tests/test_sparse tests/test_compress tests/test_dynload tests/test_dynload_blas tests/test_fuzz_corpus.sh tests/test_cli.sh tests/test_output.sh tests/test_pkgconfig.sh tests/test_python.sh tests/test_docs.sh
 TESTS_ENVIRONMENT = top_builddir=$(top_builddir); PYTHON='$(PYTHON)'; PACKAGE_VERSION='$(PACKAGE_VERSION)'; export PYTHON PACKAGE_VERSION; top_srcdir=$(top_srcdir); CC='$(CC)'; CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; PKG_CONFIG='$(PKG_CONFIG)'; export top_builddir top_srcdir CC CFLAGS LDFLAGS PKG_CONFIG; SOFTDROP=$(abs_top_builddir)/src/softdrop; export SOFTDROP; FUZZ_REGRESS=$(abs_top_builddir)/tests/fuzz_regress; export FUZZ_REGRESS; STRICT_READ=$(abs_top_builddir)/tests/strict_read; export STRICT_READ;
 EXTRA_DIST = bootstrap README.md doc/design.md doc/model.md doc/interface.md tests/test_docs.sh python/softdrop/__init__.py.in tests/test_python.sh tests/test_python.py tests/test_pkgconfig.sh softdrop-uninstalled.pc.in tests/test_cli.sh tests/test_output.sh tests/test_fuzz_corpus.sh tests/fuzz_corpus data/fig2.scene data/fig3.scene data/fig4a.scene data/fig4b.scene data/films.scene data/young.scene data/figures.sh data/figures.gp m4/.keep .ci/run man/gen.sh softdrop.pc.in bench/accuracy.c bench/speed.c bench/sparsity.c bench/coverage.c bench/fftbase.c bench/fft.sh bench/layer.c bench/layer_real.c bench/single.c bench/sweep.sh bench/speed.gp
 
