@@ -273,6 +273,31 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
  * 0.1, A = 1e-3, --tol 1e-8, S = 1e8: the estimate 6.1e-7 after two at
  * T = 1e3, 1.2e-9 after three; 1.7e-5 and 6.5e-9 at T = 10) */
 #define LAYER_ORDER_RETRIES 6
+/* k from which a soft thin film's cut is checked on pieces twice as long:
+ * between k = 1.5e8 (S = 1e7, c = 0.1: true errors within 1.9 times the
+ * order difference) and 1.5e9 (S = 1e8: 6.2 times) */
+#define FILM_CHECK_K 3e8
+/* and on films no thicker than this: at S = 1e8 the true error was 0.9 to
+ * 1.0 times the order difference at T = 0.1 and 1, 6.2 times at 1e-2 (and
+ * at T = 10 pieces of 3000 T, twice 150 T, were no check: 3.4e-4 for a
+ * true 7.9e-10) */
+#define FILM_CHECK_T 0.03
+
+/* the mesh of order par's + up (A = 0: also graded up/2 levels deeper at
+ * the contact line, so that each check's difference sees the first
+ * panel's error, which the order does not change), a thin film's pieces
+ * film times as long */
+static sd_mesh *order_mesh(const sd_scene *scene, const sd_mesh_params *par, int up,
+                           double film)
+{
+  sd_mesh_params p = *par;
+  p.order += up;
+  p.min_order += up;
+  if (scene->width == 0.0)
+    p.inner *= ldexp(1.0, -up);
+  p.film_panel *= film;
+  return sd_mesh_alloc(scene, &p);
+}
 
 /* the real-space method at fixed R on a scene already checked
  * (solve.c: sd_solve_scene_keep) */
@@ -304,6 +329,7 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
    * the differences no longer fall (axi --nonlinear S = 1e4, A = 1e-3 at
    * tol 1e-12: 9e-12, 2.9e-12, then 7.8e-11) */
   sd_mesh *mesh[2] = {NULL, NULL}, *prev_mesh = NULL;
+  int up[2] = {0, 0}, prev_up = 0; /* the meshes' orders above par's */
   sd_result r[2], prev_r;
   sd_solution *sols[2] = {NULL, NULL}, *sol = NULL, *prev_sol = NULL;
   sd_system_workspace *sws = NULL;
@@ -317,15 +343,8 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
     /* i: the slot to fill (both at the start, then the check's) */
     status = SD_ENOMEM;
     for (int j = i; j < 2; j++) {
-      sd_mesh_params pj = par;
-      pj.order += 2 * (j + step);
-      pj.min_order += 2 * (j + step);
-      /* A = 0: each check is also graded two levels deeper at the contact
-       * line, so that the difference sees the first panel's error, which
-       * the order does not change */
-      if (scene->width == 0.0)
-        pj.inner *= ldexp(1.0, -2 * (j + step));
-      if (!(mesh[j] = sd_mesh_alloc(scene, &pj)))
+      up[j] = 2 * (j + step);
+      if (!(mesh[j] = order_mesh(scene, &par, up[j], 1.0)))
         goto done;
     }
     /* one workspace, for the larger system (its pages faulted in once) */
@@ -355,6 +374,8 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
       sols[0] = prev_sol;
       mesh[0] = prev_mesh;
       r[0] = prev_r;
+      up[1] = up[0];
+      up[0] = prev_up;
       prev_sol = NULL;
       prev_mesh = NULL;
       break;
@@ -373,10 +394,12 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
     prev_sol = sols[0];
     prev_mesh = mesh[0];
     prev_r = r[0];
+    prev_up = up[0];
     prev_e = e;
     sols[0] = sols[1];
     mesh[0] = mesh[1];
     r[0] = r[1];
+    up[0] = up[1];
     sols[1] = NULL;
     mesh[1] = NULL;
     i = 1;
@@ -402,6 +425,28 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
     double e = 0.1 * sd_result_distance(&r[0], &rs, scene->thickness);
     if (e > res->error_estimate)
       res->error_estimate = e;
+  }
+  double Gw, Gd;
+  sd_scene_tensions(scene, &Gw, &Gd);
+  if (soft_layer(scene) && 1.5 * scene->softness * Gw >= FILM_CHECK_K &&
+      scene->thickness <= FILM_CHECK_T) {
+    /* a thin film's pieces near its ridge (mesh.c, film_panel): their
+     * length leaves an error that the order difference does not see (c =
+     * 0.1, A = 1e-3, --tol 1e-8, S = 1e8, T = 1e-2: h(1) 7.6e-8 off QAWF,
+     * 6.2 times the difference; 2.9e-8 on pieces half as long; at S = 1e5
+     * .. 1e7 the true error stayed within 1.9 times it).  The reported
+     * order on pieces twice as long bounds it (1.4e-6 there): its
+     * difference is kept when larger (none where nothing was cut) */
+    sd_mesh *mc = order_mesh(scene, &par, up[0], 2.0);
+    sd_result rc;
+    status = mc ? SD_SUCCESS : SD_ENOMEM;
+    if (mc && mc->npanels != mesh[0]->npanels)
+      status = sd_solve_on_mesh(scene, mc, &rc, NULL, NULL);
+    if (!status && mc->npanels != mesh[0]->npanels)
+      res->error_estimate = fmax(res->error_estimate, sd_result_distance(&r[0], &rc, scene->thickness));
+    sd_mesh_free(mc);
+    if (status)
+      goto done;
   }
   res->ferr = sd_rounding_error(scene, sol, res);
   /* the rounding of the linear solve (sd_rounding_error): above tol, the

@@ -46,6 +46,7 @@ typedef struct {
   double step_panel; /* smallest core panel at the pressure step (A > 0) */
   double young_inner; /* grading depth at the contact line, unequal tensions */
   double layer_decays; /* a layer's extent, in its traction's decay lengths */
+  double film_panel;   /* a 2D thin film's longest panel near its ridge, in units of T */
 } sd_mesh_params;
 
 #define SD_MAX_ORDER 40

@@ -18,6 +18,7 @@
 #include "internal.h"
 
 #define MAX_BREAKS 4096
+#define FILM_PANEL 150.0 /* a thin film's pieces, in units of T (below, film_reach) */
 
 void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
 {
@@ -67,6 +68,7 @@ void sd_mesh_params_for_tol(double tol, sd_mesh_params *p)
    * ends where that has brought it to a ten-thousandth of tol, with half
    * as much again in reserve (layer_extent) */
   p->layer_decays = 1.5 * log(1e4 / t);
+  p->film_panel = FILM_PANEL;
 }
 
 /* a soft solid's panels between x = 30 and 10 k, where what the solve
@@ -290,7 +292,6 @@ static double layer_extent(const sd_scene *scene, const sd_mesh_params *par)
  * cut panels reach 24, 12 or 6 lengths: 2970, 1452 and 858 unknowns at
  * S = 1e6, T = 1e-3.)  The driver's estimate on soft layers keeps the
  * rest honest */
-#define FILM_PANEL 150.0
 #define FILM_RIDGE 24.0
 #define FILM_RIDGE_MIN 6.0
 #define FILM_PIECES 120.0
@@ -409,7 +410,7 @@ sd_mesh *sd_mesh_alloc(const sd_scene *scene, const sd_mesh_params *par)
   }
   double first_cut = INFINITY, reach = film_reach(scene);
   if (reach > 0.0) {
-    double cap = FILM_PANEL * scene->thickness, cut_l, cut_r;
+    double cap = par->film_panel * scene->thickness, cut_l, cut_r;
     double reach_min = reach * (FILM_RIDGE_MIN / FILM_RIDGE);
     /* (both sides cut alike: the graded levels stay mirrored) */
     nl = cut_to_film(dl, nl, reach, reach_min, cap, ua, &cut_l);
