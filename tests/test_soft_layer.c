@@ -9,13 +9,14 @@
  * a scene that exits 0 must be within --tol of both, one that exits 1
  * must have its estimate cover the differences (with the references' own
  * estimates), and each must reach the estimate it was measured to reach
- * (doc/model.md, "Soft solids on a layer"; before the thin film's cut
+ * (doc/model.md, "Very soft solids on a layer"; before the thin film's cut
  * and the layer's order retries S = 1e6 on T = 1e-3 stopped at 2.6e-4
  * and S = 1e8 on T = 1e3 at 6.1e-7).
  */
 #include <math.h>
 #include <stdio.h>
 #include "softdrop.h"
+#include "internal.h"
 #include "check.h"
 #include "layer_check.h"
 
@@ -24,7 +25,10 @@ int main(void)
   /* c = 0.1, A = 1e-3, --tol 1e-8; reach: the largest estimate allowed;
    * fft: the Fourier method checks the angles too (its grid: 2^22) */
   struct { double S, T, reach; int fft; } sc[] = {
-    {1e8, 1e3, 1e-8, 0}, {1e8, 1.0, 1e-8, 0}, {1e6, 1e-2, 1e-8, 1}, {1e6, 1e-3, 2e-7, 1}};
+    {1e8, 1e3, 1e-8, 0}, {1e8, 1.0, 1e-8, 0}, {1e6, 1e-2, 1e-8, 1}, {1e6, 1e-3, 2e-7, 1},
+    /* k = 1.5e9 on a thin film: the order difference alone had been 6.2
+     * times below h(1)'s error; the check on pieces twice as long covers it */
+    {1e8, 1e-2, 1e-5, 1}};
   for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
     sd_scene s = test_scene(SD_GEOMETRY_2D, sc[i].S, 0.1, 1e-3, 1e-8);
     s.thickness = sc[i].T;
