@@ -283,7 +283,7 @@ static double order_estimate(const sd_scene *scene, const sd_result *reported,
  * true 7.9e-10) */
 #define FILM_CHECK_T 0.03
 
-/* the mesh of order par's + up (A = 0: also graded up/2 levels deeper at
+/* the mesh of order par's + up (A = 0: also graded up levels deeper at
  * the contact line, so that each check's difference sees the first
  * panel's error, which the order does not change), a thin film's pieces
  * film times as long */
