@@ -187,9 +187,11 @@ static void blas_apply_one_thread(void)
  * the load, where the address space is not limited (under a limit the
  * library checks that the buffer fits first, memory.c, and OpenBLAS
  * retries for ever when it does not), the buffer is asked for and given
- * back at once, its first 8 MB marked for huge pages; the load's thread
- * then faults in the first 4 MB (what the packing of these systems
- * touches), after the table is published (populate_blas_buffer).  A BLAS
+ * back at once, its first 8 MB marked for huge pages; the prefetch
+ * thread (sd_dynload_prefetch, the command line's) then faults in the
+ * first 4 MB (what the packing of these systems touches), after the table
+ * is published (populate_blas_buffer; a load on the caller's thread, as a
+ * library user's, only marks them).  A BLAS
  * that is not OpenBLAS, or an OpenBLAS with thread-local buffers, is left
  * as it is, or gains nothing. */
 #define BLAS_HUGE (8u << 20)
@@ -288,6 +290,16 @@ static void *prefetch_run(void *arg)
 
 static pthread_once_t prefetch_once = PTHREAD_ONCE_INIT;
 
+/* at exit, before the libraries' destructors (_dl_fini runs after the
+ * atexit handlers registered later than it): the load, with its borrow
+ * and return of OpenBLAS's buffer, finished, so that OpenBLAS's own exit
+ * handler never clears its pool under that return (it would print "BLAS :
+ * Bad memory unallocation!" to stdout) nor the loader runs it half-loaded */
+static void prefetch_wait(void)
+{
+  (void)sd_lapack();
+}
+
 static void prefetch_start(void)
 {
   pthread_t t;
@@ -297,7 +309,9 @@ static void prefetch_start(void)
   /* a small stack: the thread only runs the loader and the initializers */
   pthread_attr_setstacksize(&a, (size_t)1 << 20);
   pthread_attr_setdetachstate(&a, PTHREAD_CREATE_DETACHED);
-  (void)pthread_create(&t, &a, prefetch_run, NULL); /* failed: first use loads */
+  /* failed: the first use loads */
+  if (pthread_create(&t, &a, prefetch_run, NULL) == 0)
+    (void)atexit(prefetch_wait);
   pthread_attr_destroy(&a);
 }
 

@@ -76,7 +76,9 @@ const sd_lapack_api *sd_lapack(void);
  * the first sd_lapack() then waits only for what is left of it.  For a
  * program that will solve (the command line, before it parses a scene);
  * once in a process, later calls do nothing; without a thread the load
- * is left to the first use. */
+ * is left to the first use.  A process that started it waits at exit for
+ * the load to end (an atexit handler), so that it never exits inside it:
+ * call it only where a solve will need LAPACK. */
 void sd_dynload_prefetch(void);
 
 /* BLAS on one thread (sd_set_threads): now, if LAPACK and BLAS are

@@ -22,8 +22,10 @@ static int cmd_solve(int argc, char **argv, int first)
   if (done)
     return rc0;
   /* LAPACK and BLAS load on the other core while the mesh and the system
-   * are built (the first factorization waits for what is left) */
-  sd_dynload_prefetch();
+   * are built (the first factorization waits for what is left); not for
+   * the Fourier method or the rigid solid, which never factor */
+  if (o.scene.method == SD_METHOD_BIE && o.scene.softness > 0.0)
+    sd_dynload_prefetch();
   char msg[1024];
   sd_result r;
   memset(&r, 0, sizeof r);
