@@ -124,12 +124,6 @@ struct sd_compress {
   double *RJ, *yJ;   /* R_J, y_J */
   double *bf;        /* the right-hand sides on the fine nodes, one after
                         the other (N each) */
-  /* the global system, from sd_compress_prepare to sd_compress_finish */
-  sd_mesh *cm;       /* the fine panels outside zone J, and C_J */
-  size_t Nc, oc, odry; /* its unknowns, C_J's first, the first fine dry node after zone J */
-  double *McC;       /* the C rows' coupling M_CO (4n x Nc) */
-  double *RM, *x_corr, *p_sing, *continuity;
-  int prepared;      /* sd_compress_prepare has succeeded */
 };
 
 /* the breakpoint d_i: the outer end of the i-th panel on the dry side of
@@ -212,8 +206,6 @@ void sd_compress_free(sd_compress *c)
   free(c->lev);
   sd_lu_free(c->Z);
   free(c->P1); free(c->Q1); free(c->H); free(c->Rn); free(c->bZ); free(c->RJ); free(c->yJ); free(c->bf);
-  sd_mesh_free(c->cm);
-  free(c->McC); free(c->RM); free(c->x_corr); free(c->p_sing); free(c->continuity);
   free(c);
 }
 
@@ -618,18 +610,16 @@ static int reconstruct(const sd_compress *c, const double *eJ, int t,
   return sd_lu_solve(c->Z, z, 1);
 }
 
-int sd_compress_prepare(sd_compress *c, const sd_assembly_ctx *ctx,
-                        sd_system_workspace *sws, sd_stats *stats)
+int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
+                      sd_system_workspace *sws, double *p, double *p_corr,
+                      double *alpha, double *rcond, sd_stats *stats)
 {
   const sd_mesh *m = c->mesh;
   int n = c->n, n4 = 4 * n, nr = c->nr;
   size_t c0 = c->c0, dJ = c->i0 + c->J, np = m->npanels, N = m->n;
-  if (c->prepared)
-    return SD_EINVAL;
   sd_stats_begin(stats);
-  /* what needs no BLAS: the levels' preparation and the global system's
-   * rows (the levels' compression, in sd_compress_finish, makes the first
-   * LAPACK call) */
+  /* what needs no BLAS first: the levels' preparation and the global
+   * system's rows, then the levels' compression, the first LAPACK call */
   int status = compress_prepare(c, ctx);
   if (status)
     return status;
@@ -637,6 +627,8 @@ int sd_compress_prepare(sd_compress *c, const sd_assembly_ctx *ctx,
   size_t nwet = c0 - 1 - dJ, ndry = np - (c0 + dJ + 1), ncp = nwet + 4 + ndry;
   double *ua = malloc(ncp * sizeof(double)), *ub = malloc(ncp * sizeof(double));
   int *ord = malloc(ncp * sizeof(int));
+  sd_mesh *cm = NULL;
+  double *McC = NULL, *RM = NULL, *x_corr = NULL, *p_sing = NULL, *continuity = NULL;
   status = SD_ENOMEM;
   if (!ua || !ub || !ord)
     goto done;
@@ -651,25 +643,24 @@ int sd_compress_prepare(sd_compress *c, const sd_assembly_ctx *ctx,
     ua[nwet + 4 + j] = m->ua[f]; ub[nwet + 4 + j] = m->ub[f];
     ord[nwet + 4 + j] = (int)m->prule[f]->order;
   }
-  sd_mesh *cm = c->cm = sd_mesh_alloc_like(m, ncp, ua, ub, ord);
+  cm = sd_mesh_alloc_like(m, ncp, ua, ub, ord);
   if (!cm)
     goto done;
-  size_t Nc = c->Nc = cm->n, oc = c->oc = cm->start[nwet];
-  c->odry = m->start[c0 + dJ + 1];
+  size_t Nc = cm->n, oc = cm->start[nwet], odry = m->start[c0 + dJ + 1];
   if (sws->nmax < Nc) {
     status = SD_EINVAL;
     goto done;
   }
-  double *A = sws->Amat;
-  double *McC = c->McC = malloc((size_t)n4 * Nc * sizeof(double));
-  c->RM = malloc((size_t)n4 * Nc * sizeof(double));
-  c->x_corr = malloc(Nc * sizeof(double));
+  double *A = sws->Amat, *b = sws->b;
+  McC = malloc((size_t)n4 * Nc * sizeof(double));
+  RM = malloc((size_t)n4 * Nc * sizeof(double));
+  x_corr = malloc(Nc * sizeof(double));
   if (nr > 1) {
     /* the singular column's solution and its correction; the continuity row */
-    c->p_sing = malloc(2 * N * sizeof(double));
-    c->continuity = calloc(N, sizeof(double));
+    p_sing = malloc(2 * N * sizeof(double));
+    continuity = calloc(N, sizeof(double));
   }
-  if (!McC || !c->RM || !c->x_corr || (nr > 1 && (!c->p_sing || !c->continuity)))
+  if (!McC || !RM || !x_corr || (nr > 1 && (!p_sing || !continuity)))
     goto done;
   if ((status = sd_assemble_mesh_cached(ctx, cm, A, sws->cache)))
     goto done;
@@ -678,27 +669,6 @@ int sd_compress_prepare(sd_compress *c, const sd_assembly_ctx *ctx,
   for (int r = 0; r < n4; r++)
     for (int q = 0; q < n4; q++)
       McC[(size_t)r * Nc + oc + q] = 0.0;
-  c->prepared = 1;
-  status = SD_SUCCESS;
-done:
-  sd_stats_end(stats, SD_STAT_ASSEMBLY);
-  free(ua); free(ub); free(ord);
-  return status;
-}
-
-int sd_compress_finish(sd_compress *c, const sd_assembly_ctx *ctx,
-                       sd_system_workspace *sws, double *p, double *p_corr,
-                       double *alpha, double *rcond, sd_stats *stats)
-{
-  const sd_mesh *m = c->mesh;
-  int n4 = 4 * c->n, nr = c->nr;
-  size_t N = m->n, Nc = c->Nc, oc = c->oc, odry = c->odry;
-  if (!c->prepared || sws->nmax < Nc)
-    return SD_EINVAL;
-  double *A = sws->Amat, *b = sws->b, *McC = c->McC, *RM = c->RM;
-  double *x_corr = c->x_corr, *p_sing = c->p_sing, *continuity = c->continuity;
-  int status;
-  sd_stats_begin(stats);
   if ((status = compress_levels(c, ctx)))
     goto done;
   mm(n4, (int)Nc, n4, c->RJ, McC, 0.0, RM);
@@ -768,5 +738,8 @@ int sd_compress_finish(sd_compress *c, const sd_assembly_ctx *ctx,
   }
   status = SD_SUCCESS;
 done:
+  sd_mesh_free(cm);
+  free(ua); free(ub); free(ord); free(McC); free(RM); free(x_corr);
+  free(p_sing); free(continuity);
   return status;
 }

@@ -11,17 +11,11 @@ typedef struct sd_compress sd_compress;
 sd_compress *sd_compress_alloc(const sd_mesh *mesh, int bordered);
 void sd_compress_free(sd_compress *c);
 size_t sd_compress_unknowns(const sd_compress *c);
-/* the solve in two phases: prepare does what needs no LAPACK or BLAS (the
- * right-hand sides, the direct zone, the level cache, the global system's
- * rows into sws->Amat, which finish must be given untouched); finish the
- * levels' compression, the factorization and the fine traction: p and
- * p_corr (the last refinement correction, N + 1 with alpha's) on the fine
- * nodes; bordered: alpha, the log coefficient.  Each adds its time of the
- * assembly (the levels included) and of the factorization to stats (may be
- * NULL) */
-int sd_compress_prepare(sd_compress *c, const sd_assembly_ctx *ctx,
-                        sd_system_workspace *sws, sd_stats *stats);
-int sd_compress_finish(sd_compress *c, const sd_assembly_ctx *ctx,
-                       sd_system_workspace *sws, double *p, double *p_corr,
-                       double *alpha, double *rcond, sd_stats *stats);
+/* solve; p and p_corr (the last refinement correction, N + 1 with alpha's)
+ * on the fine nodes; bordered: alpha, the log coefficient; the time of
+ * the assembly (the levels included) and of the factorization added to
+ * stats (may be NULL) */
+int sd_compress_solve(sd_compress *c, const sd_assembly_ctx *ctx,
+                      sd_system_workspace *sws, double *p, double *p_corr,
+                      double *alpha, double *rcond, sd_stats *stats);
 #endif

@@ -96,70 +96,38 @@ double sd_rounding_error(const sd_scene *scene, sd_solution *sol,
   return isfinite(e) ? e : 1.0;
 }
 
-/* a solve on one mesh between its two phases: solve_begin allocates and
- * prepares the linear system (sd_linear_prepare: what needs no LAPACK or
- * BLAS), solve_end solves and reads the outputs */
-typedef struct {
-  sd_solution *sol;
-  sd_kernel_workspace *ws;
-  sd_stats stats;     /* where the linear solve's time went */
-  sd_linear *linear;  /* the prepared linear system, or NULL */
-  double seconds;     /* solve_begin's time */
-} mesh_solve;
-
-static int solve_begin(const sd_scene *scene, const sd_mesh *mesh, sd_result *res,
-                       mesh_solve *ms, sd_system_workspace *sws)
-{
-  double t0 = sd_clock();
-  ms->sol = NULL;
-  ms->ws = NULL;
-  ms->linear = NULL;
-  sd_stats_reset(&ms->stats);
-  sd_result_reset(res);
-  int status = SD_SUCCESS;
-  if (scene->softness == 0.0) {
-    rigid_result(scene, res);
-    goto done;
-  }
-  ms->sol = sd_solution_alloc(mesh);
-  ms->ws = sd_kernel_workspace_alloc(mesh->order);
-  status = SD_ENOMEM;
-  res->stage = "allocation";
-  if (!ms->sol || !ms->ws)
-    goto done;
-  status = SD_SUCCESS;
-  if (!scene->nonlinear) {
-    res->stage = "assembly and LU solve of the traction";
-    status = sd_linear_prepare(scene, ms->sol, sws, &ms->stats, &ms->linear);
-  }
-done:
-  ms->seconds = sd_clock() - t0;
-  return status;
-}
-
-/* status: solve_begin's (not SD_SUCCESS: ms is only freed) */
-static int solve_end(const sd_scene *scene, const sd_mesh *mesh, sd_result *res,
-                     mesh_solve *ms, int status, sd_solution **sol_out,
+int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
+                     sd_result *res, sd_solution **sol_out,
                      sd_system_workspace *sws)
 {
   double t0 = sd_clock();
-  sd_solution *sol = ms->sol;
-  sd_kernel_workspace *ws = ms->ws;
   if (sol_out)
     *sol_out = NULL;
-  if (status || scene->softness == 0.0)
+  sd_result_reset(res);
+  if (scene->softness == 0.0) {
+    rigid_result(scene, res);
+    res->seconds = sd_clock() - t0;
+    return SD_SUCCESS;
+  }
+  sd_solution *sol = sd_solution_alloc(mesh);
+  sd_kernel_workspace *ws = sd_kernel_workspace_alloc(mesh->order);
+  sd_stats stats; /* where the linear solve's time went */
+  sd_stats_reset(&stats);
+  int status = SD_ENOMEM;
+  res->stage = "allocation";
+  if (!sol || !ws)
     goto done;
   if (scene->nonlinear) {
     sd_newton_report rep;
     res->stage = "Newton iteration of the nonlinear model inside the theta iteration";
-    status = sd_solve_nonlinear(scene, sol, sws, &res->theta, &rep, &ms->stats);
+    status = sd_solve_nonlinear(scene, sol, sws, &res->theta, &rep, &stats);
     if (status)
       goto done;
     res->newton_iterations = rep.iterations;
     res->newton_total = rep.total;
   } else {
-    status = sd_linear_finish(ms->linear, &ms->stats);
-    ms->linear = NULL;
+    res->stage = "assembly and LU solve of the traction";
+    status = sd_solve_linear(scene, sol, sws, &stats);
     if (status)
       goto done;
   }
@@ -177,8 +145,8 @@ static int solve_end(const sd_scene *scene, const sd_mesh *mesh, sd_result *res,
   res->rcond = sol->rcond;
   res->nonzeros = sol->nonzeros;
   res->assembly = sol->assembly;
-  res->seconds_assembly = ms->stats.seconds[SD_STAT_ASSEMBLY];
-  res->seconds_factor = ms->stats.seconds[SD_STAT_FACTOR];
+  res->seconds_assembly = stats.seconds[SD_STAT_ASSEMBLY];
+  res->seconds_factor = stats.seconds[SD_STAT_FACTOR];
   /* every reported number finite, or the solve failed (a Young's angle of
    * 1e-6 deg gave theta = 0 and F_gamma = 0/0, printed as -nan, exit 0) */
   int axi = scene->geometry == SD_GEOMETRY_AXI;
@@ -190,23 +158,13 @@ static int solve_end(const sd_scene *scene, const sd_mesh *mesh, sd_result *res,
   if (!status)
     res->stage = NULL;
 done:
-  sd_linear_free(ms->linear);
   sd_kernel_workspace_free(ws);
   if (sol_out && status == SD_SUCCESS)
     *sol_out = sol;
   else
     sd_solution_free(sol);
-  res->seconds = ms->seconds + (sd_clock() - t0);
+  res->seconds = sd_clock() - t0;
   return status;
-}
-
-int sd_solve_on_mesh(const sd_scene *scene, const sd_mesh *mesh,
-                     sd_result *res, sd_solution **sol_out,
-                     sd_system_workspace *sws)
-{
-  mesh_solve ms;
-  int status = solve_begin(scene, mesh, res, &ms, sws);
-  return solve_end(scene, mesh, res, &ms, status, sol_out, sws);
 }
 
 /* the compared quantities (doc/interface.md, error_estimate): h0 and h1
@@ -365,33 +323,6 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
       if (!(sws = sd_system_workspace_alloc(need)))
         goto done;
       sws->cache = cache;
-    }
-    if (i == 0 && sd_system_compressed(scene, mesh[0]) && sd_system_compressed(scene, mesh[1])) {
-      /* both orders' systems prepared before either is factored: the
-       * check's rows are assembled while the command's load of LAPACK and
-       * BLAS still runs (dynload.c), each system in a workspace of its
-       * own */
-      size_t need0 = sd_system_size(scene, mesh[0]);
-      sd_system_workspace *sws0 = sd_system_workspace_alloc(need0);
-      if (!sws0)
-        goto done;
-      sws0->cache = cache;
-      mesh_solve ms[2];
-      r[0].stage = r[1].stage = NULL;
-      int s0 = solve_begin(scene, mesh[0], &r[0], &ms[0], sws0), s1 = s0;
-      if (!s0)
-        s1 = solve_begin(scene, mesh[1], &r[1], &ms[1], sws);
-      int began1 = !s0;
-      s0 = solve_end(scene, mesh[0], &r[0], &ms[0], s0, &sols[0], sws0);
-      if (began1) /* (the reported solve failed: the check is only freed) */
-        s1 = solve_end(scene, mesh[1], &r[1], &ms[1], s0 ? s0 : s1, &sols[1], sws);
-      sd_system_workspace_free(sws0);
-      status = s0 ? s0 : s1;
-      if (status) {
-        res->stage = s0 ? r[0].stage : r[1].stage;
-        goto done;
-      }
-      i = 2;
     }
     for (; i < 2; i++) {
       r[i].stage = NULL;

@@ -159,18 +159,6 @@ void sd_solution_free(sd_solution *sol);
  * the assembly and of the factorization added to stats (may be NULL). */
 int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
                     sd_system_workspace *ws, sd_stats *stats);
-/* The same in two phases, so that a caller can prepare several systems
- * before it factors any (driver.c: the reported order and its check):
- * prepare does what needs no LAPACK or BLAS (the scene on sol, the
- * headroom check for the matrices, and on the compressed path its
- * right-hand sides, levels' preparation and global rows, in ws, which
- * must stay the system's until finish); finish the rest, and frees the
- * handle (sd_linear_free frees one that is not finished). */
-typedef struct sd_linear sd_linear;
-int sd_linear_prepare(const sd_scene *scene, sd_solution *sol,
-                      sd_system_workspace *ws, sd_stats *stats, sd_linear **out);
-int sd_linear_finish(sd_linear *ls, sd_stats *stats);
-void sd_linear_free(sd_linear *ls);
 
 double sd_line_force_cumulative(double u, double width); /* F(x), x = 1 + u */
 double sd_line_force(double u, double width);            /* f(x) */
@@ -491,9 +479,6 @@ int sd_assembly_choice(const sd_scene *scene, size_t N);
 /* system.c: unknowns of the system a linear solve on this mesh factors
  * (compressed, or the nodes and a border) */
 size_t sd_system_size(const sd_scene *scene, const sd_mesh *mesh);
-/* whether that system is compressed (compress.c), whose rows
- * sd_linear_prepare then assembles */
-int sd_system_compressed(const sd_scene *scene, const sd_mesh *mesh);
 /* sparse.c: drop, factor (UMFPACK), refine against the full matrix */
 int sd_sparse_solve(double *Amat, double *b, int M, double tol,
                     sd_system_workspace *sws, double *rcond, double *corr,

@@ -61,58 +61,26 @@ size_t sd_system_size(const sd_scene *scene, const sd_mesh *mesh)
   return n;
 }
 
-int sd_system_compressed(const sd_scene *scene, const sd_mesh *mesh)
+int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
+                    sd_system_workspace *sws, sd_stats *stats)
 {
-  sd_compress *cz = compression_for(scene, mesh);
-  sd_compress_free(cz);
-  return cz != NULL;
-}
-
-/* a linear solve between its two phases (sd_linear_prepare) */
-struct sd_linear {
-  const sd_scene *scene;
-  sd_solution *sol;
-  sd_system_workspace *sws, *own; /* the one used; own: allocated here */
-  sd_compress *cz;                /* the compression, or NULL */
-  sd_assembly_ctx ctx;            /* cz's rows */
-  double *sing_col;               /* bordered, fine: the singular column */
-};
-
-void sd_linear_free(sd_linear *ls)
-{
-  if (!ls)
-    return;
-  sd_compress_free(ls->cz);
-  free(ls->sing_col);
-  sd_system_workspace_free(ls->own);
-  free(ls);
-}
-
-int sd_linear_prepare(const sd_scene *scene, sd_solution *sol,
-                      sd_system_workspace *sws, sd_stats *stats, sd_linear **out)
-{
-  *out = NULL;
   const sd_mesh *mesh = sol->mesh;
   size_t N = mesh->n;
   double S = scene->softness;
   sd_solution_set_scene(scene, sol);
   if (sol->lens.failed)
     return SD_ENOMEM;
-  sd_linear *ls = calloc(1, sizeof *ls);
-  if (!ls)
-    return SD_ENOMEM;
-  ls->scene = scene;
-  ls->sol = sol;
   int bordered = sd_border_alpha(scene);
   size_t Nb = N + (bordered ? 1 : 0);
-  sd_compress *cz = ls->cz = compression_for(scene, mesh);
+  int M = (int)Nb;
+  sd_compress *cz = compression_for(scene, mesh);
   size_t need = cz ? sd_compress_unknowns(cz) : Nb;
+  sd_system_workspace *own = NULL;
   if (!sws || sws->nmax < need)
-    sws = ls->own = sd_system_workspace_alloc(need);
-  ls->sws = sws;
-  ls->sing_col = bordered && !cz ? malloc(N * sizeof(double)) : NULL;
+    sws = own = sd_system_workspace_alloc(need);
+  double *sing_col = bordered && !cz ? malloc(N * sizeof(double)) : NULL;
   int status = SD_SUCCESS;
-  if (!sws || (bordered && !cz && !ls->sing_col)) {
+  if (!sws || (bordered && !cz && !sing_col)) {
     status = SD_ENOMEM;
     goto done;
   }
@@ -125,42 +93,15 @@ int sd_linear_prepare(const sd_scene *scene, sd_solution *sol,
   if (bordered)
     sol->sing.alpha = 0.0; /* b = F; alpha is solved for with the traction */
   if (cz) {
-    /* the graded levels compressed: what needs no BLAS now */
+    /* the graded levels compressed; the traction comes back on the fine
+     * nodes (bordered: alpha from the continuity of two solutions) */
     sd_assembly_ctx ctx = {sol->geometry == SD_GEOMETRY_AXI, 1.5 * S * sol->G_wet,
                            1.5 * S * sol->G_dry, scene->width, &sol->sing, &sol->lens,
                            scene->thickness};
-    ls->ctx = ctx;
-    status = sd_compress_prepare(cz, &ls->ctx, sws, stats);
-  }
-done:
-  if (status)
-    sd_linear_free(ls);
-  else
-    *out = ls;
-  return status;
-}
-
-int sd_linear_finish(sd_linear *ls, sd_stats *stats)
-{
-  const sd_scene *scene = ls->scene;
-  sd_solution *sol = ls->sol;
-  sd_system_workspace *sws = ls->sws;
-  sd_compress *cz = ls->cz;
-  double *sing_col = ls->sing_col;
-  const sd_mesh *mesh = sol->mesh;
-  size_t N = mesh->n;
-  double S = scene->softness;
-  int bordered = sd_border_alpha(scene);
-  size_t Nb = N + (bordered ? 1 : 0), need = sol->unknowns;
-  int M = (int)Nb;
-  int status = SD_SUCCESS;
-  if (cz) {
-    /* the traction comes back on the fine nodes (bordered: alpha from the
-     * continuity of two solutions) */
     double alpha = 0.0;
     sol->last_correction[N] = 0.0;
-    status = sd_compress_finish(cz, &ls->ctx, sws, sol->p, sol->last_correction, &alpha,
-                                &sol->rcond, stats);
+    status = sd_compress_solve(cz, &ctx, sws, sol->p, sol->last_correction, &alpha, &sol->rcond,
+                               stats);
     if (status)
       goto done;
     if (bordered)
@@ -212,14 +153,8 @@ finish:
 done:
   if (!status)
     sd_blas_mapped();
-  sd_linear_free(ls);
+  sd_compress_free(cz);
+  free(sing_col);
+  sd_system_workspace_free(own);
   return status;
-}
-
-int sd_solve_linear(const sd_scene *scene, sd_solution *sol,
-                    sd_system_workspace *sws, sd_stats *stats)
-{
-  sd_linear *ls;
-  int status = sd_linear_prepare(scene, sol, sws, stats, &ls);
-  return status ? status : sd_linear_finish(ls, stats);
 }
