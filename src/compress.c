@@ -119,8 +119,9 @@ struct sd_compress {
   int nr;            /* right-hand sides: b, and the singular column */
   double *P1, *bZ;   /* P_1 (nZ x 4n), b_1 */
   size_t z0, nZ;     /* fine nodes of the direct zone */
-  double *Q1;        /* Q_1 (4n x nZ) */
-  double *H, *Rn;    /* the 2D level cache (plane_level_rows), or NULL */
+  double *Q1;        /* Q_1 (4n x nZ), until the levels are compressed */
+  double *H, *Rn;    /* the 2D level cache (plane_level_rows), or NULL;
+                        the same */
   double *RJ, *yJ;   /* R_J, y_J */
   double *bf;        /* the right-hand sides on the fine nodes, one after
                         the other (N each) */
@@ -278,13 +279,11 @@ static void level_panels(const sd_compress *c, int j, double *d_in, double *d,
   memcpy(lb, b, sizeof b);
 }
 
-/* whether level j's rows come from the 2D cache: exact halvings on the
- * half-space (a layer's kernel has the scale T: its levels are assembled
- * each) */
-static int level_cached(const sd_compress *c, const sd_assembly_ctx *ctx, int j)
+/* whether the level of breakpoints d_in, d, d_out (level_panels) takes
+ * its rows from the 2D cache: exact halvings on the half-space (a layer's
+ * kernel has the scale T: its levels are assembled each) */
+static int level_cached(const sd_assembly_ctx *ctx, double d_in, double d, double d_out)
 {
-  double d_in, d, d_out, la[6], lb[6];
-  level_panels(c, j, &d_in, &d, &d_out, la, lb);
   return !ctx->axi && d_in == 0.5 * d && d_out == 2.0 * d && isinf(ctx->thickness);
 }
 
@@ -334,10 +333,10 @@ static int compress_prepare(sd_compress *c, const sd_assembly_ctx *ctx)
   /* the 2D level cache, from the first level that takes it */
   status = SD_SUCCESS;
   for (int j = 1; j < c->J; j++) {
-    if (!level_cached(c, ctx, j))
-      continue;
     double d_in, d, d_out, la[6], lb[6];
     level_panels(c, j, &d_in, &d, &d_out, la, lb);
+    if (!level_cached(ctx, d_in, d, d_out))
+      continue;
     status = SD_ENOMEM;
     c->H = malloc((size_t)n6 * n6 * sizeof(double));
     c->Rn = malloc((size_t)n6 * n6 * sizeof(double));
@@ -422,7 +421,7 @@ static int compress_levels(sd_compress *c, const sd_assembly_ctx *ctx)
       goto done;
     double *Sm = l->S->a;
     /* (2D: from the cache, level_cached) */
-    if (c->H && level_cached(c, ctx, j))
+    if (c->H && level_cached(ctx, d_in, d, d_out))
       plane_level_rows(lm, ctx, d, c->H, c->Rn, A);
     else if ((status = sd_assemble_mesh(ctx, lm, A, NULL)))
       goto done;
@@ -554,6 +553,9 @@ done:
   sd_mesh_free(lm);
   free(A); free(Q); free(X); free(Rb); free(T);
   free(R); free(Ry);
+  /* Q_1 and the level cache serve the levels only */
+  free(c->Q1); free(c->H); free(c->Rn);
+  c->Q1 = c->H = c->Rn = NULL;
   return status;
 }
 
