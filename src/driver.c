@@ -221,13 +221,19 @@ static double order_difference(const sd_scene *scene, const sd_result *reported,
   return fmax(sd_result_distance(reported, check, scene->thickness), 1e-15);
 }
 
-/* a soft solid (3 S G_wet / 2 >= 1) on a layer, where no lens is split
- * off the traction */
-static int soft_layer(const sd_scene *scene)
+/* k = 3 S G_wet / 2, the wet side's softness against its tension */
+static double wet_k(const sd_scene *scene)
 {
   double Gw, Gd;
   sd_scene_tensions(scene, &Gw, &Gd);
-  return !isinf(scene->thickness) && 1.5 * scene->softness * Gw >= 1.0;
+  return 1.5 * scene->softness * Gw;
+}
+
+/* a soft solid (k >= 1) on a layer, where no lens is split off the
+ * traction */
+static int soft_layer(const sd_scene *scene)
+{
+  return !isinf(scene->thickness) && wet_k(scene) >= 1.0;
 }
 
 /* The estimate of the reported solve from its order difference d (and the
@@ -426,9 +432,7 @@ int sd_solve_bie_cached(const sd_scene *scene, sd_result *res,
     if (e > res->error_estimate)
       res->error_estimate = e;
   }
-  double Gw, Gd;
-  sd_scene_tensions(scene, &Gw, &Gd);
-  if (soft_layer(scene) && 1.5 * scene->softness * Gw >= FILM_CHECK_K &&
+  if (soft_layer(scene) && wet_k(scene) >= FILM_CHECK_K &&
       scene->thickness <= FILM_CHECK_T) {
     /* a thin film's pieces near its ridge (mesh.c, film_panel): their
      * length leaves an error that the order difference does not see (c =
